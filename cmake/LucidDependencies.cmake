@@ -1,0 +1,72 @@
+# Finds every dependency from the system (Debian packages); nothing is vendored.
+# A missing one stops configuration with the package that provides it.
+
+function(lucid_missing what package)
+  message(FATAL_ERROR
+    "Lucid needs ${what}, which was not found. Install it with:\n"
+    "    sudo apt-get install ${package}\n"
+    "or run ./lucid.sh deps, which installs everything Lucid needs.")
+endfunction()
+
+find_package(PkgConfig)
+if(NOT PkgConfig_FOUND)
+  lucid_missing("pkg-config" "pkg-config")
+endif()
+
+# GL loader: libepoxy loads both GL and EGL entry points at run time.
+pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+if(NOT EPOXY_FOUND)
+  lucid_missing("libepoxy (the OpenGL/EGL loader)" "libepoxy-dev")
+endif()
+
+find_package(glfw3 3.3 CONFIG QUIET)
+if(NOT glfw3_FOUND)
+  lucid_missing("GLFW 3.3 or newer" "libglfw3-dev")
+endif()
+
+find_package(glm CONFIG QUIET)
+if(NOT glm_FOUND)
+  lucid_missing("GLM" "libglm-dev")
+endif()
+
+# stb is header-only here: Lucid compiles the implementations itself
+# (text/stb_truetype_impl.cpp, gfx/stb_image_impl.cpp) so sanitizers see them.
+find_path(LUCID_STB_INCLUDE_DIR stb/stb_truetype.h stb/stb_image_write.h)
+if(NOT LUCID_STB_INCLUDE_DIR)
+  lucid_missing("stb (stb_truetype.h, stb_image.h, stb_image_write.h)" "libstb-dev")
+endif()
+
+find_package(TinyGLTF CONFIG QUIET)
+find_path(LUCID_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
+if(NOT LUCID_TINYGLTF_INCLUDE_DIR)
+  lucid_missing("tinygltf" "libtinygltf-dev")
+endif()
+
+if(LUCID_BUILD_TESTS)
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND)
+    lucid_missing("GoogleTest" "libgtest-dev")
+  endif()
+endif()
+
+if(LUCID_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(NOT benchmark_FOUND)
+    lucid_missing("Google Benchmark" "libbenchmark-dev")
+  endif()
+endif()
+
+# Fonts used by tests, examples and the golden images (Debian's DejaVu and
+# Liberation packages; the golden images are tied to these exact files).
+find_file(LUCID_FONT_DEJAVU_SANS DejaVuSans.ttf
+  PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
+if(NOT LUCID_FONT_DEJAVU_SANS)
+  lucid_missing("the DejaVu fonts" "fonts-dejavu-core")
+endif()
+get_filename_component(LUCID_DEJAVU_DIR ${LUCID_FONT_DEJAVU_SANS} DIRECTORY)
+find_file(LUCID_FONT_LIBERATION_SANS LiberationSans-Regular.ttf
+  PATHS /usr/share/fonts/truetype/liberation NO_DEFAULT_PATH)
+if(NOT LUCID_FONT_LIBERATION_SANS)
+  lucid_missing("the Liberation fonts" "fonts-liberation")
+endif()
+get_filename_component(LUCID_LIBERATION_DIR ${LUCID_FONT_LIBERATION_SANS} DIRECTORY)

@@ -1,0 +1,19 @@
+# lucid_gfx: the instance format, DrawList, the GL 4.5 renderer, the headless
+# context and PNG I/O. Only renderer*, render_target, gl_* call GL.
+lucid_embed_shaders(
+  OUT_CPP ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp
+  NAMESPACE lucid::shaders
+  SOURCES ${PROJECT_SOURCE_DIR}/shaders/ui.vert ${PROJECT_SOURCE_DIR}/shaders/ui.frag)
+
+add_library(lucid_gfx STATIC
+  color.cpp
+  draw_list.cpp
+  shading_model.cpp
+  gl_context.cpp
+  gl_state_guard.cpp
+  render_target.cpp
+  renderer.cpp
+  png_io.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+add_library(lucid::gfx ALIAS lucid_gfx)
+target_link_libraries(lucid_gfx PUBLIC lucid_text PkgConfig::EPOXY)

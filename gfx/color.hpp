@@ -1,0 +1,35 @@
+// Colours in Lucid's API are 8-bit straight-alpha sRGB. Premultiplication
+// happens in float on the GPU (vertex shader), never in 8 bits on the CPU.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "text/error.hpp"
+
+namespace lucid {
+
+struct Rgba8 {
+    std::uint8_t r = 0, g = 0, b = 0, a = 255;
+    bool operator==(const Rgba8&) const = default;
+};
+
+// Packs R into the low byte: the GPU reads the bytes in memory order.
+constexpr std::uint32_t pack_rgba8(Rgba8 c) {
+    return std::uint32_t{c.r} | std::uint32_t{c.g} << 8 | std::uint32_t{c.b} << 16 |
+           std::uint32_t{c.a} << 24;
+}
+
+// Where blending happens. perceptual: on the sRGB-encoded values (the
+// default; balanced weights for dark-on-light and light-on-dark text).
+// linear_light: GL_FRAMEBUFFER_SRGB on an sRGB target, exact transfer curves.
+enum class BlendSpace : std::uint8_t { perceptual, linear_light };
+
+// Parses "RRGGBB" or "RRGGBBAA" (an optional leading '#').
+Result<Rgba8> parse_hex_color(std::string_view text);
+
+// The exact IEC 61966-2-1 transfer functions (never pow 2.2), on [0, 1].
+double srgb_to_linear(double encoded);
+double linear_to_srgb(double linear);
+
+}  // namespace lucid

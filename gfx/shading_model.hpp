@@ -1,0 +1,57 @@
+// The CPU mirror of shaders/ui.frag and the fixed-function blend: the same
+// math in the same order, in float. Tests hold GL's pixels against it (within
+// one 8-bit level), and it documents what the GPU computes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "gfx/color.hpp"
+#include "gfx/instance.hpp"
+#include "text/glyph_atlas.hpp"
+
+namespace lucid::shading {
+
+using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
+
+// ui.vert: straight sRGB bytes -> premultiplied colour in the blend space.
+Vec4 premultiplied_color(std::uint32_t packed_rgba8, BlendSpace space);
+
+// ui.frag, glyph path.
+Vec3 shifted_coverage(const Vec3& previous, const Vec3& current, float shift);
+Vec3 adjust_coverage(const Vec3& coverage, float adjust, bool use_pow);
+
+struct BlendSources {
+    Vec4 color;   // src0
+    Vec4 weight;  // src1
+};
+BlendSources glyph_sources(const Vec4& premultiplied, const Vec3& coverage, std::uint8_t flags);
+BlendSources rect_sources(const Vec4& premultiplied, float coverage);
+
+// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR) on one pixel in [0, 1].
+Vec4 blend(const BlendSources& s, const Vec4& destination);
+
+// A software framebuffer that stores 8-bit RGBA (sRGB-encoded when
+// linear_light, like GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB) and draws
+// instances exactly as the GL path does. Rows are top first. For RGBA8
+// targets the blend sources are rounded to 8 bits before blending, as
+// fixed-point blenders (llvmpipe's) do.
+class CpuFramebuffer {
+public:
+    CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace space);
+    void draw(std::span<const Instance> instances, const GlyphAtlas& atlas);
+    const std::vector<std::uint8_t>& rgba() const { return rgba_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    void blend_pixel(int x, int y, const BlendSources& s);
+    int width_, height_;
+    BlendSpace space_;
+    std::vector<std::uint8_t> rgba_;
+};
+
+}  // namespace lucid::shading

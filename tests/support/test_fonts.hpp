@@ -1,0 +1,26 @@
+// Paths of the system fonts the tests use (Debian's fonts-dejavu-core and
+// fonts-liberation; CMake checks they exist) and a loader that fails loudly.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "text/font.hpp"
+
+namespace lucid::test {
+
+inline std::string dejavu(const char* file) { return std::string(LUCID_DEJAVU_DIR) + "/" + file; }
+inline std::string liberation(const char* file) { return std::string(LUCID_LIBERATION_DIR) + "/" + file; }
+inline std::string dejavu_sans() { return dejavu("DejaVuSans.ttf"); }
+
+inline Font load_font(const std::string& path) {
+    auto font = Font::load_file(path);
+    if (!font) {
+        ADD_FAILURE() << font.error().message;
+        std::abort();
+    }
+    return std::move(font).value();
+}
+
+}  // namespace lucid::test

@@ -1,0 +1,91 @@
+#include "gfx/draw_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/test_fonts.hpp"
+
+using namespace lucid;
+
+TEST(DrawList, GlyphInstancesCarryPlacementColourShiftAndAdjustment) {
+    const Font font = test::load_font(test::dejavu_sans());
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    DrawList list;
+    auto line = layout_line(font, 16, U"l");
+    TextStyle style;
+    style.color = {10, 20, 30, 40};
+    style.coverage_adjust = 0.25f;
+    ASSERT_TRUE(list.add_text(cache, font, 16, *line, 10.25, 19.6, style));
+    ASSERT_EQ(list.size(), 1u);
+    const Instance& g = list.instances()[0];
+    auto cached = cache.get_or_insert(font, font.glyph_for(U'l'), 16);
+    EXPECT_EQ(g.kind, static_cast<std::uint8_t>(InstanceKind::glyph));
+    EXPECT_EQ(g.x, 10.0f + cached->left);
+    EXPECT_EQ(g.y, 20.0f + cached->top);  // baseline 19.6 rounds to 20
+    EXPECT_EQ(g.shift, 0.25f);
+    EXPECT_EQ(g.coverage_adjust, 0.25f);
+    EXPECT_EQ(g.color, pack_rgba8({10, 20, 30, 40}));  // straight alpha: premultiplied on the GPU
+    EXPECT_EQ(g.width, g.atlas_w);
+    EXPECT_EQ(g.flags, 0);
+}
+
+TEST(DrawList, SpacesEmitNothing) {
+    const Font font = test::load_font(test::dejavu_sans());
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    DrawList list;
+    auto line = layout_line(font, 16, U"a b");
+    ASSERT_TRUE(list.add_text(cache, font, 16, *line, 0, 20, {}));
+    EXPECT_EQ(list.size(), 2u);
+}
+
+TEST(DrawList, FlagsFollowTheStyle) {
+    const Font font = test::load_font(test::dejavu_sans());
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    DrawList list;
+    auto line = layout_line(font, 16, U"a");
+    TextStyle style;
+    style.render = TextRender::grayscale;
+    style.curve = CoverageCurve::pow;
+    style.coverage_adjust = 1.43f;
+    ASSERT_TRUE(list.add_text(cache, font, 16, *line, 0, 20, style));
+    EXPECT_EQ(list.instances()[0].flags, flag_grayscale | flag_coverage_pow);
+}
+
+TEST(DrawList, RejectsNonFiniteAndOutOfRangeInput) {
+    const Font font = test::load_font(test::dejavu_sans());
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    DrawList list;
+    auto line = layout_line(font, 16, U"a");
+    EXPECT_FALSE(list.add_text(cache, font, 16, *line, std::nan(""), 0, {}));
+    EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, INFINITY, {}));
+    TextStyle bad;
+    bad.coverage_adjust = 11.0f;
+    EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, 0, bad));
+    bad.curve = CoverageCurve::pow;
+    bad.coverage_adjust = 0.0f;  // the pow neutral is 1, and 0 would erase the text
+    EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, 0, bad));
+    bad.coverage_adjust = std::nanf("");
+    EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, 0, bad));
+    EXPECT_FALSE(list.add_rect(0, 0, -1, 5, {}));
+    EXPECT_FALSE(list.add_rect(0, std::nan(""), 1, 5, {}));
+    EXPECT_FALSE(list.add_rect(1e30, 0, 1, 5, {}));
+    EXPECT_EQ(list.size(), 0u);  // nothing half-added
+}
+
+TEST(DrawList, CoverageAdjustmentLimitsAreInclusive) {
+    TextStyle s;
+    for (float k : {-10.0f, -1.0f, 0.0f, 1.0f, 10.0f}) {
+        s.coverage_adjust = k;
+        EXPECT_TRUE(check_text_style(s)) << k;
+    }
+    s.curve = CoverageCurve::pow;
+    for (float k : {0.1f, 1.0f, 10.0f}) {
+        s.coverage_adjust = k;
+        EXPECT_TRUE(check_text_style(s)) << k;
+    }
+}

@@ -1,0 +1,127 @@
+#include "text/glyph_raster.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <stb/stb_truetype.h>
+
+#include "support/test_fonts.hpp"
+
+using namespace lucid;
+
+namespace {
+
+struct Box { int x0, y0, x1, y1; };
+Box glyph_box(const Font& font, GlyphId g) {
+    Box b{};
+    stbtt_GetGlyphBox(&font.stb_info(), static_cast<int>(g), &b.x0, &b.y0, &b.x1, &b.y1);
+    return b;
+}
+
+std::uint8_t subpixel(const GlyphBitmap& b, int x_sub, int y) {
+    return b.rgb[static_cast<std::size_t>(y) * b.width * 3 + x_sub];
+}
+
+}  // namespace
+
+TEST(GlyphRaster, PaddingColumnsAreEmpty) {
+    const Font font = test::load_font(test::dejavu_sans());
+    for (char32_t c : {U'W', U'l', U'o', U'j', U'@'}) {
+        auto b = rasterize_glyph(font, font.glyph_for(c), 17.5);
+        ASSERT_TRUE(b) << b.error().message;
+        ASSERT_FALSE(b->empty());
+        for (int y = 0; y < b->height; ++y) {
+            for (int s = 0; s < 3; ++s) {
+                EXPECT_EQ(subpixel(*b, s, y), 0) << "left zero pixel, char " << static_cast<int>(c);
+                EXPECT_EQ(subpixel(*b, (b->width - 1) * 3 + s, y), 0) << "right shift room, char " << static_cast<int>(c);
+            }
+        }
+    }
+}
+
+TEST(GlyphRaster, BitmapBoxComesFromTheThreeTimesRaster) {
+    const Font font = test::load_font(test::dejavu_sans());
+    const double size = 13.0;
+    const double scale3 = font.scale_for_size(size) * 3;
+    for (char32_t c : {U'l', U'H', U'v', U'y', U'.'}) {
+        const GlyphId g = font.glyph_for(c);
+        const Box box = glyph_box(font, g);
+        auto b = rasterize_glyph(font, g, size);
+        ASSERT_TRUE(b);
+        const int first_subpixel = static_cast<int>(std::floor(box.x0 * scale3));
+        const int first_pixel = static_cast<int>(std::floor(first_subpixel / 3.0));
+        EXPECT_EQ(b->left, first_pixel - glyph_pad_left_px) << static_cast<int>(c);
+        EXPECT_EQ(b->top, static_cast<int>(std::floor(-box.y1 * font.scale_for_size(size))));
+    }
+}
+
+TEST(GlyphRaster, StemEdgeLandsWhereTheOutlineIs) {
+    // The demo placed glyphs at lsb * scale and so drifted up to 1/3 px from
+    // the raster. Here the 3x raster's own origin is used: the left edge of
+    // 'l' found in the unfiltered coverage matches the outline's x.
+    const Font font = test::load_font(test::dejavu_sans());
+    const GlyphId g = font.glyph_for(U'l');
+    for (double size : {9.0, 12.0, 15.5, 24.0, 31.25}) {
+        auto b = rasterize_glyph(font, g, size, {RasterMode::lcd_unfiltered});
+        ASSERT_TRUE(b);
+        const int row = b->height / 2;
+        int first = 0;
+        while (subpixel(*b, first, row) == 0) ++first;
+        const double measured = b->left * 3 + first + (1.0 - subpixel(*b, first, row) / 255.0);
+        const double expected = glyph_box(font, g).x0 * font.scale_for_size(size) * 3;
+        EXPECT_NEAR(measured, expected, 0.01) << "size " << size;  // subpixels; 8-bit coverage
+    }
+}
+
+TEST(GlyphRaster, FilledStemInteriorIsFullyCovered) {
+    const Font font = test::load_font(test::dejavu_sans());
+    auto b = rasterize_glyph(font, font.glyph_for(U'l'), 48);
+    ASSERT_TRUE(b);
+    const int row = b->height / 2;
+    int peak = 0;
+    for (int s = 0; s < b->width * 3; ++s) peak = std::max<int>(peak, subpixel(*b, s, row));
+    EXPECT_EQ(peak, 255);
+}
+
+TEST(GlyphRaster, PixelModeReplicatesOneCoverageIntoRgb) {
+    const Font font = test::load_font(test::dejavu_sans());
+    auto b = rasterize_glyph(font, font.glyph_for(U'a'), 16, {RasterMode::pixel});
+    ASSERT_TRUE(b);
+    for (std::size_t i = 0; i < b->rgb.size(); i += 3) {
+        EXPECT_EQ(b->rgb[i], b->rgb[i + 1]);
+        EXPECT_EQ(b->rgb[i], b->rgb[i + 2]);
+    }
+}
+
+TEST(GlyphRaster, SpaceHasNoBitmap) {
+    const Font font = test::load_font(test::dejavu_sans());
+    auto b = rasterize_glyph(font, font.glyph_for(U' '), 16);
+    ASSERT_TRUE(b);
+    EXPECT_TRUE(b->empty());
+}
+
+TEST(GlyphRaster, FinerFlatnessChangesCurvedGlyphsOnly) {
+    const Font font = test::load_font(test::dejavu_sans());
+    auto coarse_o = rasterize_glyph(font, font.glyph_for(U'o'), 40, {RasterMode::lcd, stb_default_flatness_px});
+    auto fine_o = rasterize_glyph(font, font.glyph_for(U'o'), 40, {RasterMode::lcd, 0.01});
+    ASSERT_TRUE(coarse_o && fine_o);
+    EXPECT_NE(coarse_o->rgb, fine_o->rgb);
+    auto coarse_l = rasterize_glyph(font, font.glyph_for(U'l'), 40, {RasterMode::lcd, stb_default_flatness_px});
+    auto fine_l = rasterize_glyph(font, font.glyph_for(U'l'), 40, {RasterMode::lcd, 0.01});
+    EXPECT_EQ(coarse_l->rgb, fine_l->rgb);  // straight edges: nothing to flatten
+}
+
+TEST(GlyphRaster, RejectsBadSizesAndGlyphs) {
+    const Font font = test::load_font(test::dejavu_sans());
+    for (double size : {0.0, -3.0, std::nan(""), double(INFINITY), 1e6}) {
+        auto b = rasterize_glyph(font, 5, size);
+        ASSERT_FALSE(b) << size;
+        EXPECT_EQ(b.error().code, ErrorCode::invalid_argument);
+    }
+    auto missing = rasterize_glyph(font, font.glyph_count() + 10, 12);
+    ASSERT_FALSE(missing);
+    EXPECT_NE(missing.error().message.find("glyph id"), std::string::npos);
+    auto flat = rasterize_glyph(font, 5, 12, {RasterMode::lcd, 0.0});
+    EXPECT_FALSE(flat);
+}

@@ -1,0 +1,140 @@
+// Runs the real lucid-render executable, as a user would.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "gfx/png_io.hpp"
+#include "support/test_fonts.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ProcessResult {
+    int exit_code;
+    std::string output;
+};
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+ProcessResult run(const std::vector<std::string>& args) {
+    std::string cmd = quote(LUCID_RENDER_EXE);
+    for (const auto& a : args) cmd += " " + quote(a);
+    cmd += " 2>&1";
+    ProcessResult r{-1, {}};
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return r;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+    const int status = pclose(p);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class LucidRenderExe : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("lucid-render-test-" + std::to_string(::getpid()));
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string out(const char* name) const { return (dir_ / name).string(); }
+
+    // Fails with one clear line containing `expected`, and leaves no file behind.
+    void expect_refused(std::vector<std::string> args, const std::string& expected) {
+        const std::string png = out("refused.png");
+        args.push_back("--out");
+        args.push_back(png);
+        const ProcessResult r = run(args);
+        EXPECT_NE(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("lucid-render: "), 0u) << r.output;
+        EXPECT_FALSE(fs::exists(png));
+    }
+    fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(LucidRenderExe, RendersAPngOfTheFramebufferWithStats) {
+    const std::string png = out("ok.png");
+    const ProcessResult r = run({"--font", lucid::test::dejavu_sans(), "--size", "16", "--text", "Lucid", "--x", "8.5",
+                       "--out", png, "--stats"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("draw calls: 1\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("instances: 5\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("bytes uploaded: "), std::string::npos);
+    EXPECT_NE(r.output.find("atlas occupancy: "), std::string::npos);
+    auto image = lucid::read_png(png);
+    ASSERT_TRUE(image) << image.error().message;
+    EXPECT_GT(image->width, 40);
+    EXPECT_EQ(image->pixels[3], 255);
+    EXPECT_EQ(image->pixels[0], 255);  // white margin, top-left
+}
+
+TEST_F(LucidRenderExe, ExplicitSizeAndColoursAreHonoured) {
+    const std::string png = out("size.png");
+    const ProcessResult r = run({"--font", lucid::test::dejavu_sans(), "--size", "12", "--text", "x", "--width", "33",
+                       "--height", "21", "--bg", "336699", "--fg", "ffffff", "--out", png});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto image = lucid::read_png(png);
+    ASSERT_TRUE(image);
+    EXPECT_EQ(image->width, 33);
+    EXPECT_EQ(image->height, 21);
+    EXPECT_EQ(image->pixels[0], 0x33);
+    EXPECT_EQ(image->pixels[1], 0x66);
+    EXPECT_EQ(image->pixels[2], 0x99);
+}
+
+TEST_F(LucidRenderExe, MissingFontIsRefused) {
+    expect_refused({"--font", out("nope.ttf"), "--size", "16", "--text", "a"}, "does not exist");
+}
+
+TEST_F(LucidRenderExe, CorruptFontIsRefused) {
+    const std::string bad = out("bad.ttf");
+    std::ofstream(bad, std::ios::binary) << "this is not a font, just some bytes pretending";
+    expect_refused({"--font", bad, "--size", "16", "--text", "a"}, "bad.ttf");
+}
+
+TEST_F(LucidRenderExe, DirectoryAsFontIsRefused) {
+    expect_refused({"--font", dir_.string(), "--size", "16", "--text", "a"}, "directory");
+}
+
+TEST_F(LucidRenderExe, BadSizesAreRefused) {
+    for (const char* size : {"0", "-2", "nan", "1e7"}) {
+        expect_refused({"--font", lucid::test::dejavu_sans(), "--size", size, "--text", "a"}, "--size");
+    }
+}
+
+TEST_F(LucidRenderExe, BadColourModeAndUtf8AreRefused) {
+    const auto font = lucid::test::dejavu_sans();
+    expect_refused({"--font", font, "--size", "16", "--text", "a", "--fg", "zz0000"}, "--fg");
+    expect_refused({"--font", font, "--size", "16", "--text", "a", "--mode", "cleartype"}, "--mode");
+    expect_refused({"--font", font, "--size", "16", "--text", "ab\xC3"}, "UTF-8");
+    expect_refused({"--font", font, "--size", "16", "--text", "\xED\xA0\x80"}, "UTF-8");
+}
+
+TEST_F(LucidRenderExe, UnwritableOutputIsRefused) {
+    const std::string png = out("no-such-dir") + "/x.png";
+    const ProcessResult r = run({"--font", lucid::test::dejavu_sans(), "--size", "16", "--text", "a", "--out", png});
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("cannot create"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(png));
+}
+
+TEST_F(LucidRenderExe, HelpPrintsUsage) {
+    const ProcessResult r = run({"--help"});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("usage: lucid-render"), std::string::npos);
+}

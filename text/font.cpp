@@ -1,0 +1,128 @@
+#include "text/font.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+#include <filesystem>
+
+#include <stb/stb_truetype.h>
+
+#include "text/font_validation.hpp"
+
+namespace lucid {
+
+struct Font::Impl {
+    std::vector<std::uint8_t> bytes;
+    std::string name;
+    std::uint32_t id = 0;
+    stbtt_fontinfo info{};
+    FontMetrics metrics;
+    std::vector<std::uint32_t> bad_glyphs;  // sorted
+};
+
+namespace {
+
+std::atomic<std::uint32_t> next_font_id{1};
+
+std::uint16_t read_u16(std::span<const std::uint8_t> b, std::size_t at) {
+    return static_cast<std::uint16_t>((b[at] << 8) | b[at + 1]);
+}
+
+}  // namespace
+
+Status check_font_size(double size_px) {
+    if (!std::isfinite(size_px)) {
+        return make_error(ErrorCode::invalid_argument, "font size must be a finite number");
+    }
+    if (size_px < min_font_size_px || size_px > max_font_size_px) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "font size %g px is outside the supported range [%g, %g] px",
+                      size_px, min_font_size_px, max_font_size_px);
+        return make_error(ErrorCode::invalid_argument, buf);
+    }
+    return Ok{};
+}
+
+Result<Font> Font::load_file(const std::string& path, int face_index) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        return make_error(ErrorCode::file_not_found, "font file '" + path + "' does not exist");
+    }
+    if (std::filesystem::is_directory(path, ec)) {
+        return make_error(ErrorCode::file_unreadable, "font path '" + path + "' is a directory");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return make_error(ErrorCode::file_unreadable, "font file '" + path + "' cannot be opened");
+    }
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) {
+        return make_error(ErrorCode::file_unreadable, "font file '" + path + "' could not be read");
+    }
+    return load_memory(std::move(bytes), face_index, path);
+}
+
+Result<Font> Font::load_memory(std::vector<std::uint8_t> bytes, int face_index, std::string name) {
+    auto validation = validate_font(bytes, face_index);
+    if (!validation) {
+        return make_error(ErrorCode::corrupt_font, "'" + name + "': " + validation.error().message);
+    }
+    auto impl = std::make_unique<Impl>();
+    impl->bytes = std::move(bytes);
+    impl->name = std::move(name);
+    impl->id = next_font_id.fetch_add(1);
+    impl->bad_glyphs = std::move(validation->bad_glyphs);
+    const int offset = static_cast<int>(validation->face_offset);
+    if (!stbtt_InitFont(&impl->info, impl->bytes.data(), offset)) {
+        return make_error(ErrorCode::corrupt_font,
+                          "'" + impl->name + "': stb_truetype rejected the font's tables");
+    }
+    FontMetrics& m = impl->metrics;
+    stbtt_GetFontVMetrics(&impl->info, &m.ascent, &m.descent, &m.line_gap);
+    // unitsPerEm is at offset 18 of 'head'; validation guaranteed the table.
+    m.units_per_em = read_u16(impl->bytes, static_cast<std::size_t>(impl->info.head) + 18);
+    return Font(std::move(impl));
+}
+
+Font::Font(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Font::Font(Font&&) noexcept = default;
+Font& Font::operator=(Font&&) noexcept = default;
+Font::~Font() = default;
+
+const std::string& Font::name() const { return impl_->name; }
+std::uint32_t Font::id() const { return impl_->id; }
+const FontMetrics& Font::metrics() const { return impl_->metrics; }
+std::uint32_t Font::glyph_count() const { return static_cast<std::uint32_t>(impl_->info.numGlyphs); }
+
+double Font::scale_for_size(double size_px) const {
+    return size_px / static_cast<double>(impl_->metrics.units_per_em);
+}
+
+GlyphId Font::glyph_for(char32_t code_point) const {
+    if (code_point > 0x10FFFF) return 0;
+    return static_cast<GlyphId>(stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(code_point)));
+}
+
+int Font::advance_units(GlyphId glyph) const {
+    if (glyph >= glyph_count()) return 0;
+    int advance = 0, lsb = 0;
+    stbtt_GetGlyphHMetrics(&impl_->info, static_cast<int>(glyph), &advance, &lsb);
+    return advance;
+}
+
+int Font::kerning_units(GlyphId left, GlyphId right) const {
+    if (left >= glyph_count() || right >= glyph_count()) return 0;
+    return stbtt_GetGlyphKernAdvance(&impl_->info, static_cast<int>(left), static_cast<int>(right));
+}
+
+bool Font::glyph_is_damaged(GlyphId glyph) const {
+    return std::binary_search(impl_->bad_glyphs.begin(), impl_->bad_glyphs.end(), glyph);
+}
+
+const stbtt_fontinfo& Font::stb_info() const { return impl_->info; }
+std::span<const std::uint8_t> Font::bytes() const { return impl_->bytes; }
+
+}  // namespace lucid

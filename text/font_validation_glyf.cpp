@@ -1,0 +1,228 @@
+// loca + glyf, checked as stbtt__GetGlyfOffset and stbtt__GetGlyphShapeTT
+// read them. A glyph whose own data is damaged (or that uses one that is)
+// goes into bad_glyphs; only a loca too short for numGlyphs rejects the font.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "text/font_validation_detail.hpp"
+
+namespace lucid::fontcheck {
+namespace {
+
+// stb recurses into components without limit; real fonts nest 1-3 deep.
+constexpr std::uint32_t kMaxComponentDepth = 8;
+// Bound on the vertices stb writes and copies for one glyph (it re-copies the
+// accumulated outline for every component), so a composite DAG cannot make
+// one GetGlyphShape call take minutes.
+constexpr std::uint64_t kMaxGlyphWork = std::uint64_t{1} << 22;
+
+std::uint64_t add_capped(std::uint64_t a, std::uint64_t b) {
+    return std::min(a + b, kMaxGlyphWork + 1);  // both <= cap + 1: no overflow
+}
+
+// Composite flags (OpenType 'glyf').
+constexpr std::uint16_t kArgsAreWords = 0x0001;
+constexpr std::uint16_t kArgsAreXY = 0x0002;
+constexpr std::uint16_t kHaveScale = 0x0008;
+constexpr std::uint16_t kMoreComponents = 0x0020;
+constexpr std::uint16_t kHaveXYScale = 0x0040;
+constexpr std::uint16_t kHaveTwoByTwo = 0x0080;
+
+// Simple-glyph point flags.
+constexpr std::uint8_t kOnCurve = 0x01;
+constexpr std::uint8_t kRepeat = 0x08;
+
+struct Glyph {
+    bool bad = false;
+    std::vector<std::uint16_t> components;  // non-empty only for a composite
+    std::uint64_t vertices = 0;             // vertices stb produces (upper bound)
+    std::uint64_t work = 0;                 // vertices written + copied + calls
+    std::uint32_t height = 0;               // composite nesting below this glyph
+};
+
+// One coordinate array as stb decodes it: a 1-byte delta when short_bit is
+// set (sign from same_bit), none when only same_bit is set, else a 2-byte
+// delta. stb sums the deltas in int32 over the whole glyph, so the running sum
+// must stay in range (it would be signed overflow in stb otherwise).
+bool decode_axis(Bytes g, std::uint64_t& p, const std::vector<std::uint8_t>& flags,
+                 std::uint8_t short_bit, std::uint8_t same_bit) {
+    std::int64_t v = 0;
+    for (const std::uint8_t f : flags) {
+        if (f & short_bit) {
+            if (!g.has(p, 1)) return false;
+            const std::int64_t d = g.u8(p++);
+            v += (f & same_bit) ? d : -d;
+        } else if (!(f & same_bit)) {
+            if (!g.has(p, 2)) return false;
+            v += g.s16(p);
+            p += 2;
+        }
+        if (v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
+            return false;
+    }
+    return true;
+}
+
+// A simple glyph (numberOfContours > 0) inside its slice `g`.
+bool check_simple(Bytes g, std::uint32_t contours, std::vector<std::uint8_t>& flags, Glyph& out) {
+    if (!g.has(10, 2ull * contours + 2)) return false;
+    std::uint32_t last_end = 0, prev_end = 0;
+    for (std::uint32_t i = 0; i < contours; ++i) {
+        const std::uint32_t end = g.u16(10 + 2ull * i);
+        if (i > 0 && end <= last_end) return false;  // endPtsOfContours must increase
+        prev_end = last_end;
+        last_end = end;
+    }
+    const std::uint32_t points = last_end + 1;
+    std::uint64_t p = 12 + 2ull * contours + g.u16(10 + 2ull * contours);  // past the instructions
+    if (p > g.size()) return false;
+
+    flags.assign(points, 0);
+    std::uint8_t flag = 0;
+    std::uint32_t repeat = 0;
+    for (std::uint32_t i = 0; i < points; ++i) {
+        if (repeat == 0) {
+            if (!g.has(p, 1)) return false;
+            flag = g.u8(p++);
+            if (flag & kRepeat) {
+                if (!g.has(p, 1)) return false;
+                repeat = g.u8(p++);
+            }
+        } else {
+            --repeat;
+        }
+        flags[i] = flag;
+    }
+    if (!decode_axis(g, p, flags, 0x02, 0x10) || !decode_axis(g, p, flags, 0x04, 0x20)) return false;
+
+    // A contour starting off-curve makes stb look at the next point; for a
+    // final one-point contour that is one past its vertex buffer.
+    const std::uint32_t last_start = contours == 1 ? 0 : prev_end + 1;
+    if (last_start == points - 1 && !(flags[points - 1] & kOnCurve)) return false;
+
+    out.vertices = points + 2ull * contours;  // stb's own allocation bound
+    out.work = out.vertices;
+    return true;
+}
+
+// A composite glyph's component records, read as stb reads them.
+bool parse_composite(Bytes g, std::uint32_t num_glyphs, std::vector<std::uint16_t>& components) {
+    std::uint64_t p = 10;
+    for (;;) {
+        if (!g.has(p, 4)) return false;
+        const std::uint16_t flags = g.u16(p), glyph = g.u16(p + 2);
+        p += 4;
+        // Point-matching placement (no ARGS_ARE_XY_VALUES) hits an assert in stb.
+        if (!(flags & kArgsAreXY)) return false;
+        std::uint64_t extra = (flags & kArgsAreWords) ? 4 : 2;
+        if (flags & kHaveScale) extra += 2;
+        else if (flags & kHaveXYScale) extra += 4;
+        else if (flags & kHaveTwoByTwo) extra += 8;
+        if (!g.has(p, extra)) return false;
+        p += extra;
+        if (glyph >= num_glyphs) return false;
+        components.push_back(glyph);
+        if (!(flags & kMoreComponents)) return true;
+    }
+}
+
+// Walks the component graph depth-first without recursion (a chain can be
+// numGlyphs long), marking cycles, deep nesting, costly glyphs and glyphs
+// that use a bad one.
+void check_components(std::vector<Glyph>& glyphs) {
+    enum : std::uint8_t { kNew, kActive, kDone };
+    std::vector<std::uint8_t> state(glyphs.size(), kNew);
+    struct Frame {
+        std::uint32_t glyph;
+        std::size_t next;
+    };
+    std::vector<Frame> stack;
+    for (std::uint32_t root = 0; root < glyphs.size(); ++root) {
+        if (state[root] != kNew) continue;
+        if (glyphs[root].components.empty()) {
+            state[root] = kDone;
+            continue;
+        }
+        state[root] = kActive;
+        stack.push_back({root, 0});
+        while (!stack.empty()) {
+            Frame& f = stack.back();
+            Glyph& g = glyphs[f.glyph];
+            if (f.next == g.components.size()) {
+                if (g.height > kMaxComponentDepth || g.work > kMaxGlyphWork) g.bad = true;
+                state[f.glyph] = kDone;
+                stack.pop_back();
+                continue;
+            }
+            const std::uint16_t c = g.components[f.next];
+            if (state[c] == kNew && !glyphs[c].components.empty()) {
+                state[c] = kActive;
+                stack.push_back({c, 0});  // f and g are not used after this
+                continue;
+            }
+            ++f.next;
+            if (state[c] == kActive) {  // a cycle: stb would recurse forever
+                g.bad = true;
+                continue;
+            }
+            state[c] = kDone;
+            const Glyph& child = glyphs[c];
+            if (child.bad) {
+                g.bad = true;
+                continue;
+            }
+            g.height = std::max(g.height, std::min(child.height + 1, kMaxComponentDepth + 1));
+            g.vertices = add_capped(g.vertices, child.vertices);
+            // the call, the child's own work, and the copy of the outline so far
+            g.work = add_capped(add_capped(g.work, 1 + child.work), g.vertices);
+        }
+    }
+}
+
+}  // namespace
+
+Status check_glyf(Bytes loca, Bytes glyf, int index_to_loc_format, std::uint32_t num_glyphs,
+                  std::vector<std::uint32_t>& bad_glyphs) {
+    const std::uint64_t entry = index_to_loc_format == 0 ? 2 : 4;
+    const std::uint64_t need = entry * (std::uint64_t{num_glyphs} + 1);
+    if (loca.size() < need)
+        return table_error("loca", "is " + num(loca.size()) + " bytes but numGlyphs=" +
+                                       num(num_glyphs) + " needs at least " + num(need));
+    auto offset = [&](std::uint32_t g) -> std::uint64_t {
+        return index_to_loc_format == 0 ? 2ull * loca.u16(2ull * g) : loca.u32(4ull * g);
+    };
+
+    std::vector<Glyph> glyphs(num_glyphs);
+    std::vector<std::uint8_t> flags;
+    for (std::uint32_t i = 0; i < num_glyphs; ++i) {
+        Glyph& g = glyphs[i];
+        const std::uint64_t begin = offset(i), end = offset(i + 1);
+        if (begin > end || end > glyf.size()) {
+            g.bad = true;
+            continue;
+        }
+        if (begin == end) continue;  // empty glyph: stb reads nothing
+        const Bytes slice = glyf.sub(begin, end - begin);
+        if (slice.size() < 10) {  // numberOfContours + bounding box
+            g.bad = true;
+            continue;
+        }
+        const std::int16_t contours = slice.s16(0);
+        if (contours > 0) {
+            g.bad = !check_simple(slice, static_cast<std::uint32_t>(contours), flags, g);
+        } else if (contours < 0) {  // stb treats any negative count as composite
+            if (!parse_composite(slice, num_glyphs, g.components)) {
+                g.bad = true;
+                g.components.clear();
+            }
+        }
+    }
+    check_components(glyphs);
+    for (std::uint32_t i = 0; i < num_glyphs; ++i)
+        if (glyphs[i].bad) bad_glyphs.push_back(i);
+    return Ok{};
+}
+
+}  // namespace lucid::fontcheck

@@ -1,0 +1,114 @@
+#include "text/glyph_raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <stb/stb_truetype.h>
+
+namespace lucid {
+
+namespace {
+
+struct ShapeDeleter {
+    const stbtt_fontinfo* info;
+    void operator()(stbtt_vertex* v) const { stbtt_FreeShape(info, v); }
+};
+
+struct Bounds {
+    double x0 = std::numeric_limits<double>::max(), y0 = x0;
+    double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
+    void add(double x, double y) {
+        x0 = std::min(x0, x); y0 = std::min(y0, y);
+        x1 = std::max(x1, x); y1 = std::max(y1, y);
+    }
+};
+
+// Bounds from every point, control points included: the outline lies in their
+// convex hull, so this never clips, even when the glyph header's box lies.
+Bounds shape_bounds(const stbtt_vertex* v, int count) {
+    Bounds b;
+    for (int i = 0; i < count; ++i) {
+        b.add(v[i].x, v[i].y);
+        if (v[i].type == STBTT_vcurve || v[i].type == STBTT_vcubic) b.add(v[i].cx, v[i].cy);
+        if (v[i].type == STBTT_vcubic) b.add(v[i].cx1, v[i].cy1);
+    }
+    return b;
+}
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+}  // namespace
+
+Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
+                                    const RasterSettings& settings) {
+    if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
+    if (!std::isfinite(settings.curve_flatness_px) || settings.curve_flatness_px <= 0.0 ||
+        settings.curve_flatness_px > 10.0) {
+        return make_error(ErrorCode::invalid_argument,
+                          "curve flatness must be a finite number in (0, 10] px");
+    }
+    if (glyph >= font.glyph_count()) {
+        return make_error(ErrorCode::invalid_argument,
+                          "glyph id " + std::to_string(glyph) + " is not in font '" + font.name() + "'");
+    }
+    GlyphBitmap out;
+    if (font.glyph_is_damaged(glyph)) return out;  // skipped: drawn as empty
+
+    const stbtt_fontinfo& info = font.stb_info();
+    stbtt_vertex* raw = nullptr;
+    const int count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &raw);
+    std::unique_ptr<stbtt_vertex, ShapeDeleter> shape(raw, ShapeDeleter{&info});
+    if (count <= 0 || !raw) return out;
+
+    const bool lcd = settings.mode != RasterMode::pixel;
+    const int samples_per_px = lcd ? 3 : 1;
+    const double scale = font.scale_for_size(size_px);
+    const double scale_x = scale * samples_per_px;
+    const Bounds b = shape_bounds(raw, count);
+
+    // Box in raster samples, then widened to whole pixels so each atlas pixel
+    // holds exactly one screen pixel's R, G and B subpixels.
+    const double sx0 = std::floor(b.x0 * scale_x), sx1 = std::ceil(b.x1 * scale_x);
+    const double ty = std::floor(-b.y1 * scale), by = std::ceil(-b.y0 * scale);
+    if (sx1 - sx0 > max_glyph_bitmap_px * samples_per_px || by - ty > max_glyph_bitmap_px) {
+        return make_error(ErrorCode::glyph_too_large, "glyph bitmap exceeds 4096 px");
+    }
+    const int px_left = floor_div(static_cast<int>(sx0), samples_per_px);
+    const int px_right = -floor_div(-static_cast<int>(sx1), samples_per_px);
+    out.left = px_left - glyph_pad_left_px;
+    out.top = static_cast<int>(ty);
+    out.width = px_right - px_left + glyph_pad_left_px + glyph_pad_right_px;
+    out.height = std::max(1, static_cast<int>(by - ty));
+
+    const int raster_w = out.width * samples_per_px;
+    std::vector<std::uint8_t> coverage(static_cast<std::size_t>(raster_w) * out.height, 0);
+    stbtt__bitmap target{raster_w, out.height, raster_w, coverage.data()};
+    // stb divides the flatness by its smaller scale (the vertical one), so
+    // passing it in pixels of that scale gives the same distance in pixels.
+    stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), raw, count,
+                    static_cast<float>(scale_x), static_cast<float>(scale), 0.0f, 0.0f,
+                    out.left * samples_per_px, out.top, 1, info.userdata);
+
+    out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+    switch (settings.mode) {
+        case RasterMode::lcd:
+            apply_lcd_filter(coverage, out.rgb, raster_w, out.height, lcd_filter_default);
+            break;
+        case RasterMode::lcd_light:
+            apply_lcd_filter(coverage, out.rgb, raster_w, out.height, lcd_filter_light);
+            break;
+        case RasterMode::lcd_unfiltered:
+            out.rgb = std::move(coverage);
+            break;
+        case RasterMode::pixel:
+            for (std::size_t i = 0; i < coverage.size(); ++i) {
+                out.rgb[3 * i] = out.rgb[3 * i + 1] = out.rgb[3 * i + 2] = coverage[i];
+            }
+            break;
+    }
+    return out;
+}
+
+}  // namespace lucid

@@ -1,0 +1,30 @@
+// UTF-8 decoding. Invalid input never stops decoding: each maximal invalid
+// subpart becomes U+FFFD (the Unicode "substitution of maximal subparts"
+// practice), and nothing is ever read past the end of the input.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace lucid {
+
+inline constexpr char32_t replacement_character = 0xFFFD;
+
+struct Utf8Step {
+    char32_t code_point;  // U+FFFD for an invalid sequence
+    std::size_t length;   // bytes consumed, >= 1
+    bool valid;
+};
+
+// Decodes one code point starting at text[offset] (offset < text.size()).
+Utf8Step decode_utf8_step(std::string_view text, std::size_t offset);
+
+// Decodes the whole string, replacing invalid sequences by U+FFFD.
+std::u32string decode_utf8(std::string_view text);
+
+// Byte offset of the first invalid sequence, or nullopt for valid UTF-8.
+std::optional<std::size_t> find_invalid_utf8(std::string_view text);
+
+}  // namespace lucid

@@ -1,0 +1,74 @@
+#include "tools/lucid_render/text_render_job.hpp"
+
+#include <cmath>
+
+#include "gfx/gl_context.hpp"
+#include "gfx/render_target.hpp"
+#include "text/utf8.hpp"
+
+namespace lucid {
+
+namespace {
+
+Status check_side(const char* what, int value) {
+    if (value < 1 || value > max_render_side_px) {
+        return make_error(ErrorCode::invalid_argument, std::string(what) + " " + std::to_string(value) +
+                                                           " px is outside 1.." + std::to_string(max_render_side_px));
+    }
+    return Ok{};
+}
+
+}  // namespace
+
+Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
+    if (auto bad = find_invalid_utf8(job.text)) {
+        return make_error(ErrorCode::invalid_utf8, "text is not valid UTF-8 (bad byte at offset " +
+                                                       std::to_string(*bad) + ")");
+    }
+    if (auto ok = check_font_size(job.size_px); !ok) return ok.error();
+    if (!std::isfinite(job.x) || (job.y && !std::isfinite(*job.y))) {
+        return make_error(ErrorCode::invalid_argument, "pen position must be finite");
+    }
+    if (std::fabs(job.x) > max_render_side_px * 4.0 || (job.y && std::fabs(*job.y) > max_render_side_px * 4.0)) {
+        return make_error(ErrorCode::invalid_argument, "pen position is far outside any image");
+    }
+    TextStyle style = job.style;
+    style.color = job.foreground;
+    if (auto ok = check_text_style(style); !ok) return ok.error();
+
+    auto font = Font::load_file(job.font_path, job.face_index);
+    if (!font) return font.error();
+    auto line = layout_line(*font, job.size_px, decode_utf8(job.text), {job.kerning});
+    if (!line) return line.error();
+
+    const double baseline = job.y.value_or(render_margin_px + std::ceil(line->ascent));
+    const int width = job.width.value_or(static_cast<int>(std::ceil(job.x + line->advance)) + render_margin_px);
+    const int height = job.height.value_or(static_cast<int>(std::ceil(baseline + line->descent)) + render_margin_px);
+    if (auto ok = check_side("width", width); !ok) return ok.error();
+    if (auto ok = check_side("height", height); !ok) return ok.error();
+
+    auto context = HeadlessGlContext::create();
+    if (!context) return context.error();
+    auto renderer = Renderer::create();
+    if (!renderer) return renderer.error();
+    GlyphAtlas atlas(1024, 256, context->capabilities().max_texture_size);
+    GlyphCache cache(atlas);
+    DrawList list;
+    if (auto ok = list.add_text(cache, *font, job.size_px, *line, job.x, baseline, style); !ok) return ok.error();
+
+    auto target = RenderTarget::create(width, height, job.blend);
+    if (!target) return target.error();
+    target->bind();
+    target->clear(job.background);
+    if (auto ok = renderer->render(list.instances(), atlas, {width, height, job.blend}); !ok) return ok.error();
+
+    TextRenderOutput out;
+    out.image = {width, height, target->read_rgba()};
+    out.stats = renderer->last_frame();
+    out.atlas_width = atlas.width();
+    out.atlas_height = atlas.height();
+    out.glyphs_cached = atlas.entry_count();
+    return out;
+}
+
+}  // namespace lucid

@@ -1,0 +1,42 @@
+// One headless text rendering: font, size, text and settings in; the exact
+// framebuffer pixels and the frame's counters out. lucid-render is a thin
+// command line over this, and the golden and accuracy tests call it directly.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gfx/draw_list.hpp"
+#include "gfx/png_io.hpp"
+#include "gfx/renderer.hpp"
+
+namespace lucid {
+
+inline constexpr int render_margin_px = 8;
+inline constexpr int max_render_side_px = 16384;
+
+struct TextRenderJob {
+    std::string font_path;
+    int face_index = 0;
+    double size_px = 16;
+    std::string text;               // UTF-8, must be valid
+    double x = render_margin_px;    // pen position of the first glyph origin
+    std::optional<double> y;        // baseline from the top; default: margin + ascent
+    std::optional<int> width, height;  // default: text box plus margin
+    Rgba8 foreground{0, 0, 0, 255};
+    Rgba8 background{255, 255, 255, 255};
+    bool kerning = true;
+    TextStyle style;                // colour is taken from foreground
+    BlendSpace blend = BlendSpace::perceptual;
+};
+
+struct TextRenderOutput {
+    ImageRgba8 image;
+    FrameStats stats;
+    int atlas_width = 0, atlas_height = 0;
+    std::size_t glyphs_cached = 0;
+};
+
+Result<TextRenderOutput> render_text_job(const TextRenderJob& job);
+
+}  // namespace lucid
