@@ -11,10 +11,11 @@ namespace lucid {
 namespace {
 
 // The surfaceless display is shared by every context of the process and
-// terminated when the last one goes away.
+// initialized once. It is never terminated: eglTerminate unloads Mesa's
+// driver, after which its allocations can no longer be attributed (leak
+// checkers see an "unknown module"), and re-initializing costs ~100 ms.
 std::mutex display_mutex;
 EGLDisplay shared_display = EGL_NO_DISPLAY;
-int display_users = 0;
 
 std::string egl_error_name(EGLint code) {
     switch (code) {
@@ -44,10 +45,7 @@ bool has_word(const char* list, const char* word) {
 
 Result<EGLDisplay> acquire_display() {
     std::lock_guard lock(display_mutex);
-    if (display_users > 0) {
-        ++display_users;
-        return shared_display;
-    }
+    if (shared_display != EGL_NO_DISPLAY) return shared_display;
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_word(client, "EGL_MESA_platform_surfaceless") || !has_word(client, "EGL_EXT_platform_base")) {
         return make_error(ErrorCode::gl_context,
@@ -64,16 +62,7 @@ Result<EGLDisplay> acquire_display() {
         return make_error(ErrorCode::gl_context, "eglInitialize failed: " + egl_error_name(eglGetError()));
     }
     shared_display = display;
-    display_users = 1;
     return display;
-}
-
-void release_display() {
-    std::lock_guard lock(display_mutex);
-    if (--display_users == 0) {
-        eglTerminate(shared_display);
-        shared_display = EGL_NO_DISPLAY;
-    }
 }
 
 }  // namespace
@@ -145,7 +134,7 @@ Result<HeadlessGlContext> HeadlessGlContext::create() {
     auto display = acquire_display();
     if (!display) return display.error();
     HeadlessGlContext ctx;
-    ctx.display_ = *display;  // released by the destructor from here on
+    ctx.display_ = *display;
 
     if (!eglBindAPI(EGL_OPENGL_API)) {
         return make_error(ErrorCode::gl_context, "eglBindAPI(EGL_OPENGL_API) failed: " + egl_error_name(eglGetError()));
@@ -182,7 +171,6 @@ HeadlessGlContext::~HeadlessGlContext() {
         }
         eglDestroyContext(display_, context_);
     }
-    release_display();
 }
 
 }  // namespace lucid

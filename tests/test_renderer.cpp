@@ -72,7 +72,9 @@ protected:
         style.render = c.render;
         style.curve = c.curve;
         style.coverage_adjust = c.adjust;
-        if (with_rect) ASSERT_TRUE(list.add_rect(40.25, 3.5, 30.5, 12.75, Rgba8{c.fg.r, c.fg.g, c.fg.b, 96}));
+        if (with_rect) {
+            ASSERT_TRUE(list.add_rect(40.25, 3.5, 30.5, 12.75, Rgba8{c.fg.r, c.fg.g, c.fg.b, 96}));
+        }
         double pen = -3.3;  // starts partly off the left edge
         for (const char* text : {"Wavy lines", "Hxy, 0.37", "AV{}@"}) {
             auto line = layout_line(font, 14.5, decode_utf8(text));

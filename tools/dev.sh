@@ -54,7 +54,6 @@ case "${1:-}" in
     install_deps
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DLUCID_SANITIZE=ON -DLUCID_BUILD_BENCHMARKS=OFF
     ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
-    LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0} \
     UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
       run_tests build-asan ;;
   *)
