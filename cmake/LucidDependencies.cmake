@@ -36,6 +36,12 @@ if(NOT LUCID_STB_INCLUDE_DIR)
   lucid_missing("stb (stb_truetype.h, stb_image.h, stb_image_write.h)" "libstb-dev")
 endif()
 
+# JSON for lucid-render's scene files (and tinygltf's own parser).
+find_path(LUCID_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
+if(NOT LUCID_NLOHMANN_JSON_INCLUDE_DIR)
+  lucid_missing("nlohmann-json" "nlohmann-json3-dev")
+endif()
+
 find_package(TinyGLTF CONFIG QUIET)
 find_path(LUCID_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
 if(NOT LUCID_TINYGLTF_INCLUDE_DIR)
@@ -46,6 +52,11 @@ if(LUCID_BUILD_TESTS)
   find_package(GTest QUIET)
   if(NOT GTest_FOUND)
     lucid_missing("GoogleTest" "libgtest-dev")
+  endif()
+  # Test-only: the kerning tests compare with HarfBuzz's shaping.
+  pkg_check_modules(HARFBUZZ IMPORTED_TARGET harfbuzz)
+  if(NOT HARFBUZZ_FOUND)
+    lucid_missing("HarfBuzz (the kerning tests' reference)" "libharfbuzz-dev")
   endif()
 endif()
 

@@ -13,6 +13,10 @@ add_library(lucid_gfx STATIC
   gl_state_guard.cpp
   render_target.cpp
   renderer.cpp
+  gl_program.cpp
+  instance_buffer.cpp
+  atlas_texture.cpp
+  image_atlas.cpp
   png_io.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 add_library(lucid::gfx ALIAS lucid_gfx)

@@ -1,7 +1,10 @@
 #include "gfx/draw_list.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
+#include "gfx/image_atlas.hpp"
 #include "text/glyph_placement.hpp"
 
 namespace lucid {
@@ -11,8 +14,46 @@ namespace {
 // Farther than this from the origin a float can no longer address whole
 // pixels exactly; nothing that far is on any framebuffer (16384 px max).
 constexpr double max_target_coordinate = 1 << 24;
+// Past this many separate dirty ranges per layer, the closest ones merge:
+// a few wasted bytes cost less than many small uploads.
+constexpr std::size_t max_dirty_ranges = 16;
 
 bool on_float_grid(double v) { return std::fabs(v) < max_target_coordinate; }
+
+bool finite(std::initializer_list<double> values) {
+    return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+Status check_box(double x, double y, double w, double h, const char* what) {
+    if (!finite({x, y, w, h})) {
+        return make_error(ErrorCode::invalid_argument, std::string(what) + " coordinates must be finite");
+    }
+    if (w < 0 || h < 0) return make_error(ErrorCode::invalid_argument, std::string(what) + " size must not be negative");
+    if (!on_float_grid(x) || !on_float_grid(y) || !on_float_grid(x + w) || !on_float_grid(y + h)) {
+        return make_error(ErrorCode::invalid_argument, std::string(what) + " lies beyond +-2^24 px");
+    }
+    return Ok{};
+}
+
+Status check_radii(const CornerRadii& r) {
+    for (float v : {r.top_left, r.top_right, r.bottom_right, r.bottom_left}) {
+        if (!std::isfinite(v) || v < 0 || v > max_corner_radius_px) {
+            return make_error(ErrorCode::invalid_argument, "corner radii must be within [0, 4095] px");
+        }
+    }
+    return Ok{};
+}
+
+std::uint16_t radius_units(float px) {
+    return static_cast<std::uint16_t>(std::lround(std::clamp(px, 0.0f, max_corner_radius_px) * radius_units_per_px));
+}
+
+void store_radii(Instance& inst, const CornerRadii& r, float scale) {
+    inst.atlas_x = radius_units(r.top_left * scale);
+    inst.atlas_y = radius_units(r.top_right * scale);
+    inst.atlas_w = radius_units(r.bottom_right * scale);
+    inst.atlas_h = radius_units(r.bottom_left * scale);
+}
 
 }  // namespace
 
@@ -33,24 +74,189 @@ Status check_text_style(const TextStyle& style) {
     return Ok{};
 }
 
+namespace {
+std::atomic<std::uint64_t> next_draw_list_id{1};
+}
+
+DrawList::DrawList() : id_(next_draw_list_id.fetch_add(1)) { clear(); }
+
+void DrawList::clear() {
+    for (LayerData& l : layers_) {
+        l.instances.clear();
+        l.dirty.clear();
+    }
+    clips_.assign(1, ClipRect{});
+    clip_stack_.clear();
+    clips_dirty_ = true;
+    layer_ = Layer::content;
+}
+
+void DrawList::set_scale(float scale, bool snap_rects) {
+    scale_ = std::isfinite(scale) && scale > 0 ? scale : 1.0f;
+    snap_rects_ = snap_rects;
+}
+
+std::size_t DrawList::size() const {
+    std::size_t n = 0;
+    for (const LayerData& l : layers_) n += l.instances.size();
+    return n;
+}
+
+std::vector<Instance> DrawList::flattened() const {
+    std::vector<Instance> all;
+    all.reserve(size());
+    for (const LayerData& l : layers_) all.insert(all.end(), l.instances.begin(), l.instances.end());
+    return all;
+}
+
+void DrawList::mark_dirty(LayerData& layer, std::size_t first, std::size_t count) {
+    auto& d = layer.dirty;
+    // Extend the last range when contiguous (the common append case).
+    if (!d.empty() && d.back().first + d.back().count >= first && d.back().first <= first) {
+        const std::size_t end = std::max(d.back().first + d.back().count, first + count);
+        d.back().count = end - d.back().first;
+        return;
+    }
+    d.push_back({first, count});
+    if (d.size() <= max_dirty_ranges) return;
+    std::sort(d.begin(), d.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    std::size_t best = 0, best_gap = SIZE_MAX;
+    for (std::size_t i = 0; i + 1 < d.size(); ++i) {
+        const std::size_t end = d[i].first + d[i].count;
+        const std::size_t gap = d[i + 1].first > end ? d[i + 1].first - end : 0;
+        if (gap < best_gap) { best_gap = gap; best = i; }
+    }
+    const std::size_t end = std::max(d[best].first + d[best].count, d[best + 1].first + d[best + 1].count);
+    d[best].count = end - d[best].first;
+    d.erase(d.begin() + static_cast<std::ptrdiff_t>(best) + 1);
+}
+
+void DrawList::push(const Instance& instance) {
+    LayerData& l = layers_[index(layer_)];
+    l.instances.push_back(instance);
+    l.instances.back().clip = clip_stack_.empty() ? 0 : clip_stack_.back();
+    mark_dirty(l, l.instances.size() - 1, 1);
+}
+
+void DrawList::set_instance(Layer layer, std::size_t i, const Instance& instance) {
+    LayerData& l = layers_[index(layer)];
+    if (i >= l.instances.size()) return;
+    l.instances[i] = instance;
+    mark_dirty(l, i, 1);
+}
+
+void DrawList::mark_uploaded() {
+    for (LayerData& l : layers_) l.dirty.clear();
+    clips_dirty_ = false;
+}
+
+Status DrawList::push_clip(double x, double y, double w, double h, CornerRadii radii) {
+    if (auto ok = check_box(x, y, w, h, "clip"); !ok) return ok;
+    if (auto ok = check_radii(radii); !ok) return ok;
+    if (clips_.size() >= 65535) return make_error(ErrorCode::invalid_argument, "more than 65535 clips in one frame");
+    if (clip_stack_.size() >= static_cast<std::size_t>(max_clip_depth)) {
+        return make_error(ErrorCode::invalid_argument, "clips nest deeper than 16");
+    }
+    ClipRect c{};
+    c.x0 = static_cast<float>(x * scale_);
+    c.y0 = static_cast<float>(y * scale_);
+    c.x1 = static_cast<float>((x + w) * scale_);
+    c.y1 = static_cast<float>((y + h) * scale_);
+    c.radii[0] = radius_units(radii.top_left * scale_);
+    c.radii[1] = radius_units(radii.top_right * scale_);
+    c.radii[2] = radius_units(radii.bottom_right * scale_);
+    c.radii[3] = radius_units(radii.bottom_left * scale_);
+    c.parent = clip_stack_.empty() ? 0 : clip_stack_.back();
+    if (c.parent) {
+        // The box shrinks to the parent's (the vertex shader culls by it);
+        // the rounded shapes of both are applied by the fragment shader.
+        const ClipRect& p = clips_[c.parent];
+        c.x0 = std::max(c.x0, p.x0); c.y0 = std::max(c.y0, p.y0);
+        c.x1 = std::max(c.x0, std::min(c.x1, p.x1)); c.y1 = std::max(c.y0, std::min(c.y1, p.y1));
+    }
+    clips_.push_back(c);
+    clip_stack_.push_back(static_cast<std::uint16_t>(clips_.size() - 1));
+    clips_dirty_ = true;
+    return Ok{};
+}
+
+void DrawList::pop_clip() {
+    if (!clip_stack_.empty()) clip_stack_.pop_back();
+}
+
 Status DrawList::add_rect(double x, double y, double width, double height, Rgba8 color) {
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(width) || !std::isfinite(height)) {
-        return make_error(ErrorCode::invalid_argument, "rectangle coordinates must be finite");
+    return add_rect(x, y, width, height, RectStyle{color});
+}
+
+Status DrawList::add_rect(double x, double y, double w, double h, const RectStyle& style) {
+    if (auto ok = check_box(x * scale_, y * scale_, w * scale_, h * scale_, "rectangle"); !ok) return ok;
+    if (auto ok = check_radii(style.radii); !ok) return ok;
+    if (!std::isfinite(style.border_width) || style.border_width < 0) {
+        return make_error(ErrorCode::invalid_argument, "border width must be finite and not negative");
     }
-    if (width < 0 || height < 0) {
-        return make_error(ErrorCode::invalid_argument, "rectangle size must not be negative");
-    }
-    if (!on_float_grid(x) || !on_float_grid(y) || !on_float_grid(x + width) || !on_float_grid(y + height)) {
-        return make_error(ErrorCode::invalid_argument, "rectangle lies beyond +-2^24 px");
+    double x0 = x * scale_, y0 = y * scale_, x1 = (x + w) * scale_, y1 = (y + h) * scale_;
+    if (snap_rects_) {
+        x0 = std::round(x0); y0 = std::round(y0); x1 = std::round(x1); y1 = std::round(y1);
     }
     Instance inst{};
-    inst.x = static_cast<float>(x);
-    inst.y = static_cast<float>(y);
-    inst.width = static_cast<float>(width);
-    inst.height = static_cast<float>(height);
-    inst.color = pack_rgba8(color);
+    inst.x = static_cast<float>(x0);
+    inst.y = static_cast<float>(y0);
+    inst.width = static_cast<float>(x1 - x0);
+    inst.height = static_cast<float>(y1 - y0);
+    store_radii(inst, style.radii, scale_);
+    inst.color = pack_rgba8(style.fill);
+    inst.color2 = pack_rgba8(style.border);
+    inst.param0 = snap_rects_ && style.border_width > 0 ? std::max(1.0f, std::round(style.border_width * scale_))
+                                                        : style.border_width * scale_;
     inst.kind = static_cast<std::uint8_t>(InstanceKind::rect);
-    instances_.push_back(inst);
+    push(inst);
+    return Ok{};
+}
+
+Status DrawList::add_shadow(double x, double y, double w, double h, const ShadowStyle& s) {
+    if (auto ok = check_box(x * scale_, y * scale_, w * scale_, h * scale_, "shadow"); !ok) return ok;
+    if (auto ok = check_radii(s.radii); !ok) return ok;
+    if (!finite({s.blur, s.spread, s.offset_x, s.offset_y}) || s.blur < 0 || s.blur > max_shadow_blur_px) {
+        return make_error(ErrorCode::invalid_argument, "shadow blur must be within [0, 256] px, and all values finite");
+    }
+    const double x0 = (x + s.offset_x - s.spread) * scale_, y0 = (y + s.offset_y - s.spread) * scale_;
+    const double sw = std::max(0.0, (w + 2 * s.spread) * scale_), sh = std::max(0.0, (h + 2 * s.spread) * scale_);
+    if (!on_float_grid(x0) || !on_float_grid(y0)) return make_error(ErrorCode::invalid_argument, "shadow lies beyond +-2^24 px");
+    Instance inst{};
+    inst.x = static_cast<float>(x0);
+    inst.y = static_cast<float>(y0);
+    inst.width = static_cast<float>(sw);
+    inst.height = static_cast<float>(sh);
+    const auto grow = [&](float r) { return r > 0 ? std::max(0.0f, r + s.spread) : 0.0f; };
+    store_radii(inst, {grow(s.radii.top_left), grow(s.radii.top_right), grow(s.radii.bottom_right), grow(s.radii.bottom_left)}, scale_);
+    inst.color = pack_rgba8(s.color);
+    inst.param0 = s.blur * scale_;
+    inst.kind = static_cast<std::uint8_t>(InstanceKind::shadow);
+    push(inst);
+    return Ok{};
+}
+
+Status DrawList::add_image(double x, double y, double w, double h, const ImageEntry& image, Rgba8 tint) {
+    if (auto ok = check_box(x * scale_, y * scale_, w * scale_, h * scale_, "image"); !ok) return ok;
+    if (image.rect.width == 0 || image.rect.height == 0) {
+        return make_error(ErrorCode::invalid_argument, "image entry is empty");
+    }
+    Instance inst{};
+    double x0 = x * scale_, y0 = y * scale_, x1 = (x + w) * scale_, y1 = (y + h) * scale_;
+    if (snap_rects_) {
+        x0 = std::round(x0); y0 = std::round(y0); x1 = std::round(x1); y1 = std::round(y1);
+    }
+    inst.x = static_cast<float>(x0);
+    inst.y = static_cast<float>(y0);
+    inst.width = static_cast<float>(x1 - x0);
+    inst.height = static_cast<float>(y1 - y0);
+    inst.atlas_x = image.rect.x;
+    inst.atlas_y = image.rect.y;
+    inst.atlas_w = image.rect.width;
+    inst.atlas_h = image.rect.height;
+    inst.color = pack_rgba8(tint);
+    inst.kind = static_cast<std::uint8_t>(InstanceKind::image);
+    push(inst);
     return Ok{};
 }
 
@@ -60,18 +266,21 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
         return make_error(ErrorCode::invalid_argument, "text origin must be finite");
     }
     if (auto ok = check_text_style(style); !ok) return ok;
+    const double target_size = size_px * scale_;
+    if (auto ok = check_font_size(target_size); !ok) return ok;
 
     std::uint8_t flags = 0;
     if (style.render == TextRender::grayscale) flags |= flag_grayscale;
     if (style.render == TextRender::single_alpha) flags |= flag_single_alpha;
     if (style.curve == CoverageCurve::pow) flags |= flag_coverage_pow;
-    const double baseline = std::floor(baseline_y + 0.5);
+    const double baseline = std::floor(baseline_y * scale_ + 0.5);
+    const double origin = origin_x * scale_;
 
     for (const PositionedGlyph& g : line.glyphs) {
-        auto cached = cache.get_or_insert(font, g.glyph, size_px, style.raster);
+        auto cached = cache.get_or_insert(font, g.glyph, target_size, style.raster);
         if (!cached) return cached.error();
         if (cached->empty()) continue;
-        const GlyphPlacement at = place_glyph(origin_x + g.x, cached->left, style.subpixel_positioning);
+        const GlyphPlacement at = place_glyph(origin + g.x * scale_, cached->left, style.subpixel_positioning);
         const double top = baseline + cached->top;
         if (!on_float_grid(at.pixel_x) || !on_float_grid(top)) continue;  // far off any target
         Instance inst{};
@@ -84,11 +293,11 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
         inst.atlas_w = cached->rect.width;
         inst.atlas_h = cached->rect.height;
         inst.color = pack_rgba8(style.color);
-        inst.shift = at.shift;
-        inst.coverage_adjust = style.coverage_adjust;
+        inst.param0 = at.shift;
+        inst.param1 = style.coverage_adjust;
         inst.kind = static_cast<std::uint8_t>(InstanceKind::glyph);
         inst.flags = flags;
-        instances_.push_back(inst);
+        push(inst);
     }
     return Ok{};
 }

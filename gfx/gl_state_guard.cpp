@@ -7,9 +7,14 @@ GlStateGuard::GlStateGuard() {
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
     glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer_);
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture_);
-    glActiveTexture(GL_TEXTURE0);
-    glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture_2d_unit0_);
-    glGetIntegerv(GL_SAMPLER_BINDING, &sampler_unit0_);
+    for (int unit = 0; unit < 2; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture_2d_[unit]);
+        glGetIntegerv(GL_SAMPLER_BINDING, &sampler_[unit]);
+    }
+    glActiveTexture(static_cast<GLenum>(active_texture_));
+    glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &storage_buffer0_);
+    glGetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &storage_buffer_);
     glGetIntegerv(GL_VIEWPORT, viewport_);
     glGetIntegerv(GL_BLEND_SRC_RGB, &blend_src_rgb_);
     glGetIntegerv(GL_BLEND_DST_RGB, &blend_dst_rgb_);
@@ -38,10 +43,14 @@ GlStateGuard::~GlStateGuard() {
     glUseProgram(static_cast<GLuint>(program_));
     glBindVertexArray(static_cast<GLuint>(vao_));
     glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(array_buffer_));
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture_2d_unit0_));
-    glBindSampler(0, static_cast<GLuint>(sampler_unit0_));
+    for (int unit = 0; unit < 2; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture_2d_[unit]));
+        glBindSampler(static_cast<GLuint>(unit), static_cast<GLuint>(sampler_[unit]));
+    }
     glActiveTexture(static_cast<GLenum>(active_texture_));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLuint>(storage_buffer0_));
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(storage_buffer_));
     glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
     glBlendFuncSeparate(static_cast<GLenum>(blend_src_rgb_), static_cast<GLenum>(blend_dst_rgb_),
                         static_cast<GLenum>(blend_src_alpha_), static_cast<GLenum>(blend_dst_alpha_));

@@ -14,7 +14,7 @@ public:
     GlStateGuard& operator=(const GlStateGuard&) = delete;
 
 private:
-    GLint program_, vao_, array_buffer_, active_texture_, texture_2d_unit0_, sampler_unit0_;
+    GLint program_, vao_, array_buffer_, active_texture_, texture_2d_[2], sampler_[2], storage_buffer0_, storage_buffer_;
     GLint viewport_[4];
     GLint blend_src_rgb_, blend_dst_rgb_, blend_src_alpha_, blend_dst_alpha_;
     GLint blend_eq_rgb_, blend_eq_alpha_;

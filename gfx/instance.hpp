@@ -12,8 +12,10 @@
 namespace lucid {
 
 enum class InstanceKind : std::uint8_t {
-    rect = 0,   // solid axis-aligned rectangle, exact area anti-aliasing
-    glyph = 1,  // RGB atlas entry, subpixel shift, per-subpixel blending
+    rect = 0,    // rounded, bordered rectangle; anti-aliased by its signed distance
+    glyph = 1,   // RGB atlas entry, subpixel shift, per-subpixel blending
+    image = 2,   // RGBA8 image-atlas entry, tinted, premultiplied in the shader
+    shadow = 3,  // analytic Gaussian shadow of a rounded rectangle
 };
 
 // Bits of Instance::flags.
@@ -24,26 +26,47 @@ enum InstanceFlag : std::uint8_t {
                                     // pixel, as before dual-source blending (comparisons only)
 };
 
-struct Instance {                        // 40 bytes
+// Corner radii of rects and shadows, stored in the atlas fields, are in
+// 1/16 px: up to 4095.9 px, exact for the radii a UI uses.
+inline constexpr float radius_units_per_px = 16.0f;
+
+struct Instance {                        // 44 bytes
     float x, y;                          //  8  top-left on the target, pixels (glyphs: whole pixels)
     float width, height;                 //  8  size in pixels (glyphs: the bitmap's texels)
-    std::uint16_t atlas_x, atlas_y;      //  4  glyph: atlas texel of the bitmap's top-left
-    std::uint16_t atlas_w, atlas_h;      //  4  glyph: bitmap size in texels
+    std::uint16_t atlas_x, atlas_y;      //  4  glyph/image: atlas texel of the top-left;
+    std::uint16_t atlas_w, atlas_h;      //  4    rect/shadow: radii tl, tr, br, bl (1/16 px)
     std::uint32_t color;                 //  4  straight-alpha sRGB RGBA8, R in the low byte
-    float shift;                         //  4  glyph: subpixel shift to the right, [0, 1) px
-    float coverage_adjust;               //  4  glyph: linear slope delta, or pow exponent
+    std::uint32_t color2;                //  4  rect: border colour (straight RGBA8)
+    float param0;                        //  4  glyph: shift [0,1) px; rect: border width; shadow: blur sigma
+    float param1;                        //  4  glyph: coverage adjustment
+    std::uint16_t clip;                  //  2  index into the clip table; 0 = unclipped
     std::uint8_t kind;                   //  1  InstanceKind
     std::uint8_t flags;                  //  1  InstanceFlag bits
-    std::uint16_t padding;               //  2  zero
 };
 
-static_assert(sizeof(Instance) == 40, "Instance must stay 40 bytes (shaders/ui.vert mirrors it)");
+static_assert(sizeof(Instance) == 44, "Instance must stay 44 bytes (shaders/ui.vert mirrors it)");
 static_assert(offsetof(Instance, x) == 0);
 static_assert(offsetof(Instance, atlas_x) == 16);
 static_assert(offsetof(Instance, color) == 24);
-static_assert(offsetof(Instance, shift) == 28);
-static_assert(offsetof(Instance, coverage_adjust) == 32);
-static_assert(offsetof(Instance, kind) == 36);
-static_assert(offsetof(Instance, flags) == 37);
+static_assert(offsetof(Instance, color2) == 28);
+static_assert(offsetof(Instance, param0) == 32);
+static_assert(offsetof(Instance, param1) == 36);
+static_assert(offsetof(Instance, clip) == 40);
+static_assert(offsetof(Instance, kind) == 42);
+static_assert(offsetof(Instance, flags) == 43);
+
+// One entry of the clip table (an SSBO, std430): a rounded rectangle and the
+// index of the clip it nests in, so nested clips stay exact without
+// splitting the batch.
+struct ClipRect {                        // 32 bytes
+    float x0, y0, x1, y1;                // 16  target pixels
+    std::uint16_t radii[4];              //  8  tl, tr, br, bl in 1/16 px
+    std::uint32_t parent;                //  4  enclosing clip, 0 = none
+    std::uint32_t padding;               //  4
+};
+static_assert(sizeof(ClipRect) == 32, "ClipRect mirrors the std430 struct in shaders/ui.frag");
+
+// Deepest chain of nested clips the shader follows.
+inline constexpr int max_clip_depth = 16;
 
 }  // namespace lucid

@@ -1,60 +1,20 @@
 #include "gfx/renderer.hpp"
 
+#include <array>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include <epoxy/gl.h>
 
+#include "gfx/atlas_texture.hpp"
+#include "gfx/gl_program.hpp"
 #include "gfx/gl_state_guard.hpp"
-#include "gfx/shader_sources.hpp"
+#include "gfx/instance_buffer.hpp"
 
 namespace lucid {
 
 namespace {
-
-Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name) {
-    const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
-        glDeleteShader(shader);
-        return make_error(ErrorCode::gl_shader, std::string("shader ") + name + " failed to compile: " + log);
-    }
-    return shader;
-}
-
-Result<GLuint> link_program() {
-    auto vs = compile_shader(GL_VERTEX_SHADER, shaders::ui_vert, "ui.vert");
-    if (!vs) return vs.error();
-    auto fs = compile_shader(GL_FRAGMENT_SHADER, shaders::ui_frag, "ui.frag");
-    if (!fs) {
-        glDeleteShader(*vs);
-        return fs.error();
-    }
-    const GLuint program = glCreateProgram();
-    glAttachShader(program, *vs);
-    glAttachShader(program, *fs);
-    glLinkProgram(program);
-    glDeleteShader(*vs);
-    glDeleteShader(*fs);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program, length, nullptr, log.data());
-        glDeleteProgram(program);
-        return make_error(ErrorCode::gl_shader, "shader program failed to link: " + log);
-    }
-    return program;
-}
 
 // The attribute layout of lucid::Instance (see the static_asserts there).
 void describe_instance_layout(GLuint vao, GLuint buffer) {
@@ -65,8 +25,10 @@ void describe_instance_layout(GLuint vao, GLuint buffer) {
         {0, 4, GL_FLOAT, false, false, offsetof(Instance, x)},
         {1, 4, GL_UNSIGNED_SHORT, true, false, offsetof(Instance, atlas_x)},
         {2, 4, GL_UNSIGNED_BYTE, false, true, offsetof(Instance, color)},
-        {3, 2, GL_FLOAT, false, false, offsetof(Instance, shift)},
-        {4, 2, GL_UNSIGNED_BYTE, true, false, offsetof(Instance, kind)},
+        {3, 4, GL_UNSIGNED_BYTE, false, true, offsetof(Instance, color2)},
+        {4, 2, GL_FLOAT, false, false, offsetof(Instance, param0)},
+        {5, 1, GL_UNSIGNED_SHORT, true, false, offsetof(Instance, clip)},
+        {6, 2, GL_UNSIGNED_BYTE, true, false, offsetof(Instance, kind)},
     };
     for (const Attribute& a : attributes) {
         glEnableVertexArrayAttrib(vao, a.location);
@@ -76,105 +38,214 @@ void describe_instance_layout(GLuint vao, GLuint buffer) {
     }
 }
 
+void GLAPIENTRY forward_debug_message(GLenum, GLenum, GLuint, GLenum severity, GLsizei length,
+                                      const GLchar* message, const void* user) {
+    if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
+    const auto* log = static_cast<const std::function<void(std::string_view)>*>(user);
+    (*log)(std::string_view(message, length > 0 ? static_cast<std::size_t>(length) : std::strlen(message)));
+}
+
 }  // namespace
 
-Result<Renderer> Renderer::create() {
-    Renderer r;
-    r.caps_ = query_gl_capabilities();
-    if (auto ok = require_gl_capabilities(r.caps_); !ok) return ok.error();
-    auto program = link_program();
+struct Renderer::Impl {
+    explicit Impl(const RendererDesc& d) : desc(d), instances(d.upload) {}
+    ~Impl() {
+        if (program) glDeleteProgram(program);
+        if (vao) glDeleteVertexArrays(1, &vao);
+        if (clip_buffer) glDeleteBuffers(1, &clip_buffer);
+        if (queries[0]) glDeleteQueries(2, queries.data());
+        if (desc.debug_log && debug_installed) glDebugMessageCallback(nullptr, nullptr);
+    }
+
+    // Uploads the clip table; entry 0 ("no clip") always exists.
+    std::size_t upload_clips(std::span<const ClipRect> clips) {
+        static const ClipRect none{};
+        if (clips.empty()) clips = std::span<const ClipRect>(&none, 1);
+        const std::size_t bytes = clips.size_bytes();
+        if (bytes > clip_capacity) {
+            clip_capacity = bytes * 2;
+            glNamedBufferData(clip_buffer, static_cast<GLsizeiptr>(clip_capacity), nullptr, GL_DYNAMIC_DRAW);
+        }
+        glNamedBufferSubData(clip_buffer, 0, static_cast<GLsizeiptr>(bytes), clips.data());
+        return bytes;
+    }
+
+    RendererDesc desc;
+    GLuint program = 0, vao = 0, clip_buffer = 0;
+    std::size_t clip_capacity = 0;
+    GLint u_target_size = -1, u_linear_light_vs = -1;
+    InstanceBuffer instances;
+    AtlasTexture glyph_texture{3, false};
+    AtlasTexture image_texture{4, true};
+    AtlasTexture empty_image{4, false};
+    // Where each layer of the last uploaded DrawList starts and how long it is.
+    std::array<std::size_t, layer_count> layer_offset{}, layer_size{};
+    bool layers_valid = false;
+    std::uint64_t last_list = 0;  // DrawList::id() of the last list uploaded
+    std::array<GLuint, 2> queries{};
+    int query_frame = 0;        // frames issued
+    bool debug_installed = false;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(Renderer&& o) noexcept : impl_(std::move(o.impl_)), caps_(std::move(o.caps_)), stats_(o.stats_) {}
+Renderer::~Renderer() = default;
+
+Result<Renderer> Renderer::create(RendererDesc desc) {
+    GlCapabilities caps = query_gl_capabilities();
+    if (auto ok = require_gl_capabilities(caps); !ok) return ok.error();
+    auto program = build_ui_program();
     if (!program) return program.error();
-    r.program_ = *program;
-    r.u_target_size_ = glGetUniformLocation(r.program_, "u_target_size");
-    r.u_linear_light_ = glGetUniformLocation(r.program_, "u_linear_light");
-    glCreateVertexArrays(1, &r.vao_);
-    glCreateBuffers(1, &r.instance_buffer_);
-    describe_instance_layout(r.vao_, r.instance_buffer_);
-    return r;
-}
-
-Renderer::Renderer(Renderer&& o) noexcept
-    : caps_(std::move(o.caps_)), program_(o.program_), vao_(o.vao_), instance_buffer_(o.instance_buffer_),
-      atlas_texture_(o.atlas_texture_), instance_capacity_bytes_(o.instance_capacity_bytes_),
-      atlas_width_(o.atlas_width_), atlas_height_(o.atlas_height_), u_target_size_(o.u_target_size_),
-      u_linear_light_(o.u_linear_light_), stats_(o.stats_) {
-    o.program_ = o.vao_ = o.instance_buffer_ = o.atlas_texture_ = 0;
-}
-
-Renderer::~Renderer() {
-    if (program_) glDeleteProgram(program_);
-    if (vao_) glDeleteVertexArrays(1, &vao_);
-    if (instance_buffer_) glDeleteBuffers(1, &instance_buffer_);
-    if (atlas_texture_) glDeleteTextures(1, &atlas_texture_);
-}
-
-void Renderer::upload_atlas(GlyphAtlas& atlas) {
-    const auto dirty = atlas.take_dirty();
-    if (!dirty && atlas_texture_) return;
-    const bool recreate = !atlas_texture_ || atlas.width() != atlas_width_ || atlas.height() != atlas_height_;
-    AtlasRect rect = dirty ? dirty->rect : AtlasRect{};
-    if (recreate) {
-        if (atlas_texture_) glDeleteTextures(1, &atlas_texture_);
-        glCreateTextures(GL_TEXTURE_2D, 1, &atlas_texture_);
-        glTextureStorage2D(atlas_texture_, 1, GL_RGB8, atlas.width(), atlas.height());
-        atlas_width_ = atlas.width();
-        atlas_height_ = atlas.height();
-        rect = {0, 0, static_cast<std::uint16_t>(atlas_width_), static_cast<std::uint16_t>(atlas_height_)};
+    auto impl = std::make_unique<Impl>(desc);
+    Impl& r = *impl;
+    r.program = *program;
+    r.u_target_size = glGetUniformLocation(r.program, "u_target_size");
+    r.u_linear_light_vs = glGetUniformLocation(r.program, "u_linear_light");
+    glCreateVertexArrays(1, &r.vao);
+    describe_instance_layout(r.vao, 0);  // the buffer is attached per frame
+    glCreateBuffers(1, &r.clip_buffer);
+    glCreateQueries(GL_TIME_ELAPSED, 2, r.queries.data());
+    const std::uint8_t transparent[4] = {0, 0, 0, 0};
+    r.empty_image.update(GlyphAtlas::Dirty{{0, 0, 1, 1}, true}, transparent, 1, 1);
+    if (r.desc.debug_log) {
+        glEnable(GL_DEBUG_OUTPUT);
+        glDebugMessageCallback(forward_debug_message, &r.desc.debug_log);
+        r.debug_installed = true;
     }
-    if (rect.width == 0 || rect.height == 0) return;
-    // Sub-rectangle straight out of the CPU image: rows are atlas-wide.
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, atlas.width());
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, rect.x);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, rect.y);
-    glTextureSubImage2D(atlas_texture_, 0, rect.x, rect.y, rect.width, rect.height, GL_RGB, GL_UNSIGNED_BYTE,
-                        atlas.pixels().data());
-    stats_.atlas_bytes_uploaded += static_cast<std::size_t>(rect.width) * rect.height * 3;
+    Renderer renderer(std::move(impl));
+    renderer.caps_ = std::move(caps);
+    return renderer;
 }
 
-void Renderer::upload_instances(std::span<const Instance> instances) {
-    const std::size_t bytes = instances.size_bytes();
-    if (bytes == 0) return;
-    if (bytes > instance_capacity_bytes_) {
-        instance_capacity_bytes_ = std::max<std::size_t>(bytes + bytes / 2, 64 * sizeof(Instance));
-        glNamedBufferData(instance_buffer_, static_cast<GLsizeiptr>(instance_capacity_bytes_), nullptr, GL_DYNAMIC_DRAW);
-    }
-    glNamedBufferSubData(instance_buffer_, 0, static_cast<GLsizeiptr>(bytes), instances.data());
-    stats_.instance_bytes_uploaded += bytes;
+std::uint64_t Renderer::wait_for_gpu_time_ns() {
+    if (!impl_ || impl_->query_frame == 0) return 0;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(impl_->queries[(impl_->query_frame - 1) % 2], GL_QUERY_RESULT, &ns);
+    return ns;
 }
 
-Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& atlas, const FrameDesc& frame) {
+namespace {
+
+Status check_frame(const FrameDesc& frame) {
     if (frame.width < 1 || frame.height < 1) {
         return make_error(ErrorCode::invalid_argument, "frame size must be at least 1x1 px");
     }
-    stats_ = FrameStats{};
-    GlStateGuard guard;
-    upload_atlas(atlas);
-    upload_instances(instances);
-    stats_.instances = instances.size();
-    stats_.atlas_occupancy = atlas.occupancy();
-    if (instances.empty()) return Ok{};
+    return Ok{};
+}
 
-    glViewport(0, 0, frame.width, frame.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR);
-    if (frame.blend == BlendSpace::linear_light) glEnable(GL_FRAMEBUFFER_SRGB);
-    else glDisable(GL_FRAMEBUFFER_SRGB);
+}  // namespace
 
-    glUseProgram(program_);
-    glProgramUniform2f(program_, u_target_size_, static_cast<float>(frame.width), static_cast<float>(frame.height));
-    glProgramUniform1i(program_, u_linear_light_, frame.blend == BlendSpace::linear_light ? 1 : 0);
-    glBindTextureUnit(0, atlas_texture_);
-    glBindSampler(0, 0);
-    glBindVertexArray(vao_);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
-    ++stats_.draw_calls;
+// Everything but the instance upload, shared by both entry points.
+class FrameScope {
+public:
+    FrameScope(Renderer::Impl& r, FrameStats& stats, GlyphAtlas& glyphs, ImageAtlas* images)
+        : r_(r), stats_(stats) {
+        stats_ = FrameStats{};
+        stats_.atlas_bytes_uploaded += r_.glyph_texture.update(glyphs.take_dirty(), glyphs.pixels(), glyphs.width(), glyphs.height());
+        if (images) {
+            stats_.atlas_bytes_uploaded +=
+                r_.image_texture.update(images->take_dirty(), images->pixels(), images->width(), images->height());
+        }
+        image_texture_ = images ? r_.image_texture.id() : r_.empty_image.id();
+        stats_.atlas_occupancy = glyphs.occupancy();
+        r_.instances.begin_writes();
+    }
+
+    void draw(std::size_t count, const FrameDesc& frame) {
+        stats_.instances = count;
+        // The previous frame's GPU time, if the driver has it: never stall.
+        if (r_.query_frame > 0) {
+            const GLuint last = r_.queries[(r_.query_frame - 1) % 2];
+            GLint ready = 0;
+            glGetQueryObjectiv(last, GL_QUERY_RESULT_AVAILABLE, &ready);
+            GLuint64 ns = 0;
+            if (ready) glGetQueryObjectui64v(last, GL_QUERY_RESULT, &ns);
+            stats_.gpu_time_ns = ns;
+        }
+        if (count == 0) return;
+        glViewport(0, 0, frame.width, frame.height);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_STENCIL_TEST);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_SCISSOR_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR);
+        if (frame.blend == BlendSpace::linear_light) glEnable(GL_FRAMEBUFFER_SRGB);
+        else glDisable(GL_FRAMEBUFFER_SRGB);
+
+        glUseProgram(r_.program);
+        glProgramUniform2f(r_.program, r_.u_target_size, static_cast<float>(frame.width), static_cast<float>(frame.height));
+        glProgramUniform1i(r_.program, r_.u_linear_light_vs, frame.blend == BlendSpace::linear_light ? 1 : 0);
+        glBindTextureUnit(0, r_.glyph_texture.id());
+        glBindTextureUnit(1, image_texture_);
+        glBindSampler(0, 0);
+        glBindSampler(1, 0);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, r_.clip_buffer);
+        glVertexArrayVertexBuffer(r_.vao, 0, r_.instances.id(), 0, sizeof(Instance));
+        glBindVertexArray(r_.vao);
+        glBeginQuery(GL_TIME_ELAPSED, r_.queries[r_.query_frame % 2]);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
+        glEndQuery(GL_TIME_ELAPSED);
+        ++r_.query_frame;
+        ++stats_.draw_calls;
+        r_.instances.end_frame();
+    }
+
+private:
+    Renderer::Impl& r_;
+    FrameStats& stats_;
+    GLuint image_texture_ = 0;
+    GlStateGuard guard_;  // restores the application's state last
+};
+
+Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs, const FrameDesc& frame,
+                        std::span<const ClipRect> clips, ImageAtlas* images) {
+    if (auto ok = check_frame(frame); !ok) return ok;
+    Impl& r = *impl_;
+    FrameScope scope(r, stats_, glyphs, images);
+    r.instances.reserve(instances.size_bytes());
+    r.instances.write(0, instances.data(), instances.size_bytes());
+    r.layers_valid = false;  // the buffer no longer holds a DrawList's layers
+    stats_.instance_bytes_uploaded = instances.size_bytes();
+    stats_.clip_bytes_uploaded = r.upload_clips(clips);
+    scope.draw(instances.size(), frame);
+    return Ok{};
+}
+
+Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& frame, ImageAtlas* images) {
+    if (auto ok = check_frame(frame); !ok) return ok;
+    Impl& r = *impl_;
+    FrameScope scope(r, stats_, glyphs, images);
+    // Another list than last time: nothing on the GPU belongs to it yet.
+    const bool recreated = r.instances.reserve(list.size() * sizeof(Instance)) || r.last_list != list.id();
+    r.last_list = list.id();
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < layer_count; ++i) {
+        const Layer layer = static_cast<Layer>(i);
+        const auto items = list.layer_instances(layer);
+        // A layer that moved in the buffer (or a new buffer) goes up whole;
+        // otherwise only its dirty ranges do.
+        const bool whole = recreated || !r.layers_valid || r.layer_offset[i] != offset || r.layer_size[i] != items.size();
+        if (whole) {
+            r.instances.write(offset * sizeof(Instance), items.data(), items.size_bytes());
+            stats_.instance_bytes_uploaded += items.size_bytes();
+        } else {
+            for (const InstanceRange& d : list.dirty_ranges(layer)) {
+                const std::size_t count = std::min(d.count, items.size() - std::min(d.first, items.size()));
+                r.instances.write((offset + d.first) * sizeof(Instance), items.data() + d.first, count * sizeof(Instance));
+                stats_.instance_bytes_uploaded += count * sizeof(Instance);
+            }
+        }
+        r.layer_offset[i] = offset;
+        r.layer_size[i] = items.size();
+        offset += items.size();
+    }
+    r.layers_valid = true;
+    if (list.clips_dirty() || recreated) stats_.clip_bytes_uploaded = r.upload_clips(list.clips());
+    list.mark_uploaded();
+    scope.draw(offset, frame);
     return Ok{};
 }
 

@@ -1,19 +1,36 @@
-// The GL 4.5 renderer: uploads what changed (atlas rectangles, instances)
-// and draws a whole frame with ONE glDrawArraysInstanced under one blend
-// state, glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR). It saves and restores
-// the GL state it touches, so it can run inside someone else's frame.
+// The GL 4.5 renderer: uploads what changed (atlas rectangles, dirty
+// instance ranges, the clip table) and draws a whole frame with ONE
+// glDrawArraysInstanced under one blend state,
+// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR). It saves and restores the GL
+// state it touches, so it can run inside someone else's frame.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <span>
+#include <string_view>
 
 #include "gfx/color.hpp"
+#include "gfx/draw_list.hpp"
 #include "gfx/gl_context.hpp"
+#include "gfx/image_atlas.hpp"
 #include "gfx/instance.hpp"
 #include "text/glyph_atlas.hpp"
 
 namespace lucid {
+
+enum class InstanceUpload : std::uint8_t {
+    sub_data,        // glNamedBufferSubData of the dirty ranges (the default; see docs/PERFORMANCE.md)
+    persistent_map,  // one coherent persistently mapped buffer, a fence per frame
+};
+
+struct RendererDesc {
+    InstanceUpload upload = InstanceUpload::sub_data;
+    // Receives KHR_debug messages (installs a context-wide callback); empty: none.
+    std::function<void(std::string_view message)> debug_log;
+};
 
 struct FrameDesc {
     int width = 0, height = 0;  // of the bound draw framebuffer, pixels
@@ -24,38 +41,43 @@ struct FrameStats {
     std::uint32_t draw_calls = 0;
     std::size_t instances = 0;
     std::size_t instance_bytes_uploaded = 0;
-    std::size_t atlas_bytes_uploaded = 0;
+    std::size_t atlas_bytes_uploaded = 0;   // glyph and image atlases
+    std::size_t clip_bytes_uploaded = 0;
     double atlas_occupancy = 0;
-    std::size_t bytes_uploaded() const { return instance_bytes_uploaded + atlas_bytes_uploaded; }
+    std::uint64_t gpu_time_ns = 0;          // of the previous frame, when its query was ready
+    std::size_t bytes_uploaded() const { return instance_bytes_uploaded + atlas_bytes_uploaded + clip_bytes_uploaded; }
 };
 
 class Renderer {
 public:
     // Needs a current context; fails with gl_missing_capability without GL 4.5
     // or dual-source blending, and with gl_shader if the shaders do not build.
-    static Result<Renderer> create();
+    static Result<Renderer> create(RendererDesc desc = {});
 
     Renderer(Renderer&& other) noexcept;
     Renderer& operator=(Renderer&&) = delete;
     ~Renderer();
 
-    // Draws into the currently bound draw framebuffer. linear_light expects an
-    // sRGB-capable framebuffer and enables GL_FRAMEBUFFER_SRGB for the draw.
-    Status render(std::span<const Instance> instances, GlyphAtlas& atlas, const FrameDesc& frame);
+    // Draws the list into the currently bound draw framebuffer, uploading
+    // only its dirty ranges, then marks it uploaded. linear_light expects an
+    // sRGB framebuffer and enables GL_FRAMEBUFFER_SRGB for the draw.
+    Status render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& frame, ImageAtlas* images = nullptr);
+
+    // Draws raw instances (uploaded whole) with their clip table.
+    Status render(std::span<const Instance> instances, GlyphAtlas& glyphs, const FrameDesc& frame,
+                  std::span<const ClipRect> clips = {}, ImageAtlas* images = nullptr);
 
     const FrameStats& last_frame() const { return stats_; }
     const GlCapabilities& capabilities() const { return caps_; }
+    // Blocks until the last frame's GPU time is known (benchmarks, tools).
+    std::uint64_t wait_for_gpu_time_ns();
 
 private:
-    Renderer() = default;
-    void upload_atlas(GlyphAtlas& atlas);
-    void upload_instances(std::span<const Instance> instances);
-
+    friend class FrameScope;  // renderer.cpp: the per-frame work shared by both render()s
+    struct Impl;
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
     GlCapabilities caps_;
-    std::uint32_t program_ = 0, vao_ = 0, instance_buffer_ = 0, atlas_texture_ = 0;
-    std::size_t instance_capacity_bytes_ = 0;
-    int atlas_width_ = 0, atlas_height_ = 0;
-    int u_target_size_ = -1, u_linear_light_ = -1;
     FrameStats stats_;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gfx/image_atlas.hpp"
+
 namespace lucid::shading {
 
 namespace {
@@ -10,6 +12,17 @@ namespace {
 float mix(float a, float b, float t) { return a * (1.0f - t) + b * t; }
 float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 std::uint8_t to_unorm8(float v) { return static_cast<std::uint8_t>(std::lround(clamp01(v) * 255.0f)); }
+Vec4 scaled(const Vec4& v, float k) { return {v[0] * k, v[1] * k, v[2] * k, v[3] * k}; }
+Vec4 splat(float v) { return {v, v, v, v}; }
+
+Vec4 unpack_radii(std::uint16_t a, std::uint16_t b, std::uint16_t c, std::uint16_t d) {
+    return {a / radius_units_per_px, b / radius_units_per_px, c / radius_units_per_px, d / radius_units_per_px};
+}
+
+float corner_radius(Vec2 q, Vec2 half_size, const Vec4& radii) {
+    const float r = q[0] < 0 ? (q[1] < 0 ? radii[0] : radii[3]) : (q[1] < 0 ? radii[1] : radii[2]);
+    return std::min(r, std::min(half_size[0], half_size[1]));
+}
 
 }  // namespace
 
@@ -49,18 +62,69 @@ Vec3 adjust_coverage(const Vec3& c, float adjust, bool use_pow) {
     return out;
 }
 
-BlendSources glyph_sources(const Vec4& P, const Vec3& c, std::uint8_t flags) {
-    const float mean = (c[0] + c[1] + c[2]) / 3.0f;
-    if (flags & flag_grayscale) {
-        return {{P[0] * mean, P[1] * mean, P[2] * mean, P[3] * mean}, {P[3] * mean, P[3] * mean, P[3] * mean, P[3] * mean}};
+float box_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii) {
+    if (hi[0] <= lo[0] || hi[1] <= lo[1]) return 0.0f;
+    const Vec2 half_size{(hi[0] - lo[0]) * 0.5f, (hi[1] - lo[1]) * 0.5f};
+    const Vec2 q{p[0] - (lo[0] + hi[0]) * 0.5f, p[1] - (lo[1] + hi[1]) * 0.5f};
+    const float r = corner_radius(q, half_size, radii);
+    if (r <= 0.0f) {
+        const float cx = clamp01(std::min(p[0] + 0.5f, hi[0]) - std::max(p[0] - 0.5f, lo[0]));
+        const float cy = clamp01(std::min(p[1] + 0.5f, hi[1]) - std::max(p[1] - 0.5f, lo[1]));
+        return cx * cy;
     }
-    const Vec4 color{P[0] * c[0], P[1] * c[1], P[2] * c[2], P[3] * mean};
-    if (flags & flag_single_alpha) return {color, {P[3] * mean, P[3] * mean, P[3] * mean, P[3] * mean}};
-    return {color, {P[3] * c[0], P[3] * c[1], P[3] * c[2], P[3] * mean}};
+    const float dx = std::fabs(q[0]) - half_size[0] + r, dy = std::fabs(q[1]) - half_size[1] + r;
+    const float outside = std::hypot(std::max(dx, 0.0f), std::max(dy, 0.0f));
+    const float distance = outside + std::min(std::max(dx, dy), 0.0f) - r;
+    return clamp01(0.5f - distance);
 }
 
-BlendSources rect_sources(const Vec4& P, float k) {
-    return {{P[0] * k, P[1] * k, P[2] * k, P[3] * k}, {P[3] * k, P[3] * k, P[3] * k, P[3] * k}};
+float erf_approx(float x) {
+    const float x2 = x * x;
+    const float a = 0.147f;
+    const float e = std::sqrt(1.0f - std::exp(-x2 * (1.2732395f + a * x2) / (1.0f + a * x2)));
+    return x < 0.0f ? -e : e;
+}
+
+float shadow_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii, float sigma) {
+    if (sigma < 0.01f) return box_coverage(p, lo, hi, radii);
+    const Vec2 half_size{(hi[0] - lo[0]) * 0.5f, (hi[1] - lo[1]) * 0.5f};
+    const Vec2 q{p[0] - (lo[0] + hi[0]) * 0.5f, p[1] - (lo[1] + hi[1]) * 0.5f};
+    const float r = corner_radius(q, half_size, radii);
+    constexpr int steps = 8;
+    const float y0 = std::max(q[1] - 3.0f * sigma, -half_size[1]), y1 = std::min(q[1] + 3.0f * sigma, half_size[1]);
+    if (y1 <= y0) return 0.0f;
+    const float dy = (y1 - y0) / static_cast<float>(steps);
+    const float k = 0.70710678f / sigma;
+    float sum = 0.0f;
+    for (int i = 0; i < steps; ++i) {
+        const float y = y0 + (static_cast<float>(i) + 0.5f) * dy;
+        const float inset = std::max(std::fabs(y) - (half_size[1] - r), 0.0f);
+        const float x_extent = half_size[0] - r + std::sqrt(std::max(r * r - inset * inset, 0.0f));
+        const float across = 0.5f * (erf_approx((q[0] + x_extent) * k) - erf_approx((q[0] - x_extent) * k));
+        const float dist = (q[1] - y) / sigma;
+        sum += across * std::exp(-0.5f * dist * dist);
+    }
+    return sum * dy / (sigma * 2.5066283f * 0.9973002f);
+}
+
+float clip_coverage(Vec2 p, std::uint16_t clip, std::span<const ClipRect> clips) {
+    float coverage = 1.0f;
+    std::uint32_t index = clip;
+    for (int depth = 0; depth < max_clip_depth && index != 0 && index < clips.size(); ++depth) {
+        const ClipRect& c = clips[index];
+        coverage = std::min(coverage, box_coverage(p, {c.x0, c.y0}, {c.x1, c.y1},
+                                                   unpack_radii(c.radii[0], c.radii[1], c.radii[2], c.radii[3])));
+        index = c.parent;
+    }
+    return coverage;
+}
+
+BlendSources glyph_sources(const Vec4& P, const Vec3& c, std::uint8_t flags) {
+    const float mean = (c[0] + c[1] + c[2]) / 3.0f;
+    if (flags & flag_grayscale) return {scaled(P, mean), splat(P[3] * mean)};
+    const Vec4 color{P[0] * c[0], P[1] * c[1], P[2] * c[2], P[3] * mean};
+    if (flags & flag_single_alpha) return {color, splat(P[3] * mean)};
+    return {color, {P[3] * c[0], P[3] * c[1], P[3] * c[2], P[3] * mean}};
 }
 
 Vec4 blend(const BlendSources& s, const Vec4& dst) {
@@ -101,36 +165,88 @@ void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {
     }
 }
 
-void CpuFramebuffer::draw(std::span<const Instance> instances, const GlyphAtlas& atlas) {
-    const auto pixels = atlas.pixels();
-    for (const Instance& in : instances) {
-        const Vec4 P = premultiplied_color(in.color, space_);
-        if (in.kind == static_cast<std::uint8_t>(InstanceKind::glyph)) {
-            auto texel = [&](int px, int py) -> Vec3 {
-                if (px < 0 || py < 0 || px >= in.atlas_w || py >= in.atlas_h) return {0, 0, 0};
-                const std::size_t at = (static_cast<std::size_t>(in.atlas_y + py) * atlas.width() + in.atlas_x + px) * 3;
+BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas& glyphs,
+                                   std::span<const ClipRect> clips, const ImageAtlas* images) const {
+    const Vec4 P = premultiplied_color(in.color, space_);
+    const float clip = clip_coverage(p, in.clip, clips);
+    const Vec2 lo{in.x, in.y}, hi{in.x + in.width, in.y + in.height};
+    switch (static_cast<InstanceKind>(in.kind)) {
+        case InstanceKind::glyph: {
+            const auto pixels = glyphs.pixels();
+            auto texel = [&](int tx, int ty) -> Vec3 {
+                if (tx < 0 || ty < 0 || tx >= in.atlas_w || ty >= in.atlas_h) return {0, 0, 0};
+                const std::size_t at = (static_cast<std::size_t>(in.atlas_y + ty) * glyphs.width() + in.atlas_x + tx) * 3;
                 return {pixels[at] / 255.0f, pixels[at + 1] / 255.0f, pixels[at + 2] / 255.0f};
             };
-            const int x0 = static_cast<int>(in.x), y0 = static_cast<int>(in.y);
-            for (int py = 0; py < in.atlas_h; ++py) {
-                for (int px = 0; px < in.atlas_w; ++px) {
-                    const int tx = x0 + px, ty = y0 + py;
-                    if (tx < 0 || ty < 0 || tx >= width_ || ty >= height_) continue;
-                    Vec3 c = shifted_coverage(texel(px - 1, py), texel(px, py), in.shift);
-                    c = adjust_coverage(c, in.coverage_adjust, (in.flags & flag_coverage_pow) != 0);
-                    blend_pixel(tx, ty, glyph_sources(P, c, in.flags));
-                }
+            const int lx = static_cast<int>(std::floor(p[0] - in.x)), ly = static_cast<int>(std::floor(p[1] - in.y));
+            Vec3 c = shifted_coverage(texel(lx - 1, ly), texel(lx, ly), in.param0);
+            c = adjust_coverage(c, in.param1, (in.flags & flag_coverage_pow) != 0);
+            for (float& v : c) v *= clip;
+            return glyph_sources(P, c, in.flags);
+        }
+        case InstanceKind::image: {
+            Vec4 texel{0, 0, 0, 0};
+            if (images) {
+                const int tx = std::clamp(static_cast<int>((p[0] - in.x) / in.width * in.atlas_w), 0, in.atlas_w - 1);
+                const int ty = std::clamp(static_cast<int>((p[1] - in.y) / in.height * in.atlas_h), 0, in.atlas_h - 1);
+                const auto px = images->pixels();
+                const std::size_t at = (static_cast<std::size_t>(in.atlas_y + ty) * images->width() + in.atlas_x + tx) * 4;
+                for (int i = 0; i < 4; ++i) texel[i] = px[at + i] / 255.0f;
             }
-        } else {
-            const int x0 = static_cast<int>(std::floor(in.x)), x1 = static_cast<int>(std::ceil(in.x + in.width));
-            const int y0 = static_cast<int>(std::floor(in.y)), y1 = static_cast<int>(std::ceil(in.y + in.height));
-            for (int ty = std::max(y0, 0); ty < std::min(y1, height_); ++ty) {
-                for (int tx = std::max(x0, 0); tx < std::min(x1, width_); ++tx) {
-                    const float lx = tx + 0.5f - in.x, ly = ty + 0.5f - in.y;
-                    const float cx = clamp01(std::min(lx + 0.5f, in.width) - std::max(lx - 0.5f, 0.0f));
-                    const float cy = clamp01(std::min(ly + 0.5f, in.height) - std::max(ly - 0.5f, 0.0f));
-                    blend_pixel(tx, ty, rect_sources(P, cx * cy));
-                }
+            for (int i = 0; i < 3; ++i) {
+                const float c = space_ == BlendSpace::linear_light ? static_cast<float>(srgb_to_linear(texel[i])) : texel[i];
+                texel[i] = c * texel[3];
+            }
+            const float k = box_coverage(p, lo, hi, {0, 0, 0, 0}) * clip;
+            const Vec4 color{P[0] * texel[0] * k, P[1] * texel[1] * k, P[2] * texel[2] * k, P[3] * texel[3] * k};
+            return {color, splat(color[3])};
+        }
+        case InstanceKind::shadow: {
+            const float k = shadow_coverage(p, lo, hi, unpack_radii(in.atlas_x, in.atlas_y, in.atlas_w, in.atlas_h),
+                                            in.param0) * clip;
+            return {scaled(P, k), splat(P[3] * k)};
+        }
+        case InstanceKind::rect:
+        default: {
+            const Vec4 radii = unpack_radii(in.atlas_x, in.atlas_y, in.atlas_w, in.atlas_h);
+            const float border = in.param0;
+            const float outer = box_coverage(p, lo, hi, radii) * clip;
+            float inner = outer;
+            if (border > 0.0f) {
+                const Vec4 inner_radii{std::max(radii[0] - border, 0.0f), std::max(radii[1] - border, 0.0f),
+                                       std::max(radii[2] - border, 0.0f), std::max(radii[3] - border, 0.0f)};
+                inner = box_coverage(p, {lo[0] + border, lo[1] + border}, {hi[0] - border, hi[1] - border},
+                                     inner_radii) * clip;
+            }
+            const Vec4 B = premultiplied_color(in.color2, space_);
+            Vec4 color{};
+            for (int i = 0; i < 4; ++i) color[i] = B[i] * (outer - inner) + P[i] * inner;
+            return {color, splat(color[3])};
+        }
+    }
+}
+
+void CpuFramebuffer::draw(std::span<const Instance> instances, const GlyphAtlas& glyphs,
+                          std::span<const ClipRect> clips, const ImageAtlas* images) {
+    for (const Instance& in : instances) {
+        // The same quad as ui.vert: glyphs as placed, other kinds grown to
+        // whole pixels (shadows by 3 sigma), then cut to the clip's box.
+        float x0 = in.x, y0 = in.y, x1 = in.x + in.width, y1 = in.y + in.height;
+        if (in.kind != static_cast<std::uint8_t>(InstanceKind::glyph)) {
+            const float reach = in.kind == static_cast<std::uint8_t>(InstanceKind::shadow) ? 3.0f * in.param0 : 0.0f;
+            x0 = std::floor(x0 - reach); y0 = std::floor(y0 - reach);
+            x1 = std::ceil(x1 + reach); y1 = std::ceil(y1 + reach);
+        }
+        if (in.clip != 0 && in.clip < clips.size()) {
+            const ClipRect& c = clips[in.clip];
+            x0 = std::clamp(x0, std::floor(c.x0), std::ceil(c.x1)); x1 = std::clamp(x1, std::floor(c.x0), std::ceil(c.x1));
+            y0 = std::clamp(y0, std::floor(c.y0), std::ceil(c.y1)); y1 = std::clamp(y1, std::floor(c.y0), std::ceil(c.y1));
+        }
+        const int px0 = std::max(static_cast<int>(x0), 0), px1 = std::min(static_cast<int>(x1), width_);
+        const int py0 = std::max(static_cast<int>(y0), 0), py1 = std::min(static_cast<int>(y1), height_);
+        for (int y = py0; y < py1; ++y) {
+            for (int x = px0; x < px1; ++x) {
+                blend_pixel(x, y, shade(in, {x + 0.5f, y + 0.5f}, glyphs, clips, images));
             }
         }
     }

@@ -1,6 +1,6 @@
-// The CPU mirror of shaders/ui.frag and the fixed-function blend: the same
-// math in the same order, in float. Tests hold GL's pixels against it (within
-// one 8-bit level), and it documents what the GPU computes.
+// The CPU mirror of shaders/ui.vert, shaders/ui.frag and the fixed-function
+// blend: the same math in the same order, in float. Tests hold GL's pixels
+// against it (within one 8-bit level), and it documents what the GPU computes.
 #pragma once
 
 #include <array>
@@ -12,8 +12,13 @@
 #include "gfx/instance.hpp"
 #include "text/glyph_atlas.hpp"
 
+namespace lucid {
+class ImageAtlas;
+}
+
 namespace lucid::shading {
 
+using Vec2 = std::array<float, 2>;
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
 
@@ -24,12 +29,17 @@ Vec4 premultiplied_color(std::uint32_t packed_rgba8, BlendSpace space);
 Vec3 shifted_coverage(const Vec3& previous, const Vec3& current, float shift);
 Vec3 adjust_coverage(const Vec3& coverage, float adjust, bool use_pow);
 
+// ui.frag, shapes: pixel centre p, box [lo, hi], radii (tl, tr, br, bl).
+float box_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii);
+float shadow_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii, float sigma);
+float erf_approx(float x);
+float clip_coverage(Vec2 p, std::uint16_t clip, std::span<const ClipRect> clips);
+
 struct BlendSources {
     Vec4 color;   // src0
     Vec4 weight;  // src1
 };
 BlendSources glyph_sources(const Vec4& premultiplied, const Vec3& coverage, std::uint8_t flags);
-BlendSources rect_sources(const Vec4& premultiplied, float coverage);
 
 // glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR) on one pixel in [0, 1].
 Vec4 blend(const BlendSources& s, const Vec4& destination);
@@ -42,12 +52,16 @@ Vec4 blend(const BlendSources& s, const Vec4& destination);
 class CpuFramebuffer {
 public:
     CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace space);
-    void draw(std::span<const Instance> instances, const GlyphAtlas& atlas);
+    // Images are sampled at texel centres only (1:1 image instances).
+    void draw(std::span<const Instance> instances, const GlyphAtlas& glyphs,
+              std::span<const ClipRect> clips = {}, const ImageAtlas* images = nullptr);
     const std::vector<std::uint8_t>& rgba() const { return rgba_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
+    BlendSources shade(const Instance& in, Vec2 pixel, const GlyphAtlas& glyphs,
+                       std::span<const ClipRect> clips, const ImageAtlas* images) const;
     void blend_pixel(int x, int y, const BlendSources& s);
     int width_, height_;
     BlendSpace space_;

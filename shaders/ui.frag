@@ -1,25 +1,45 @@
 #version 450 core
 // Every primitive, one blend state: glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR).
 //   result = src0 + dst * (1 - src1)
-// Glyphs give each subpixel its own weight (dual-source blending); rects are
-// premultiplied "over". gfx/shading_model.cpp is the CPU mirror of this file.
+// Glyphs give each subpixel its own weight (dual-source blending); rects,
+// images and shadows are premultiplied "over". gfx/shading_model.cpp is the
+// CPU mirror of this file: change both together.
 
-noperspective in vec2 v_local;
+noperspective in vec2 v_pixel;
 flat in vec4 v_color;
-flat in vec2 v_size;
+flat in vec4 v_color2;
+flat in vec4 v_rect;
 flat in uvec4 v_atlas;
-flat in vec2 v_shift_adjust;
+flat in vec2 v_params;
+flat in uint v_clip;
 flat in uvec2 v_kind_flags;
 
+struct Clip {
+    vec4 box;
+    uvec2 radii;
+    uint parent;
+    uint padding;
+};
+layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
+
 layout(binding = 0) uniform sampler2D u_glyph_atlas;
+layout(binding = 1) uniform sampler2D u_image_atlas;
+uniform bool u_linear_light;
 
 layout(location = 0, index = 0) out vec4 o_color;   // src0
 layout(location = 0, index = 1) out vec4 o_weight;  // src1
 
+const uint KIND_RECT = 0u;
 const uint KIND_GLYPH = 1u;
+const uint KIND_IMAGE = 2u;
+const uint KIND_SHADOW = 3u;
 const uint FLAG_GRAYSCALE = 1u;
 const uint FLAG_COVERAGE_POW = 2u;
 const uint FLAG_SINGLE_ALPHA = 4u;
+const int MAX_CLIP_DEPTH = 16;
+const float RADIUS_UNITS_PER_PX = 16.0;
+
+// ---- glyphs ---------------------------------------------------------------
 
 // A texel of this glyph's entry; outside the entry everything is zero, so a
 // neighbour in the atlas can never leak in.
@@ -50,13 +70,89 @@ vec3 adjust_coverage(vec3 c, float adjust, bool use_pow) {
     return max(1.0 - (1.0 - c) * (1.0 - adjust), 0.0);
 }
 
+// ---- rounded rectangles ---------------------------------------------------
+
+vec4 unpack_radii(uvec4 units) { return vec4(units) / RADIUS_UNITS_PER_PX; }
+vec4 unpack_radii(uvec2 bits) {
+    return vec4(float(bits.x & 0xFFFFu), float(bits.x >> 16), float(bits.y & 0xFFFFu), float(bits.y >> 16)) /
+           RADIUS_UNITS_PER_PX;
+}
+
+// Coverage of the pixel centred at p by the box [lo, hi] with corner radii
+// (tl, tr, br, bl). Square corners: the exact pixel area. Round corners: a
+// one-pixel ramp of the signed distance, exact along straight edges.
+float box_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii) {
+    if (hi.x <= lo.x || hi.y <= lo.y) return 0.0;
+    vec2 half_size = (hi - lo) * 0.5;
+    vec2 q = p - (lo + hi) * 0.5;
+    float r = q.x < 0.0 ? (q.y < 0.0 ? radii.x : radii.w) : (q.y < 0.0 ? radii.y : radii.z);
+    r = min(r, min(half_size.x, half_size.y));
+    if (r <= 0.0) {
+        vec2 covered = clamp(min(p + 0.5, hi) - max(p - 0.5, lo), 0.0, 1.0);
+        return covered.x * covered.y;
+    }
+    vec2 d = abs(q) - half_size + r;
+    float distance = length(max(d, 0.0)) + min(max(d.x, d.y), 0.0) - r;
+    return clamp(0.5 - distance, 0.0, 1.0);
+}
+
+float clip_coverage(vec2 p) {
+    float coverage = 1.0;
+    uint index = v_clip;
+    for (int depth = 0; depth < MAX_CLIP_DEPTH && index != 0u; ++depth) {
+        Clip c = clips[index];
+        coverage = min(coverage, box_coverage(p, c.box.xy, c.box.zw, unpack_radii(c.radii)));
+        index = c.parent;
+    }
+    return coverage;
+}
+
+// ---- shadows --------------------------------------------------------------
+
+// erf with max error 1.2e-4 (a rational-exponential fit); GLSL has none.
+float erf_approx(float x) {
+    float x2 = x * x;
+    const float a = 0.147;
+    float e = sqrt(1.0 - exp(-x2 * (1.2732395 + a * x2) / (1.0 + a * x2)));
+    return x < 0.0 ? -e : e;
+}
+
+// The rounded box convolved with a Gaussian of `sigma`: exact (erf) across x
+// for each row of the box, integrated over y with a midpoint rule.
+float shadow_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii, float sigma) {
+    if (sigma < 0.01) return box_coverage(p, lo, hi, radii);
+    vec2 half_size = (hi - lo) * 0.5;
+    vec2 q = p - (lo + hi) * 0.5;
+    float r = q.x < 0.0 ? (q.y < 0.0 ? radii.x : radii.w) : (q.y < 0.0 ? radii.y : radii.z);
+    r = min(r, min(half_size.x, half_size.y));
+    const int steps = 8;
+    float y0 = max(q.y - 3.0 * sigma, -half_size.y), y1 = min(q.y + 3.0 * sigma, half_size.y);
+    if (y1 <= y0) return 0.0;
+    float dy = (y1 - y0) / float(steps);
+    float k = 0.70710678 / sigma;
+    float sum = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        float y = y0 + (float(i) + 0.5) * dy;                 // a row of the box
+        float inset = max(abs(y) - (half_size.y - r), 0.0);   // inside a corner's rows
+        float x_extent = half_size.x - r + sqrt(max(r * r - inset * inset, 0.0));
+        float across = 0.5 * (erf_approx((q.x + x_extent) * k) - erf_approx((q.x - x_extent) * k));
+        float dist = (q.y - y) / sigma;
+        sum += across * exp(-0.5 * dist * dist);
+    }
+    // sqrt(2 pi); 0.9973 is the Gaussian mass within +-3 sigma, the window
+    // integrated, so a point deep inside the caster gets exactly 1.
+    return sum * dy / (sigma * 2.5066283 * 0.9973002);
+}
+
 void main() {
     vec4 P = v_color;
-    if (v_kind_flags.x == KIND_GLYPH) {
-        ivec2 p = ivec2(floor(v_local));
-        vec3 c = shifted_coverage(glyph_texel(p - ivec2(1, 0)), glyph_texel(p), v_shift_adjust.x);
-        uint flags = v_kind_flags.y;
-        c = clamp(adjust_coverage(c, v_shift_adjust.y, (flags & FLAG_COVERAGE_POW) != 0u), 0.0, 1.0);
+    uint kind = v_kind_flags.x, flags = v_kind_flags.y;
+    float clip = clip_coverage(v_pixel);
+    vec2 lo = v_rect.xy, hi = v_rect.xy + v_rect.zw;
+    if (kind == KIND_GLYPH) {
+        ivec2 p = ivec2(floor(v_pixel - v_rect.xy));
+        vec3 c = shifted_coverage(glyph_texel(p - ivec2(1, 0)), glyph_texel(p), v_params.x);
+        c = clamp(adjust_coverage(c, v_params.y, (flags & FLAG_COVERAGE_POW) != 0u), 0.0, 1.0) * clip;
         float mean = (c.r + c.g + c.b) / 3.0;
         if ((flags & FLAG_GRAYSCALE) != 0u) {
             o_color = P * mean;
@@ -68,11 +164,32 @@ void main() {
             o_color = vec4(P.rgb * c, P.a * mean);
             o_weight = vec4(P.a * c, P.a * mean);
         }
-    } else {
-        // Exact area of this pixel inside the rect.
-        vec2 covered = clamp(min(v_local + 0.5, v_size) - max(v_local - 0.5, vec2(0.0)), 0.0, 1.0);
-        float k = covered.x * covered.y;
+    } else if (kind == KIND_IMAGE) {
+        // Bilinear inside the entry only: the sample point stays half a texel in.
+        vec2 size = vec2(textureSize(u_image_atlas, 0));
+        vec2 t = (v_pixel - lo) / max(v_rect.zw, vec2(1e-6)) * vec2(v_atlas.zw);
+        t = clamp(t, vec2(0.5), vec2(v_atlas.zw) - 0.5) + vec2(v_atlas.xy);
+        vec4 texel = texture(u_image_atlas, t / size);
+        vec3 rgb = u_linear_light
+            ? mix(texel.rgb / 12.92, pow((texel.rgb + 0.055) / 1.055, vec3(2.4)), greaterThan(texel.rgb, vec3(0.04045)))
+            : texel.rgb;
+        float k = box_coverage(v_pixel, lo, hi, vec4(0.0)) * clip;
+        o_color = P * vec4(rgb * texel.a, texel.a) * k;  // the tint multiplies the premultiplied texel
+        o_weight = vec4(o_color.a);
+    } else if (kind == KIND_SHADOW) {
+        float k = shadow_coverage(v_pixel, lo, hi, unpack_radii(v_atlas), v_params.x) * clip;
         o_color = P * k;
         o_weight = vec4(P.a * k);
+    } else {
+        vec4 radii = unpack_radii(v_atlas);
+        float border = v_params.x;
+        float outer = box_coverage(v_pixel, lo, hi, radii) * clip;
+        float inner = outer;
+        if (border > 0.0) {
+            inner = box_coverage(v_pixel, lo + border, hi - border, max(radii - border, 0.0)) * clip;
+        }
+        // Fill inside, border between: two disjoint regions, composited exactly.
+        o_color = v_color2 * (outer - inner) + P * inner;
+        o_weight = vec4(o_color.a);
     }
 }

@@ -2,46 +2,71 @@
 // One instance = one quad (a 4-vertex triangle strip). Attribute layout
 // mirrors lucid::Instance in gfx/instance.hpp.
 
-layout(location = 0) in vec4 a_rect;         // x, y, width, height (pixels)
-layout(location = 1) in uvec4 a_atlas;       // atlas x, y, w, h (texels)
-layout(location = 2) in vec4 a_color;        // straight-alpha sRGB, normalized bytes
-layout(location = 3) in vec2 a_shift_adjust; // subpixel shift, coverage adjustment
-layout(location = 4) in uvec2 a_kind_flags;  // InstanceKind, InstanceFlag bits
+layout(location = 0) in vec4 a_rect;        // x, y, width, height (pixels)
+layout(location = 1) in uvec4 a_atlas;      // atlas x, y, w, h (texels) or corner radii (1/16 px)
+layout(location = 2) in vec4 a_color;       // straight-alpha sRGB, normalized bytes
+layout(location = 3) in vec4 a_color2;      // border colour
+layout(location = 4) in vec2 a_params;      // kind-specific (see Instance)
+layout(location = 5) in uint a_clip;        // clip table index, 0 = none
+layout(location = 6) in uvec2 a_kind_flags; // InstanceKind, InstanceFlag bits
+
+struct Clip {
+    vec4 box;      // x0, y0, x1, y1
+    uvec2 radii;   // four uint16 radii, packed
+    uint parent;
+    uint padding;
+};
+layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 
 uniform vec2 u_target_size;  // framebuffer size in pixels
 uniform bool u_linear_light; // blend in linear light (GL_FRAMEBUFFER_SRGB is on)
 
-noperspective out vec2 v_local;     // pixel position relative to the rect's top-left
+noperspective out vec2 v_pixel;     // target pixel coordinate (y down)
 flat out vec4 v_color;              // premultiplied, in the blend space
-flat out vec2 v_size;
+flat out vec4 v_color2;
+flat out vec4 v_rect;
 flat out uvec4 v_atlas;
-flat out vec2 v_shift_adjust;
+flat out vec2 v_params;
+flat out uint v_clip;
 flat out uvec2 v_kind_flags;
 
 const uint KIND_GLYPH = 1u;
+const uint KIND_SHADOW = 3u;
 
 vec3 srgb_to_linear(vec3 c) {
     // IEC 61966-2-1, matching GL's own sRGB decode; never pow(c, 2.2).
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
 }
 
+vec4 premultiply(vec4 straight) {
+    vec3 rgb = u_linear_light ? srgb_to_linear(straight.rgb) : straight.rgb;
+    return vec4(rgb * straight.a, straight.a);  // in float, never in 8 bits
+}
+
 void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
-    // Quads cover whole pixels: glyphs are pixel-aligned already, rects grow
-    // to the pixels they touch so their edges can be anti-aliased.
+    // Quads cover whole pixels: glyphs are pixel-aligned already, other
+    // kinds grow to the pixels they touch (shadows by their blur reach).
     vec2 lo = a_rect.xy, hi = a_rect.xy + a_rect.zw;
     if (a_kind_flags.x != KIND_GLYPH) {
-        lo = floor(lo);
-        hi = ceil(hi);
+        float reach = a_kind_flags.x == KIND_SHADOW ? 3.0 * a_params.x : 0.0;
+        lo = floor(lo - reach);
+        hi = ceil(hi + reach);
+    }
+    if (a_clip != 0u) {  // no fragment outside the clip's box is ever shaded
+        vec4 box = clips[a_clip].box;
+        lo = clamp(lo, floor(box.xy), ceil(box.zw));
+        hi = clamp(hi, floor(box.xy), ceil(box.zw));
     }
     vec2 pos = mix(lo, hi, corner);
-    v_local = pos - a_rect.xy;
+    v_pixel = pos;
     gl_Position = vec4(pos.x / u_target_size.x * 2.0 - 1.0, 1.0 - pos.y / u_target_size.y * 2.0, 0.0, 1.0);
 
-    vec3 rgb = u_linear_light ? srgb_to_linear(a_color.rgb) : a_color.rgb;
-    v_color = vec4(rgb * a_color.a, a_color.a);  // premultiply in float
-    v_size = a_rect.zw;
+    v_color = premultiply(a_color);
+    v_color2 = premultiply(a_color2);
+    v_rect = a_rect;
     v_atlas = a_atlas;
-    v_shift_adjust = a_shift_adjust;
+    v_params = a_params;
+    v_clip = a_clip;
     v_kind_flags = a_kind_flags;
 }

@@ -16,18 +16,36 @@ function(lucid_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# The exact reference renderer (tests/reference): shares nothing with
+# Lucid's text path but stb_truetype's table parsing.
+add_library(lucid_exact_reference STATIC
+  reference/exact_coverage.cpp reference/exact_outline.cpp reference/exact_text_reference.cpp)
+target_include_directories(lucid_exact_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LUCID_STB_INCLUDE_DIR})
+target_link_libraries(lucid_exact_reference PUBLIC lucid_text)  # for the stb_truetype implementation
+
 lucid_test(test_utf8 test_utf8.cpp)
 lucid_test(test_lcd_filter test_lcd_filter.cpp)
 lucid_test(test_glyph_raster test_glyph_raster.cpp)
 lucid_test(test_glyph_placement test_glyph_placement.cpp)
+lucid_test(test_atlas_allocator test_atlas_allocator.cpp)
 lucid_test(test_glyph_atlas test_glyph_atlas.cpp)
+lucid_test(test_glyph_cache test_glyph_cache.cpp)
 lucid_test(test_line_layout test_line_layout.cpp)
 lucid_test(test_color test_color.cpp)
 lucid_test(test_draw_list test_draw_list.cpp)
 lucid_test(test_renderer test_renderer.cpp)
+lucid_test(test_renderer_primitives test_renderer_primitives.cpp)
 lucid_test(test_command_line test_command_line.cpp)
 lucid_test(test_lucid_render_exe test_lucid_render_exe.cpp)
 lucid_test(test_golden test_golden.cpp)
+lucid_test(test_font_validation test_font_validation.cpp broken_fonts.cpp)
+# HarfBuzz is the oracle for kerning values, linked into this test only.
+lucid_test(test_kerning test_kerning.cpp broken_fonts.cpp)
+target_link_libraries(test_kerning PRIVATE PkgConfig::HARFBUZZ)
+lucid_test(test_exact_reference test_exact_reference.cpp)
+target_link_libraries(test_exact_reference PRIVATE lucid_exact_reference)
+lucid_test(test_accuracy test_accuracy.cpp)
+target_link_libraries(test_accuracy PRIVATE lucid_exact_reference)
 add_dependencies(test_lucid_render_exe lucid-render)
 
 # Capability errors on a real Mesa context whose version or extensions are
@@ -40,3 +58,6 @@ set_tests_properties(gl_capabilities.rejects_gl_3_3 PROPERTIES ENVIRONMENT "MESA
 add_test(NAME gl_capabilities.rejects_missing_dual_source COMMAND test_gl_capabilities --expect=dual_source)
 set_tests_properties(gl_capabilities.rejects_missing_dual_source PROPERTIES
   ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_blend_func_extended")
+lucid_test(test_font_fallback test_font_fallback.cpp)
+lucid_test(test_text_layout test_text_layout.cpp)
+lucid_test(test_text_hit_test test_text_hit_test.cpp)

@@ -19,13 +19,13 @@ TEST(DrawList, GlyphInstancesCarryPlacementColourShiftAndAdjustment) {
     style.coverage_adjust = 0.25f;
     ASSERT_TRUE(list.add_text(cache, font, 16, *line, 10.25, 19.6, style));
     ASSERT_EQ(list.size(), 1u);
-    const Instance& g = list.instances()[0];
+    const Instance& g = list.layer_instances(Layer::content)[0];
     auto cached = cache.get_or_insert(font, font.glyph_for(U'l'), 16);
     EXPECT_EQ(g.kind, static_cast<std::uint8_t>(InstanceKind::glyph));
     EXPECT_EQ(g.x, 10.0f + cached->left);
     EXPECT_EQ(g.y, 20.0f + cached->top);  // baseline 19.6 rounds to 20
-    EXPECT_EQ(g.shift, 0.25f);
-    EXPECT_EQ(g.coverage_adjust, 0.25f);
+    EXPECT_EQ(g.param0, 0.25f);  // shift
+    EXPECT_EQ(g.param1, 0.25f);  // coverage adjustment
     EXPECT_EQ(g.color, pack_rgba8({10, 20, 30, 40}));  // straight alpha: premultiplied on the GPU
     EXPECT_EQ(g.width, g.atlas_w);
     EXPECT_EQ(g.flags, 0);
@@ -52,7 +52,7 @@ TEST(DrawList, FlagsFollowTheStyle) {
     style.curve = CoverageCurve::pow;
     style.coverage_adjust = 1.43f;
     ASSERT_TRUE(list.add_text(cache, font, 16, *line, 0, 20, style));
-    EXPECT_EQ(list.instances()[0].flags, flag_grayscale | flag_coverage_pow);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].flags, flag_grayscale | flag_coverage_pow);
 }
 
 TEST(DrawList, RejectsNonFiniteAndOutOfRangeInput) {
@@ -71,9 +71,9 @@ TEST(DrawList, RejectsNonFiniteAndOutOfRangeInput) {
     EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, 0, bad));
     bad.coverage_adjust = std::nanf("");
     EXPECT_FALSE(list.add_text(cache, font, 16, *line, 0, 0, bad));
-    EXPECT_FALSE(list.add_rect(0, 0, -1, 5, {}));
-    EXPECT_FALSE(list.add_rect(0, std::nan(""), 1, 5, {}));
-    EXPECT_FALSE(list.add_rect(1e30, 0, 1, 5, {}));
+    EXPECT_FALSE(list.add_rect(0, 0, -1, 5, Rgba8{}));
+    EXPECT_FALSE(list.add_rect(0, std::nan(""), 1, 5, Rgba8{}));
+    EXPECT_FALSE(list.add_rect(1e30, 0, 1, 5, Rgba8{}));
     EXPECT_EQ(list.size(), 0u);  // nothing half-added
 }
 

@@ -9,6 +9,7 @@
 
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
+#include "tools/lucid_render/scene_file.hpp"
 #include "tools/lucid_render/text_render_job.hpp"
 
 using namespace lucid;
@@ -20,6 +21,7 @@ constexpr int golden_tolerance = 2;
 struct Golden {
     const char* file;
     TextRenderJob job;
+    const char* scene = nullptr;  // a scene file under tests/data/scenes instead of the job
 };
 
 std::vector<Golden> goldens() {
@@ -49,6 +51,7 @@ std::vector<Golden> goldens() {
     c.blend = BlendSpace::linear_light;
     c.text = "Colour on colour, linear light: fringes stay away";
     g.push_back({"liberation-sans-18-colour-linear.png", c});
+    g.push_back({"scene-panels.png", {}, "panels.json"});
     return g;
 }
 
@@ -59,7 +62,8 @@ TEST(Golden, LucidRenderMatchesTheCheckedInImages) {
     for (const Golden& g : goldens()) {
         SCOPED_TRACE(g.file);
         const std::string path = std::string(LUCID_TEST_DATA_DIR) + "/golden/" + g.file;
-        auto out = render_text_job(g.job);
+        auto out = g.scene ? render_scene_file(std::string(LUCID_TEST_DATA_DIR) + "/scenes/" + g.scene)
+                           : render_text_job(g.job);
         ASSERT_TRUE(out) << out.error().message;
         if (update) {
             ASSERT_TRUE(write_png(path, out->image));

@@ -133,6 +133,34 @@ TEST_F(LucidRenderExe, UnwritableOutputIsRefused) {
     EXPECT_FALSE(fs::exists(png));
 }
 
+TEST_F(LucidRenderExe, RendersASceneFile) {
+    const std::string png = out("scene.png");
+    const ProcessResult r = run({"--scene", std::string(LUCID_TEST_DATA_DIR) + "/scenes/panels.json", "--out", png, "--stats"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("draw calls: 1\n"), std::string::npos) << r.output;
+    auto image = lucid::read_png(png);
+    ASSERT_TRUE(image);
+    EXPECT_EQ(image->width, 420);
+}
+
+TEST_F(LucidRenderExe, BadScenesNameTheOffendingValue) {
+    auto scene = [&](const std::string& json) {
+        const std::string path = out("bad.json");
+        std::ofstream(path) << json;
+        return path;
+    };
+    expect_refused({"--scene", out("missing.json")}, "cannot be opened");
+    expect_refused({"--scene", scene("{ not json")}, "not a JSON object");
+    expect_refused({"--scene", scene(R"({"height": 10})")}, "scene.width");
+    expect_refused({"--scene", scene(R"({"width": 10, "height": 10, "items": [{"type": "blob"}]})")}, "items[0].type");
+    expect_refused({"--scene", scene(R"({"width": 10, "height": 10, "items": [{"type": "rect", "x": 0, "y": 0, "w": 1, "h": 1, "radius": "big"}]})")},
+                   "items[0].radius");
+    expect_refused({"--scene", scene(R"({"width": 10, "height": 10, "items": [{"type": "text", "font": "nope", "size": 3, "x": 0, "y": 0, "text": "a"}]})")},
+                   "no font named 'nope'");
+    expect_refused({"--scene", scene(R"({"width": 10, "height": 10, "items": [{"type": "clip", "x": 0, "y": 0, "w": 5, "h": 5, "items": [{"type": "rect", "x": 0, "y": 0, "w": -1, "h": 1}]}]})")},
+                   "items[0].items[0]");
+}
+
 TEST_F(LucidRenderExe, HelpPrintsUsage) {
     const ProcessResult r = run({"--help"});
     EXPECT_EQ(r.exit_code, 0);

@@ -94,9 +94,9 @@ protected:
         DrawList list;
         build_scene(list, cache, font, c, with_rect);
         const int w = 120, h = 80;
-        const auto gl = render(list.instances(), atlas, w, h, c.bg, c.space);
+        const auto gl = render(list, atlas, w, h, c.bg, c.space);
         shading::CpuFramebuffer cpu(w, h, c.bg, c.space);
-        cpu.draw(list.instances(), atlas);
+        cpu.draw(list.flattened(), atlas, list.clips());
         EXPECT_LE(test::max_channel_difference(gl, cpu.rgba()), tolerance);
         // The scene really drew something.
         int changed = 0;
@@ -157,7 +157,7 @@ TEST_F(RendererTest, DestinationAlphaStaysOpaqueUnderText) {
     GlyphCache cache(atlas);
     DrawList list;
     build_scene(list, cache, font, {"alpha", {200, 30, 60, 128}, {230, 240, 200, 255}});
-    const auto gl = render(list.instances(), atlas, 120, 80, {230, 240, 200, 255});
+    const auto gl = render(list, atlas, 120, 80, {230, 240, 200, 255});
     for (std::size_t i = 3; i < gl.size(); i += 4) ASSERT_EQ(gl[i], 255) << "pixel " << i / 4;
 }
 
@@ -171,10 +171,10 @@ TEST_F(RendererTest, TheWholeFrameIsExactlyOneDrawCall) {
     build_scene(list, cache, serif, {"mix", {20, 20, 30, 255}, {250, 250, 245, 255}, TextRender::grayscale,
                                      CoverageCurve::pow, 1.2f});
     ASSERT_GT(list.size(), 40u);
-    (void)render(list.instances(), atlas, 120, 80, {255, 255, 255, 255});  // resolves GL entry points
+    (void)render(list, atlas, 120, 80, {255, 255, 255, 255});  // resolves GL entry points
     draw_calls = 0;
     install_draw_counters();
-    (void)render(list.instances(), atlas, 120, 80, {255, 255, 255, 255});
+    (void)render(list, atlas, 120, 80, {255, 255, 255, 255});
     remove_draw_counters();
     EXPECT_EQ(draw_calls, 1);
     EXPECT_EQ(renderer_->last_frame().draw_calls, 1u);
@@ -188,14 +188,14 @@ TEST_F(RendererTest, OnlyChangedAtlasRegionsAreUploaded) {
     DrawList list;
     auto line = layout_line(font, 16, U"abc");
     ASSERT_TRUE(list.add_text(cache, font, 16, *line, 2, 20, {}));
-    (void)render(list.instances(), atlas, 64, 32, {255, 255, 255, 255});
+    (void)render(list, atlas, 64, 32, {255, 255, 255, 255});
     EXPECT_EQ(renderer_->last_frame().atlas_bytes_uploaded, 256u * 64 * 3);  // first: whole texture
-    (void)render(list.instances(), atlas, 64, 32, {255, 255, 255, 255});
+    (void)render(list, atlas, 64, 32, {255, 255, 255, 255});
     EXPECT_EQ(renderer_->last_frame().atlas_bytes_uploaded, 0u);  // nothing new
     auto more = layout_line(font, 16, U"d");
     ASSERT_TRUE(list.add_text(cache, font, 16, *more, 30, 20, {}));
-    const auto d = list.instances().back();
-    (void)render(list.instances(), atlas, 64, 32, {255, 255, 255, 255});
+    const auto d = list.layer_instances(Layer::content).back();
+    (void)render(list, atlas, 64, 32, {255, 255, 255, 255});
     EXPECT_EQ(renderer_->last_frame().atlas_bytes_uploaded, std::size_t{d.atlas_w} * d.atlas_h * 3);
 }
 
@@ -211,7 +211,7 @@ TEST_F(RendererTest, RestoresTheGlStateItTouches) {
     glDisable(GL_BLEND);
     glViewport(1, 2, 3, 4);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
-    (void)render(list.instances(), atlas, 120, 80, {255, 255, 255, 255});
+    (void)render(list, atlas, 120, 80, {255, 255, 255, 255});
     EXPECT_TRUE(glIsEnabled(GL_DEPTH_TEST));
     EXPECT_TRUE(glIsEnabled(GL_SCISSOR_TEST));
     EXPECT_FALSE(glIsEnabled(GL_BLEND));

@@ -4,9 +4,14 @@ add_library(lucid_text STATIC
   utf8.cpp
   font.cpp
   font_validation.cpp
+  font_validation_cff.cpp
+  font_validation_glyf.cpp
+  font_validation_kerning.cpp
+  kerning.cpp
   stb_truetype_impl.cpp
   lcd_filter.cpp
   glyph_raster.cpp
+  atlas_allocator.cpp
   glyph_atlas.cpp
   glyph_cache.cpp
   glyph_placement.cpp
@@ -14,3 +19,4 @@ add_library(lucid_text STATIC
 add_library(lucid::text ALIAS lucid_text)
 target_include_directories(lucid_text PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(lucid_text SYSTEM PUBLIC ${LUCID_STB_INCLUDE_DIR})
+target_sources(lucid_text PRIVATE font_fallback.cpp text_layout.cpp text_hit_test.cpp)

@@ -11,6 +11,7 @@
 #include <stb/stb_truetype.h>
 
 #include "text/font_validation.hpp"
+#include "text/kerning.hpp"
 
 namespace lucid {
 
@@ -21,6 +22,7 @@ struct Font::Impl {
     stbtt_fontinfo info{};
     FontMetrics metrics;
     std::vector<std::uint32_t> bad_glyphs;  // sorted
+    KerningTable kerning;
 };
 
 namespace {
@@ -84,6 +86,12 @@ Result<Font> Font::load_memory(std::vector<std::uint8_t> bytes, int face_index, 
     stbtt_GetFontVMetrics(&impl->info, &m.ascent, &m.descent, &m.line_gap);
     // unitsPerEm is at offset 18 of 'head'; validation guaranteed the table.
     m.units_per_em = read_u16(impl->bytes, static_cast<std::size_t>(impl->info.head) + 18);
+    // Built once here so layout never searches tables; damaged kerning
+    // rejects the font, like any other table validation rejects.
+    auto kerning = KerningTable::build(impl->bytes, validation->face_offset,
+                                       static_cast<std::uint32_t>(impl->info.numGlyphs));
+    if (!kerning) return make_error(ErrorCode::corrupt_font, "'" + impl->name + "': " + kerning.error().message);
+    impl->kerning = std::move(kerning).value();
     return Font(std::move(impl));
 }
 
@@ -114,9 +122,10 @@ int Font::advance_units(GlyphId glyph) const {
 }
 
 int Font::kerning_units(GlyphId left, GlyphId right) const {
-    if (left >= glyph_count() || right >= glyph_count()) return 0;
-    return stbtt_GetGlyphKernAdvance(&impl_->info, static_cast<int>(left), static_cast<int>(right));
+    return impl_->kerning.lookup(left, right).advance;
 }
+
+const KerningTable& Font::kerning() const { return impl_->kerning; }
 
 bool Font::glyph_is_damaged(GlyphId glyph) const {
     return std::binary_search(impl_->bad_glyphs.begin(), impl_->bad_glyphs.end(), glyph);

@@ -18,6 +18,8 @@ struct stbtt_fontinfo;
 
 namespace lucid {
 
+class KerningTable;
+
 using GlyphId = std::uint32_t;  // 0 is .notdef
 
 struct FontMetrics {        // all in font units
@@ -56,7 +58,8 @@ public:
 
     GlyphId glyph_for(char32_t code_point) const;   // 0 when the font lacks it
     int advance_units(GlyphId glyph) const;          // hmtx advance width
-    int kerning_units(GlyphId left, GlyphId right) const;  // kern/GPOS pair adjustment
+    int kerning_units(GlyphId left, GlyphId right) const;  // kern/GPOS pair adjustment to the advance
+    const KerningTable& kerning() const;             // all of it (text/kerning.hpp), built at load
     bool glyph_is_damaged(GlyphId glyph) const;      // outline skipped by validation
 
     // For the rasterizer: the stb_truetype view of this face.

@@ -6,11 +6,14 @@
 //
 // Contract for callers of stb_truetype on an accepted font (stb reads out of
 // bounds otherwise, and validation cannot prevent it):
+//  - init with stbtt_InitFont(&info, data, face_offset), not through
+//    stbtt_GetFontOffsetForIndex (it reads the collection header unchecked);
 //  - pass only glyph ids < maxp.numGlyphs (cmap may map to larger ids; treat
-//    them as glyph 0), and none of FontValidation::bad_glyphs to outline calls;
+//    them as glyph 0), and none of FontValidation::bad_glyphs to outline calls
+//    (GetGlyphShape/Box/Bitmap*/SDF, IsGlyphEmpty);
 //  - pass only codepoints >= 0 (cmap format 0 indexes with a negative one);
-//  - do not call the name, SVG or bitmap-font ('EBLC'...) accessors, which
-//    read tables not validated here.
+//  - do not call the name-table (GetFontNameString, FindMatchingFont) or SVG
+//    accessors, which read tables not validated here.
 #include "text/font_validation.hpp"
 
 #include <algorithm>
@@ -159,6 +162,11 @@ Result<Metrics> check_metrics(Bytes head, Bytes maxp, Bytes hhea, Bytes hmtx) {
     if (m.num_glyphs == 0) return table_error("maxp", "has numGlyphs=0");
 
     if (auto s = check_min_length("hhea", hhea, 36); !s) return s.error();
+    // stbtt_ScaleForPixelHeight divides by ascender - descender.
+    const int ascender = hhea.s16(4), descender = hhea.s16(6);
+    if (ascender <= descender)
+        return table_error("hhea", "has ascender=" + std::to_string(ascender) + " not above descender=" +
+                                       std::to_string(descender));
     const std::uint32_t long_metrics = hhea.u16(34);
     if (long_metrics < 1 || long_metrics > m.num_glyphs)
         return table_error("hhea", "has numberOfHMetrics=" + num(long_metrics) +
@@ -325,14 +333,3 @@ Result<FontValidation> validate_font(std::span<const std::uint8_t> bytes, int fa
 }
 
 }  // namespace lucid
-
-// TEMPORARY (removed once the split files are in the build): lets the project
-// link while font_validation_{glyf,cff,kerning}.cpp are not yet listed.
-#ifndef LUCID_FONT_VALIDATION_SPLIT
-namespace lucid::fontcheck {
-Status check_glyf(Bytes, Bytes, int, std::uint32_t, std::vector<std::uint32_t>&) { return Ok{}; }
-Status check_cff(Bytes, std::uint32_t, std::vector<std::uint32_t>&) { return Ok{}; }
-Status check_kern(Bytes) { return Ok{}; }
-Status check_gpos(Bytes) { return Ok{}; }
-}  // namespace lucid::fontcheck
-#endif

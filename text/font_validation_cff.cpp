@@ -5,6 +5,7 @@
 // and the operand bytes it would assert on must not occur. Charstrings are
 // then run through a control-flow copy of stb's interpreter so that glyphs
 // that would trip one of its asserts, or cost too much, go into bad_glyphs.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -20,6 +21,9 @@ constexpr std::uint64_t kStbCffWindow = 512ull * 1024 * 1024;
 // the whole font; real glyphs need a few hundred.
 constexpr std::uint64_t kMaxGlyphSteps = std::uint64_t{1} << 17;
 constexpr std::uint64_t kMaxFontSteps = std::uint64_t{1} << 27;
+// Up to 256 Font DICTs may share one Private DICT range, which stb rescans on
+// every callsubr; real ones are well under 1 KiB.
+constexpr std::uint32_t kMaxPrivateDict = 65536;
 
 Error cff_error(const std::string& problem) { return table_error("CFF ", problem); }
 
@@ -74,8 +78,9 @@ Result<Index> read_index(Bytes cff, std::uint64_t at, const std::string& what) {
         ix.end = at + 2;
         return ix;
     }
+    if (!cff.has(at, 3)) return cff_error(what + " INDEX at offset " + num(at) + " runs past the table");
     ix.off_size = cff.u8(at + 2);
-    if (!cff.has(at, 3) || ix.off_size < 1 || ix.off_size > 4)
+    if (ix.off_size < 1 || ix.off_size > 4)
         return cff_error(what + " INDEX has offSize " + num(ix.off_size) + " (expected 1..4)");
     const std::uint64_t offsets = (std::uint64_t{ix.count} + 1) * ix.off_size;
     if (!cff.has(at + 3, offsets))
@@ -162,6 +167,8 @@ Result<std::optional<Index>> read_subrs(Bytes cff, const Dict& font_dict, const 
     if (!priv) return priv.error();
     const std::uint32_t size = (*priv)[0], offset = (*priv)[1];
     if (size == 0 || offset == 0) return std::optional<Index>{};
+    if (size > kMaxPrivateDict)
+        return cff_error(what + " Private DICT is " + num(size) + " bytes, more than " + num(kMaxPrivateDict));
     if (!cff.has(offset, size))
         return cff_error(what + " Private DICT at offset " + num(offset) + " with size " +
                          num(size) + " runs past the table");
@@ -235,14 +242,18 @@ enum class Run { ok, stb_gives_up, bad };
 
 // The control flow of stbtt__run_charstring (stack depth, stem/mask count,
 // subroutine stack) without the geometry. `bad` marks what would hit an stb
-// assert (a hintmask running past its charstring) or exceed the step budget;
-// `stb_gives_up` is stb returning 0, which is safe.
+// assert (a hintmask running past its charstring), exceed the step budget, or
+// move the pen beyond int range (stb converts its float position to int:
+// undefined behaviour); `stb_gives_up` is stb returning 0, which is safe.
 Run run_charstring(const Outlines& f, std::uint32_t glyph, std::uint64_t& steps) {
     bool in_header = true, has_subrs = false;
     int maskbits = 0, sp = 0;
     float s[48] = {};
     std::optional<Index> subrs = f.subrs;
     std::vector<Cursor> stack;
+    // Each operand moves the pen at most three times (flex1 reuses the sum of
+    // five deltas), so this bounds |pen| without tracking the geometry.
+    double reach = 0;
     Cursor b{f.charstrings.element(glyph)};
     const std::uint64_t limit = steps + kMaxGlyphSteps;
     while (!b.at_end()) {
@@ -315,6 +326,8 @@ Run run_charstring(const Outlines& f, std::uint32_t glyph, std::uint64_t& steps)
                     v = static_cast<float>(static_cast<std::int16_t>(cff_int(b, b0)));
                 }
                 if (sp >= 48) return Run::stb_gives_up;
+                reach += 3.0 * (v < 0 ? -v : v);
+                if (reach >= 1e9) return Run::bad;  // well inside int, with room for float error
                 s[sp++] = v;
                 clear = false;
                 break;
@@ -369,7 +382,9 @@ Status check_cff(Bytes cff, std::uint32_t num_glyphs, std::vector<std::uint32_t>
         auto fd_array = read_index(cff, fd_array_at, "FDArray");
         if (!fd_array) return fd_array.error();
         if (fd_array->count == 0) return cff_error("FDArray INDEX is empty");
-        for (std::uint32_t i = 0; i < fd_array->count; ++i) {
+        // FDSelect holds 8-bit indexes: stb never reaches Font DICTs past 255.
+        const std::uint32_t reachable = std::min<std::uint32_t>(fd_array->count, 256);
+        for (std::uint32_t i = 0; i < reachable; ++i) {
             auto font_dict = read_dict(fd_array->element(i), "FDArray Font");
             if (!font_dict) return font_dict.error();
             auto fd_subrs = read_subrs(cff, *font_dict, "FDArray Font");

@@ -13,10 +13,27 @@ namespace {
 
 Error gpos_error(const std::string& problem) { return table_error("GPOS", problem); }
 
+// Offsets are 16-bit and may all point at the same large subtable, so the
+// walk is bounded by the number of array entries it visits. Real fonts need
+// tens of thousands; stb itself walks every subtable on each kerning query.
+constexpr std::uint64_t kMaxGposEntries = std::uint64_t{1} << 22;
+
+struct Budget {
+    std::uint64_t left = kMaxGposEntries;
+    bool spend(std::uint64_t n) {
+        if (n > left) return false;
+        left -= n;
+        return true;
+    }
+};
+Error too_complex() {
+    return gpos_error("has more than " + num(kMaxGposEntries) + " lookup, subtable and coverage entries");
+}
+
 // A Coverage table as stbtt__GetCoverageIndex reads it. `max_index` gets the
 // largest coverage index it can return (-1 when none), because stb indexes
 // the PairSet offsets with it before comparing it with pairSetCount.
-Status check_coverage(Bytes gpos, std::uint64_t at, std::int64_t& max_index) {
+Status check_coverage(Bytes gpos, std::uint64_t at, std::int64_t& max_index, Budget& budget) {
     max_index = -1;
     if (!gpos.has(at, 2)) return gpos_error("has a Coverage table outside the table");
     const std::uint16_t format = gpos.u16(at);
@@ -30,6 +47,7 @@ Status check_coverage(Bytes gpos, std::uint64_t at, std::int64_t& max_index) {
         max_index = static_cast<std::int64_t>(count) - 1;
         return Ok{};
     }
+    if (!budget.spend(count)) return too_complex();
     for (std::uint32_t i = 0; i < count; ++i) {
         const std::uint64_t r = at + 4 + 6ull * i;
         const std::uint16_t start = gpos.u16(r), end = gpos.u16(r + 2);
@@ -55,11 +73,11 @@ Status check_class_def(Bytes gpos, std::uint64_t at) {
 
 // One PairPos subtable (lookup type 2). stb only uses valueFormat1 = 4
 // (XAdvance), valueFormat2 = 0, and reads nothing else of other formats.
-Status check_pair_pos(Bytes gpos, std::uint64_t at) {
+Status check_pair_pos(Bytes gpos, std::uint64_t at, Budget& budget) {
     if (!gpos.has(at, 4)) return gpos_error("has a PairPos subtable outside the table");
     const std::uint16_t format = gpos.u16(at);
     std::int64_t max_coverage = -1;
-    if (auto s = check_coverage(gpos, at + gpos.u16(at + 2), max_coverage); !s) return s;
+    if (auto s = check_coverage(gpos, at + gpos.u16(at + 2), max_coverage, budget); !s) return s;
     if (format != 1 && format != 2) return Ok{};
     if (!gpos.has(at, 8)) return gpos_error("has a truncated PairPos subtable");
     if (gpos.u16(at + 4) != 4 || gpos.u16(at + 6) != 0) return Ok{};
@@ -74,6 +92,7 @@ Status check_pair_pos(Bytes gpos, std::uint64_t at) {
         if (!gpos.has(at + 10, 2ull * sets))
             return gpos_error("has a PairPos subtable with pairSetCount=" + num(sets) +
                               " running past the table");
+        if (!budget.spend(sets)) return too_complex();
         for (std::uint32_t i = 0; i < sets; ++i) {
             const std::uint64_t set = at + gpos.u16(at + 10 + 2ull * i);
             // pairValueCount, then {secondGlyph, xAdvance} records
@@ -118,6 +137,7 @@ Status check_gpos(Bytes gpos) {
     const std::uint32_t lookups = gpos.u16(list);
     if (!gpos.has(list + 2, 2ull * lookups))
         return gpos_error("has a LookupList of " + num(lookups) + " lookups running past the table");
+    Budget budget;
     for (std::uint32_t i = 0; i < lookups; ++i) {
         const std::uint64_t lookup = list + gpos.u16(list + 2 + 2ull * i);
         // stb reads lookupType and subTableCount of every lookup
@@ -127,8 +147,9 @@ Status check_gpos(Bytes gpos) {
         if (!gpos.has(lookup + 6, 2ull * subtables))
             return gpos_error("has lookup " + num(i) + " with " + num(subtables) +
                               " subtables running past the table");
+        if (!budget.spend(1 + subtables)) return too_complex();
         for (std::uint32_t k = 0; k < subtables; ++k)
-            if (auto s = check_pair_pos(gpos, lookup + gpos.u16(lookup + 6 + 2ull * k)); !s) return s;
+            if (auto s = check_pair_pos(gpos, lookup + gpos.u16(lookup + 6 + 2ull * k), budget); !s) return s;
     }
     return Ok{};
 }

@@ -7,92 +7,146 @@
 namespace lucid {
 
 namespace {
-constexpr int entry_gap = 1;  // texels between entries
+
+constexpr int entry_gap = 1;               // texels between entries
+constexpr int max_atlas_side = 65535;      // AtlasRect holds 16-bit coordinates
+constexpr int default_max_dirty_rects = 16;
+
+std::uint64_t area(const AtlasRect& r) { return std::uint64_t{r.width} * r.height; }
+
+AtlasRect bounding_box(const AtlasRect& a, const AtlasRect& b) {
+    const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+    const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+    return {static_cast<std::uint16_t>(x0), static_cast<std::uint16_t>(y0), static_cast<std::uint16_t>(x1 - x0),
+            static_cast<std::uint16_t>(y1 - y0)};
 }
 
-GlyphAtlas::GlyphAtlas(int width, int initial_height, int max_height)
-    : width_(std::clamp(width, 16, 65535)),
-      height_(std::clamp(initial_height, 16, 65535)),
-      max_height_(std::clamp(max_height, height_, 65535)),
-      pixels_(static_cast<std::size_t>(width_) * height_ * 3, 0) {}
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-Result<AtlasRect> GlyphAtlas::insert(int w, int h, std::span<const std::uint8_t> rgb) {
+}  // namespace
+
+GlyphAtlas::GlyphAtlas(int width, int initial_height, int max_side)
+    : width_(std::clamp(width, 16, max_atlas_side)),
+      height_(std::clamp(initial_height, 16, max_atlas_side)),
+      max_side_(std::clamp(max_side, std::max(width_, height_), max_atlas_side)),
+      pixels_(static_cast<std::size_t>(width_) * height_ * 3, 0),
+      allocator_(width_, height_, entry_gap) {
+    set_max_dirty_rects(default_max_dirty_rects);
+}
+
+Result<AtlasAllocation> GlyphAtlas::insert(int w, int h, std::span<const std::uint8_t> rgb) {
     if (w <= 0 || h <= 0 || rgb.size() != static_cast<std::size_t>(w) * h * 3) {
         return make_error(ErrorCode::invalid_argument, "atlas entry has an invalid size");
     }
-    if (w + entry_gap > width_ || h + entry_gap > max_height_) {
+    if (w + entry_gap > max_side_ || h + entry_gap > max_side_) {
         return make_error(ErrorCode::glyph_too_large,
-                          "glyph bitmap of " + std::to_string(w) + "x" + std::to_string(h) +
-                              " texels does not fit an atlas of " + std::to_string(width_) + "x" +
-                              std::to_string(max_height_));
+                          "glyph bitmap of " + size_text(w, h) + " texels does not fit the largest atlas page of " +
+                              size_text(max_side_, max_side_) + " texels (with its 1-texel gap)");
     }
-    // Best-fitting shelf: the lowest one tall enough, to waste little height.
-    Shelf* best = nullptr;
-    for (Shelf& s : shelves_) {
-        if (s.height >= h + entry_gap && s.used_width + w + entry_gap <= width_ &&
-            (!best || s.height < best->height)) {
-            best = &s;
+    auto placed = allocator_.allocate(w, h);
+    while (!placed) {
+        if (!grow_for(w)) {
+            return make_error(ErrorCode::atlas_full,
+                              "glyph atlas is full: no room for a " + size_text(w, h) + " glyph in " +
+                                  size_text(width_, height_) + " texels (its maximum), which hold " +
+                                  std::to_string(entry_count()) + " glyphs");
         }
+        placed = allocator_.allocate(w, h);
     }
-    if (!best) {
-        const int shelf_h = h + entry_gap;
-        while (next_shelf_y_ + shelf_h > height_) {
-            if (!grow()) {
-                return make_error(ErrorCode::atlas_full,
-                                  "glyph atlas is full (" + std::to_string(width_) + "x" +
-                                      std::to_string(height_) + " texels, " +
-                                      std::to_string(entries_) + " glyphs)");
-            }
-        }
-        shelves_.push_back({next_shelf_y_, shelf_h, 0});
-        next_shelf_y_ += shelf_h;
-        best = &shelves_.back();
-    }
-    const AtlasRect rect{static_cast<std::uint16_t>(best->used_width), static_cast<std::uint16_t>(best->y),
-                         static_cast<std::uint16_t>(w), static_cast<std::uint16_t>(h)};
-    best->used_width += w + entry_gap;
+    const AtlasRect& r = placed->rect;
     for (int row = 0; row < h; ++row) {
-        std::memcpy(&pixels_[(static_cast<std::size_t>(rect.y + row) * width_ + rect.x) * 3],
+        std::memcpy(&pixels_[(static_cast<std::size_t>(r.y + row) * width_ + r.x) * 3],
                     &rgb[static_cast<std::size_t>(row) * w * 3], static_cast<std::size_t>(w) * 3);
     }
-    ++entries_;
-    used_texels_ += static_cast<std::uint64_t>(w) * h;
-    mark_dirty(rect.x, rect.y, w, h);
-    return rect;
+    mark_dirty(r);
+    return *placed;
 }
 
-bool GlyphAtlas::grow() {
-    if (height_ >= max_height_) return false;
-    height_ = std::min(height_ * 2, max_height_);
-    pixels_.resize(static_cast<std::size_t>(width_) * height_ * 3, 0);  // rows append at the end
+bool GlyphAtlas::remove(AtlasAllocId id) { return allocator_.deallocate(id); }
+
+// Height doubles (rows append, nothing moves); width doubles only when no
+// column could ever be wide enough for the entry, because a wider page
+// re-lays every row of the image.
+bool GlyphAtlas::grow_for(int w) {
+    int new_width = width_, new_height = height_;
+    if (!allocator_.has_column_for(w)) {
+        if (width_ >= max_side_) return false;
+        new_width = std::min(width_ * 2, max_side_);
+    } else if (height_ < max_side_) {
+        new_height = std::min(height_ * 2, max_side_);
+    } else {
+        return false;
+    }
+    if (new_width != width_) {
+        std::vector<std::uint8_t> wider(static_cast<std::size_t>(new_width) * new_height * 3, 0);
+        for (int row = 0; row < height_; ++row) {
+            std::memcpy(&wider[static_cast<std::size_t>(row) * new_width * 3],
+                        &pixels_[static_cast<std::size_t>(row) * width_ * 3], static_cast<std::size_t>(width_) * 3);
+        }
+        pixels_.swap(wider);
+    } else {
+        pixels_.resize(static_cast<std::size_t>(new_width) * new_height * 3, 0);
+    }
+    width_ = new_width;
+    height_ = new_height;
+    allocator_.grow(width_, height_);
     resized_ = true;
+    dirty_.clear();
     return true;
 }
 
-void GlyphAtlas::mark_dirty(int x, int y, int w, int h) {
-    if (!dirty_) {
-        dirty_x0_ = x; dirty_y0_ = y; dirty_x1_ = x + w; dirty_y1_ = y + h;
-        dirty_ = true;
-        return;
+void GlyphAtlas::set_max_dirty_rects(int count) {
+    max_dirty_rects_ = static_cast<std::size_t>(std::clamp(count, 1, 256));
+    dirty_.reserve(max_dirty_rects_);
+    taken_.reserve(max_dirty_rects_);
+    while (dirty_.size() > max_dirty_rects_) {
+        dirty_[dirty_.size() - 2] = bounding_box(dirty_[dirty_.size() - 2], dirty_.back());
+        dirty_.pop_back();
     }
-    dirty_x0_ = std::min(dirty_x0_, x); dirty_y0_ = std::min(dirty_y0_, y);
-    dirty_x1_ = std::max(dirty_x1_, x + w); dirty_y1_ = std::max(dirty_y1_, y + h);
+}
+
+// Joins the new rectangle to the one whose bounding box grows least, when
+// that costs few extra texels (the next entry on the same shelf) or when the
+// list is full; otherwise it starts a rectangle of its own.
+void GlyphAtlas::mark_dirty(AtlasRect rect) {
+    if (resized_) return;  // everything goes up anyway
+    std::size_t best = dirty_.size();
+    std::uint64_t best_extra = UINT64_MAX;
+    for (std::size_t i = 0; i < dirty_.size(); ++i) {
+        const std::uint64_t joined = area(bounding_box(dirty_[i], rect));
+        const std::uint64_t separate = area(dirty_[i]) + area(rect);
+        const std::uint64_t extra = joined > separate ? joined - separate : 0;
+        if (extra < best_extra) {
+            best = i;
+            best_extra = extra;
+        }
+    }
+    const bool cheap = best < dirty_.size() && best_extra * 4 <= area(dirty_[best]) + area(rect);
+    if (cheap || dirty_.size() >= max_dirty_rects_) {
+        dirty_[best] = bounding_box(dirty_[best], rect);
+    } else {
+        dirty_.push_back(rect);
+    }
 }
 
 std::optional<GlyphAtlas::Dirty> GlyphAtlas::take_dirty() {
+    const AtlasRect whole{0, 0, static_cast<std::uint16_t>(width_), static_cast<std::uint16_t>(height_)};
     if (resized_) {
-        resized_ = dirty_ = false;
-        return Dirty{{0, 0, static_cast<std::uint16_t>(width_), static_cast<std::uint16_t>(height_)}, true};
+        resized_ = false;
+        dirty_.clear();
+        taken_.assign(1, whole);
+        return Dirty{whole, true, taken_};
     }
-    if (!dirty_) return std::nullopt;
-    dirty_ = false;
-    return Dirty{{static_cast<std::uint16_t>(dirty_x0_), static_cast<std::uint16_t>(dirty_y0_),
-                  static_cast<std::uint16_t>(dirty_x1_ - dirty_x0_), static_cast<std::uint16_t>(dirty_y1_ - dirty_y0_)},
-                 false};
+    if (dirty_.empty()) return std::nullopt;
+    taken_.swap(dirty_);
+    dirty_.clear();
+    AtlasRect box = taken_.front();
+    for (const AtlasRect& r : taken_) box = bounding_box(box, r);
+    return Dirty{box, false, taken_};
 }
 
 double GlyphAtlas::occupancy() const {
-    return static_cast<double>(used_texels_) / (static_cast<double>(width_) * height_);
+    return static_cast<double>(allocator_.allocated_texels()) / (static_cast<double>(width_) * height_);
 }
 
 }  // namespace lucid

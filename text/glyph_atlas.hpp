@@ -1,6 +1,7 @@
-// The glyph atlas: one RGB8 image holding every rasterized glyph, with a
-// shelf allocator and a dirty rectangle so that only what changed is
-// uploaded. (A simple allocator: packing and eviction are issue #3's.)
+// The glyph atlas: one RGB8 image holding rasterized glyphs, packed by an
+// AtlasAllocator with a one-texel gap between entries. It grows in place
+// (entries never move), frees entries for the cache's eviction, and keeps a
+// short list of dirty rectangles so that only what changed is uploaded.
 #pragma once
 
 #include <cstdint>
@@ -8,54 +9,59 @@
 #include <span>
 #include <vector>
 
+#include "text/atlas_allocator.hpp"
 #include "text/error.hpp"
 
 namespace lucid {
 
-struct AtlasRect {
-    std::uint16_t x = 0, y = 0, width = 0, height = 0;
-};
-
 class GlyphAtlas {
 public:
-    // Starts at width x initial_height texels and doubles its height on
-    // demand up to max_height (the renderer passes GL_MAX_TEXTURE_SIZE).
-    explicit GlyphAtlas(int width = 1024, int initial_height = 256, int max_height = 4096);
+    // Starts at width x initial_height texels. When full, the height doubles
+    // up to max_side (the renderer passes GL_MAX_TEXTURE_SIZE); the width
+    // doubles, up to max_side too, only for an entry wider than any column
+    // can become (a glyph of several hundred pixels).
+    explicit GlyphAtlas(int width = 1024, int initial_height = 256, int max_side = 4096);
 
-    // Copies a width x height RGB bitmap in. Entries are separated by a
-    // one-texel gap so that no filter or fetch can reach a neighbour.
-    Result<AtlasRect> insert(int width, int height, std::span<const std::uint8_t> rgb);
+    // Copies a width x height RGB bitmap in, growing the page if needed.
+    // Errors: invalid_argument, glyph_too_large (wider or taller than
+    // max_side can ever hold), atlas_full (no room at the maximum size).
+    Result<AtlasAllocation> insert(int width, int height, std::span<const std::uint8_t> rgb);
+    // Frees an entry's texels for later inserts (their pixels stay: every
+    // fetch is bounded to its own entry). false for a handle not live.
+    bool remove(AtlasAllocId id);
 
     int width() const { return width_; }
     int height() const { return height_; }
+    int max_side() const { return max_side_; }
     std::span<const std::uint8_t> pixels() const { return pixels_; }  // RGB, row-major
 
-    // The region changed since the last call (nullopt: nothing changed).
-    // `resized` is true when the image grew: it must be re-created, whole.
+    // What changed since the last call (nullopt: nothing). `rects` cover
+    // every changed texel, at most max_dirty_rects of them (they may
+    // overlap); `rect` is their bounding box. `resized`: the image grew, so
+    // re-create the texture and upload it whole (rects is then that one
+    // rectangle). The span stays valid until the next take_dirty().
     struct Dirty {
         AtlasRect rect;
         bool resized = false;
+        std::span<const AtlasRect> rects;
     };
     std::optional<Dirty> take_dirty();
+    // Dirty rectangles kept before neighbours merge (1: a single union).
+    void set_max_dirty_rects(int count);
 
-    double occupancy() const;  // texels used by entries / texels of the image
-    std::size_t entry_count() const { return entries_; }
+    double occupancy() const;  // texels of entries / texels of the image
+    std::size_t entry_count() const { return allocator_.allocation_count(); }
 
 private:
-    struct Shelf {
-        int y, height, used_width;
-    };
-    bool grow();
-    void mark_dirty(int x, int y, int w, int h);
+    bool grow_for(int width);
+    void mark_dirty(AtlasRect rect);
 
-    int width_, height_, max_height_;
+    int width_, height_, max_side_;
     std::vector<std::uint8_t> pixels_;
-    std::vector<Shelf> shelves_;
-    int next_shelf_y_ = 0;
-    std::size_t entries_ = 0;
-    std::uint64_t used_texels_ = 0;
-    bool dirty_ = false, resized_ = true;
-    int dirty_x0_ = 0, dirty_y0_ = 0, dirty_x1_ = 0, dirty_y1_ = 0;
+    AtlasAllocator allocator_;
+    std::vector<AtlasRect> dirty_, taken_;  // taken_ backs the span take_dirty() returns
+    std::size_t max_dirty_rects_;
+    bool resized_ = true;
 };
 
 }  // namespace lucid

@@ -1,6 +1,7 @@
 #include "text/glyph_cache.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace lucid {
 
@@ -13,6 +14,22 @@ std::size_t GlyphCache::KeyHash::operator()(const Key& k) const {
     return static_cast<std::size_t>(h);
 }
 
+void GlyphCache::link_newest(Entry& e) {
+    e.newer = nullptr;
+    e.older = newest_;
+    if (newest_) newest_->newer = &e;
+    else oldest_ = &e;
+    newest_ = &e;
+}
+
+void GlyphCache::unlink(Entry& e) {
+    if (e.newer) e.newer->older = e.older;
+    else newest_ = e.older;
+    if (e.older) e.older->newer = e.newer;
+    else oldest_ = e.newer;
+    e.newer = e.older = nullptr;
+}
+
 Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, double size_px,
                                               const RasterSettings& settings) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
@@ -23,22 +40,56 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
                   static_cast<std::uint32_t>(settings.mode) | (flatness << 8)};
     if (auto it = entries_.find(key); it != entries_.end()) {
         ++stats_.hits;
-        return it->second;
+        Entry& e = it->second;
+        if (e.last_frame != frame_) {  // first use this frame: becomes the newest
+            e.last_frame = frame_;
+            if (!e.glyph.empty()) {
+                unlink(e);
+                link_newest(e);
+            }
+        }
+        return e.glyph;
     }
     ++stats_.misses;
     const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
     auto bitmap = rasterize_glyph(font, glyph, quantized_size, settings);
     if (!bitmap) return bitmap.error();
-    CachedGlyph entry;
-    entry.left = bitmap->left;
-    entry.top = bitmap->top;
+    Entry entry;
+    entry.key = key;
+    entry.last_frame = frame_;
+    entry.glyph.left = bitmap->left;
+    entry.glyph.top = bitmap->top;
     if (!bitmap->empty()) {
-        auto rect = atlas_.insert(bitmap->width, bitmap->height, bitmap->rgb);
-        if (!rect) return rect.error();
-        entry.rect = *rect;
+        auto placed = insert_evicting(*bitmap);
+        if (!placed) return placed.error();
+        entry.glyph.rect = placed->rect;
+        entry.atlas_id = placed->id;
     }
-    entries_.emplace(key, entry);
-    return entry;
+    Entry& stored = entries_.emplace(key, entry).first->second;
+    if (!stored.glyph.empty()) link_newest(stored);
+    return stored.glyph;
+}
+
+// Evicts from the oldest end until the bitmap fits. The list is ordered by
+// last use, so the first entry used in this frame ends the search: it and
+// every newer one stay, and so do their rects in this frame's instances.
+Result<AtlasAllocation> GlyphCache::insert_evicting(const GlyphBitmap& bitmap) {
+    for (;;) {
+        auto placed = atlas_.insert(bitmap.width, bitmap.height, bitmap.rgb);
+        if (placed || placed.error().code != ErrorCode::atlas_full) return placed;
+        if (!oldest_ || oldest_->last_frame == frame_) {
+            return make_error(ErrorCode::atlas_full,
+                              placed.error().message + "; every one was used in frame " + std::to_string(frame_) +
+                                  ", so none can be evicted (draw fewer distinct glyphs per frame, call "
+                                  "begin_frame() each frame, or allow a larger atlas)");
+        }
+        Entry& victim = *oldest_;
+        unlink(victim);
+        atlas_.remove(victim.atlas_id);
+        ++stats_.evictions;
+        const Key key = victim.key;  // not a reference into the node being erased
+        entries_.erase(key);
+    }
 }
 
 }  // namespace lucid

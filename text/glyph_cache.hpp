@@ -1,5 +1,7 @@
 // The glyph cache: (font, size, glyph, raster mode) -> atlas entry and
-// placement box. A hit is one hash lookup and allocates nothing.
+// placement box. A hit is one hash lookup and allocates nothing. When the
+// atlas is at its maximum size, the least recently used glyphs are evicted,
+// but never one used in the current frame (see begin_frame()).
 #pragma once
 
 #include <cstdint>
@@ -11,7 +13,8 @@
 namespace lucid {
 
 // Sizes are quantized to 1/64 px for the key (as FreeType's 26.6), so
-// sizes closer than that share one entry.
+// sizes closer than that share one entry; the glyph is rasterized at the
+// quantized size. Flatness is quantized to 1/1024 px, clamped to [0, 10].
 inline constexpr int glyph_size_steps_per_px = 64;
 
 struct CachedGlyph {
@@ -23,15 +26,30 @@ struct CachedGlyph {
 
 struct GlyphCacheStats {
     std::uint64_t hits = 0, misses = 0;
+    std::uint64_t evictions = 0;  // entries dropped to make room: their atlas rects are reused
 };
 
 class GlyphCache {
 public:
     explicit GlyphCache(GlyphAtlas& atlas) : atlas_(atlas) {}
+    GlyphCache(const GlyphCache&) = delete;
+    GlyphCache& operator=(const GlyphCache&) = delete;
 
+    // Starts a frame. Glyphs looked up since the previous call become
+    // evictable; glyphs looked up from now on are not evicted before the
+    // next call, so every rect handed out this frame stays valid. Without
+    // any call nothing is ever evicted (a full atlas is then atlas_full).
+    // A DrawList kept from an earlier frame must look its glyphs up again
+    // (or be rebuilt when stats().evictions changed) before it is drawn.
+    void begin_frame() { ++frame_; }
+    std::uint64_t frame() const { return frame_; }
+
+    // Errors: those of rasterize_glyph and GlyphAtlas::insert; atlas_full
+    // only once every glyph unused this frame has been evicted.
     Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
                                       const RasterSettings& settings = {});
 
+    std::size_t size() const { return entries_.size(); }  // cached glyphs, empty ones included
     GlyphAtlas& atlas() { return atlas_; }
     const GlyphCacheStats& stats() const { return stats_; }
 
@@ -46,9 +64,25 @@ private:
     struct KeyHash {
         std::size_t operator()(const Key& k) const;
     };
+    // Map values never move, so the LRU list links them directly.
+    struct Entry {
+        CachedGlyph glyph;
+        AtlasAllocId atlas_id;
+        Key key;                  // to erase the entry when it is evicted
+        std::uint64_t last_frame = 0;
+        Entry* newer = nullptr;   // LRU neighbours; only glyphs with atlas texels are linked
+        Entry* older = nullptr;
+    };
+
+    Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
+    void link_newest(Entry& entry);
+    void unlink(Entry& entry);
 
     GlyphAtlas& atlas_;
-    std::unordered_map<Key, CachedGlyph, KeyHash> entries_;
+    std::unordered_map<Key, Entry, KeyHash> entries_;
+    Entry* newest_ = nullptr;
+    Entry* oldest_ = nullptr;
+    std::uint64_t frame_ = 0;
     GlyphCacheStats stats_;
 };
 

@@ -137,7 +137,7 @@ Status add_magnifiers(DrawList& list, const std::vector<MagnifierSpot>& spots,
                 if (sx < 0 || sy < 0 || sx >= width || sy >= height) continue;
                 const std::uint8_t* p = &rgba[(static_cast<std::size_t>(sy) * width + sx) * 4];
                 LUCID_TRY(list.add_rect(s.dst_x + x * magnification, s.dst_y + y * magnification, magnification,
-                                        magnification, {p[0], p[1], p[2], 255}));
+                                        magnification, Rgba8{p[0], p[1], p[2], 255}));
             }
         }
     }

@@ -72,7 +72,7 @@ Status build_scene(Renderer& renderer, RenderTarget& scratch, GlyphAtlas& atlas,
     if (auto ok = showcase::build_comparison_scene(list, cache, fonts.view(), spots); !ok) return ok;
     scratch.bind();
     scratch.clear({0, 0, 0, 255});
-    if (auto ok = renderer.render(list.instances(), atlas, {scratch.width(), scratch.height()}); !ok) return ok;
+    if (auto ok = renderer.render(list, atlas, {scratch.width(), scratch.height()}); !ok) return ok;
     return showcase::add_magnifiers(list, spots, scratch.read_rgba(), scratch.width(), scratch.height());
 }
 
@@ -89,7 +89,7 @@ Status render_headless(const Fonts& fonts, const std::string& path) {
     if (auto ok = build_scene(*renderer, *target, atlas, cache, fonts, list); !ok) return ok;
     target->bind();
     target->clear({0, 0, 0, 255});
-    if (auto ok = renderer->render(list.instances(), atlas, {showcase::scene_width, showcase::scene_height}); !ok) return ok;
+    if (auto ok = renderer->render(list, atlas, {showcase::scene_width, showcase::scene_height}); !ok) return ok;
     const FrameStats& s = renderer->last_frame();
     std::printf("%zu instances, %u draw call, %zu bytes uploaded\n", s.instances, s.draw_calls, s.bytes_uploaded());
     return write_png(path, {showcase::scene_width, showcase::scene_height, target->read_rgba()});
@@ -143,7 +143,7 @@ std::optional<int> run_window(const Fonts& fonts, const Options& options) {
                     glBindFramebuffer(GL_FRAMEBUFFER, 0);
                     glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
                     glClear(GL_COLOR_BUFFER_BIT);
-                    if (auto ok = renderer->render(list.instances(), atlas, {w, h}); !ok) code = fail(ok.error().message);
+                    if (auto ok = renderer->render(list, atlas, {w, h}); !ok) code = fail(ok.error().message);
                     if (frame == 0 && !options.screenshot.empty()) {
                         if (auto ok = save_window(w, h, options.screenshot); !ok) code = fail(ok.error().message);
                         else std::printf("screenshot: %s\n", options.screenshot.c_str());

@@ -29,13 +29,14 @@ protected:
     }
 
     // Clears a width x height target to `background`, draws, reads back (top row first).
-    std::vector<std::uint8_t> render(std::span<const Instance> instances, GlyphAtlas& atlas, int width,
-                                     int height, Rgba8 background, BlendSpace space = BlendSpace::perceptual) {
+    std::vector<std::uint8_t> render(DrawList& list, GlyphAtlas& atlas, int width, int height,
+                                     Rgba8 background, BlendSpace space = BlendSpace::perceptual,
+                                     ImageAtlas* images = nullptr) {
         auto target = RenderTarget::create(width, height, space);
         EXPECT_TRUE(target) << target.error().message;
         target->bind();
         target->clear(background);
-        auto ok = renderer_->render(instances, atlas, {width, height, space});
+        auto ok = renderer_->render(list, atlas, {width, height, space}, images);
         EXPECT_TRUE(ok) << ok.error().message;
         return target->read_rgba();
     }

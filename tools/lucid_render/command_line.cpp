@@ -8,13 +8,15 @@ namespace lucid {
 
 const char* const lucid_render_usage =
     "usage: lucid-render --font FILE --size PX --text UTF8 --out FILE.png\n"
+    "       lucid-render --scene FILE.json --out FILE.png [--stats]\n"
     "                    [--x X] [--y Y] [--width W] [--height H]\n"
     "                    [--fg RRGGBB[AA]] [--bg RRGGBB[AA]]\n"
     "                    [--kerning on|off] [--mode subpixel|grayscale]\n"
     "                    [--coverage-adjust K] [--coverage-curve linear|pow]\n"
     "                    [--blend perceptual|linear] [--no-subpixel-positioning]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
-    "Renders one line of text through the OpenGL 4.5 path, headless, into an RGBA PNG.\n"
+    "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
+    "OpenGL 4.5 path, headless, into an RGBA PNG.\n"
     "--x is the pen position of the first glyph origin (fractional: subpixel positioned);\n"
     "--y is the baseline from the top edge (rounded to a whole pixel). Colours are\n"
     "straight-alpha sRGB hex; the default is black on white, kerning on.\n";
@@ -79,6 +81,9 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
             } else if (a == "--text") {
                 job.text = s;
                 have_text = true;
+            } else if (a == "--scene") {
+                if (s.empty()) return bad("--scene needs a file name");
+                cmd.scene_path = s;
             } else if (a == "--out") {
                 if (s.empty()) return bad("--out needs a file name");
                 cmd.out_path = s;
@@ -128,6 +133,11 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
                 return bad("unknown option '" + a + "'");
             }
         }
+    }
+    if (!cmd.scene_path.empty()) {
+        if (cmd.out_path.empty()) return bad("--out is required");
+        if (have_font || have_size || have_text) return bad("--scene takes its fonts, sizes and text from the file");
+        return cmd;
     }
     if (!have_font) return bad("--font is required");
     if (!have_size) return bad("--size is required");

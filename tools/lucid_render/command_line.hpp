@@ -11,6 +11,7 @@ namespace lucid {
 struct RenderCommand {
     TextRenderJob job;
     std::string out_path;
+    std::string scene_path;  // --scene: render a scene file instead of one line
     bool print_stats = false;
     bool help = false;
 };

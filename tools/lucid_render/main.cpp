@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "tools/lucid_render/command_line.hpp"
+#include "tools/lucid_render/scene_file.hpp"
 
 int main(int argc, char** argv) {
     using namespace lucid;
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
         std::fputs(lucid_render_usage, stdout);
         return 0;
     }
-    auto out = render_text_job(cmd->job);
+    auto out = cmd->scene_path.empty() ? render_text_job(cmd->job) : render_scene_file(cmd->scene_path);
     if (!out) {
         std::fprintf(stderr, "lucid-render: %s\n", out.error().message.c_str());
         return 1;

@@ -60,7 +60,7 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     if (!target) return target.error();
     target->bind();
     target->clear(job.background);
-    if (auto ok = renderer->render(list.instances(), atlas, {width, height, job.blend}); !ok) return ok.error();
+    if (auto ok = renderer->render(list, atlas, {width, height, job.blend}); !ok) return ok.error();
 
     TextRenderOutput out;
     out.image = {width, height, target->read_rgba()};

@@ -1,0 +1,103 @@
+// Text layout throughput: a 1000-character English paragraph in DejaVu Sans
+// at 16 px, wrapped at 400 px, kerning on, with the fallback chain's cache
+// warm and the TextLayout reused (the steady state of a frame that lays its
+// text out again). The time_per_glyph counter is the figure to read; target:
+// 50 ns or better.
+//
+//   bench_text_layout --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// Also: the same paragraph measured only (measure_text), and laid out on a
+// single line (no wrapping), to show what wrapping costs.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "text/text_layout.hpp"
+
+using namespace lucid;
+
+namespace {
+
+constexpr double size_px = 16;
+constexpr double wrap_width = 400;
+
+const Font& sans() {
+    static const Font font = [] {
+        auto loaded = Font::load_file(std::string(LUCID_DEJAVU_DIR) + "/DejaVuSans.ttf");
+        if (!loaded) {
+            std::fprintf(stderr, "bench_text_layout: %s\n", loaded.error().message.c_str());
+            std::exit(1);
+        }
+        return std::move(loaded).value();
+    }();
+    return font;
+}
+
+// Ordinary prose with capitals and punctuation (so kerned pairs such as
+// "To", "Wa", "y." occur), cut to exactly 1000 characters.
+std::string paragraph() {
+    const std::string sentences =
+        "To wrap a paragraph, the layout walks every character once, looks its glyph up in the "
+        "fallback chain, adds the kerning with the glyph before it, and ends the line at the last "
+        "space that fits. Wide words such as internationalization or counterrevolutionary test the "
+        "breaking rules; short ones (a, I, to, of) test the overhead per glyph. Very few paragraphs "
+        "are written without commas, full stops, quotes \"like these\" or numbers like 1,234.56. ";
+    std::string text;
+    while (text.size() < 1000) text += sentences;
+    text.resize(1000);
+    return text;
+}
+
+void run(benchmark::State& state, const TextLayoutOptions& options, bool measure_only) {
+    auto fonts = FontFallback::create({&sans()});
+    if (!fonts) {
+        state.SkipWithError(fonts.error().message.c_str());
+        return;
+    }
+    const std::string text = paragraph();
+    TextLayout layout;
+    if (!layout_text(layout, *fonts, text, size_px, options)) {  // warms the cache, sizes the vectors
+        state.SkipWithError("layout failed");
+        return;
+    }
+    const auto glyphs = static_cast<double>(layout.glyphs.size());
+    for (auto _ : state) {
+        if (measure_only) {
+            auto size = measure_text(*fonts, text, size_px, options);
+            benchmark::DoNotOptimize(size);
+        } else {
+            auto ok = layout_text(layout, *fonts, text, size_px, options);
+            benchmark::DoNotOptimize(ok);
+            benchmark::DoNotOptimize(layout.glyphs.data());
+        }
+    }
+    state.counters["glyphs"] = glyphs;
+    state.counters["lines"] = static_cast<double>(layout.lines.size());
+    state.counters["time_per_glyph"] =
+        benchmark::Counter(glyphs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_LayoutParagraphWrapped(benchmark::State& state) {
+    TextLayoutOptions options;
+    options.max_width = wrap_width;
+    options.kerning = true;
+    run(state, options, false);
+}
+
+void BM_MeasureParagraphWrapped(benchmark::State& state) {
+    TextLayoutOptions options;
+    options.max_width = wrap_width;
+    run(state, options, true);
+}
+
+void BM_LayoutParagraphOneLine(benchmark::State& state) {
+    run(state, TextLayoutOptions{}, false);
+}
+
+}  // namespace
+
+BENCHMARK(BM_LayoutParagraphWrapped);
+BENCHMARK(BM_MeasureParagraphWrapped);
+BENCHMARK(BM_LayoutParagraphOneLine);

@@ -1,0 +1,63 @@
+#include "gfx/gl_program.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include <epoxy/gl.h>
+
+#include "gfx/shader_sources.hpp"
+
+namespace lucid {
+
+namespace {
+
+std::string info_log(GLuint object, bool is_program) {
+    GLint length = 0;
+    is_program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    is_program ? glGetProgramInfoLog(object, length, nullptr, log.data())
+               : glGetShaderInfoLog(object, length, nullptr, log.data());
+    return log;
+}
+
+Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name) {
+    const GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        const std::string log = info_log(shader, false);
+        glDeleteShader(shader);
+        return make_error(ErrorCode::gl_shader, std::string("shader ") + name + " failed to compile: " + log);
+    }
+    return shader;
+}
+
+}  // namespace
+
+Result<std::uint32_t> build_ui_program() {
+    auto vs = compile_shader(GL_VERTEX_SHADER, shaders::ui_vert, "ui.vert");
+    if (!vs) return vs.error();
+    auto fs = compile_shader(GL_FRAGMENT_SHADER, shaders::ui_frag, "ui.frag");
+    if (!fs) {
+        glDeleteShader(*vs);
+        return fs.error();
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, *vs);
+    glAttachShader(program, *fs);
+    glLinkProgram(program);
+    glDeleteShader(*vs);
+    glDeleteShader(*fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        const std::string log = info_log(program, true);
+        glDeleteProgram(program);
+        return make_error(ErrorCode::gl_shader, "shader program failed to link: " + log);
+    }
+    return program;
+}
+
+}  // namespace lucid

@@ -1,0 +1,850 @@
+// Self-tests of the exact text reference (tests/reference/): the coverage
+// rasterizer against independent per-cell polygon clipping, the outline
+// reader against stb_truetype, and the filter, blend and error measurement
+// against hand-computed values.
+#include <gtest/gtest.h>
+
+#include <stb/stb_truetype.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "reference/exact_coverage.hpp"
+#include "reference/exact_outline.hpp"
+#include "reference/exact_text_reference.hpp"
+
+#ifndef LUCID_DEJAVU_DIR
+#error "LUCID_DEJAVU_DIR must name the directory holding DejaVuSans.ttf"
+#endif
+
+namespace {
+
+using namespace lucid::reference;
+
+// ---- Independent coverage: Sutherland-Hodgman clipping per cell ------------
+// Clipping a simple (possibly concave) polygon to a rectangle leaves a
+// polygon whose shoelace area is the exact area inside the rectangle.
+
+Contour clip_half_plane(const Contour& poly, int axis, double bound, bool keep_greater) {
+    Contour out;
+    const auto coord = [axis](const Point& p) { return axis == 0 ? p.x : p.y; };
+    const auto inside = [&](const Point& p) { return keep_greater ? coord(p) >= bound : coord(p) <= bound; };
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Point& a = poly[i];
+        const Point& b = poly[(i + 1) % poly.size()];
+        if (inside(a)) out.push_back(a);
+        if (inside(a) != inside(b)) {
+            const double t = (bound - coord(a)) / (coord(b) - coord(a));
+            out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+        }
+    }
+    return out;
+}
+
+double area_in_rect(const Contour& poly, double x0, double y0, double x1, double y1) {
+    Contour c = clip_half_plane(poly, 0, x0, true);
+    c = clip_half_plane(c, 0, x1, false);
+    c = clip_half_plane(c, 1, y0, true);
+    c = clip_half_plane(c, 1, y1, false);
+    const std::vector<Contour> one{c};
+    return std::abs(signed_area(one));
+}
+
+// Expected coverage of a simple polygon on a grid, by clipping.
+std::vector<double> clipped_coverage(const Contour& poly, int w, int h, double cw, double ch) {
+    std::vector<double> out;
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            out.push_back(area_in_rect(poly, i * cw, j * ch, (i + 1) * cw, (j + 1) * ch) / (cw * ch));
+    return out;
+}
+
+// Clips `poly` to a convex polygon with positive signed_area (interior on
+// the left of each edge in these coordinates).
+Contour clip_convex(Contour poly, const Contour& convex) {
+    for (std::size_t e = 0; e < convex.size() && !poly.empty(); ++e) {
+        const Point a = convex[e], b = convex[(e + 1) % convex.size()];
+        const auto side = [&](const Point& p) {
+            return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+        };
+        Contour out;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const Point& p = poly[i];
+            const Point& q = poly[(i + 1) % poly.size()];
+            const double sp = side(p), sq = side(q);
+            if (sp >= 0) out.push_back(p);
+            if ((sp >= 0) != (sq >= 0)) {
+                const double t = sp / (sp - sq);
+                out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+            }
+        }
+        poly = std::move(out);
+    }
+    return poly;
+}
+
+// Nonzero coverage per cell by sampling: an independent, approximate check
+// for shapes whose exact union is hard to compute another way.
+std::vector<double> sampled_coverage(std::span<const Contour> contours, int w, int h, double cw, int n) {
+    std::vector<double> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0.0);
+    std::vector<std::pair<double, int>> crossings;
+    for (int j = 0; j < h; ++j)
+        for (int sy = 0; sy < n; ++sy) {
+            const double y = j + (sy + 0.5) / n;
+            crossings.clear();
+            for (const Contour& c : contours)
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    const Point a = c[i], b = c[(i + 1) % c.size()];
+                    if ((a.y <= y) != (b.y <= y))
+                        crossings.push_back(
+                            {a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y), b.y > a.y ? 1 : -1});
+                }
+            std::sort(crossings.begin(), crossings.end());
+            std::size_t k = 0;
+            int winding = 0;
+            for (int i = 0; i < w; ++i)
+                for (int sx = 0; sx < n; ++sx) {
+                    const double x = (i + (sx + 0.5) / n) * cw;
+                    while (k < crossings.size() && crossings[k].first <= x) winding += crossings[k++].second;
+                    if (winding != 0) out[static_cast<std::size_t>(j) * w + i] += 1.0 / (n * n);
+                }
+        }
+    return out;
+}
+
+Contour rect(double x0, double y0, double x1, double y1, bool clockwise_on_screen = true) {
+    if (clockwise_on_screen) return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
+}
+
+double overlap(double a0, double a1, double b0, double b1) {
+    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+
+// A simple, generally concave polygon: a star with random radii around (cx, cy).
+Contour random_star(std::mt19937& rng, double cx, double cy, double r_min, double r_max, int points) {
+    std::uniform_real_distribution<double> radius(r_min, r_max);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    Contour c;
+    for (int i = 0; i < points; ++i) {
+        const double angle = (i + 0.5 + jitter(rng)) * 2.0 * 3.14159265358979323846 / points;
+        const double r = radius(rng);
+        c.push_back({cx + r * std::cos(angle), cy + r * std::sin(angle)});
+    }
+    return c;
+}
+
+double total(const CoverageGrid& g) { return std::accumulate(g.coverage.begin(), g.coverage.end(), 0.0); }
+
+void expect_grids_near(const std::vector<double>& got, const std::vector<double>& want, double tol) {
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "cell " << i;
+}
+
+std::vector<std::uint8_t> read_font(const char* name) {
+    const std::string path = std::string(LUCID_DEJAVU_DIR) + "/" + name;
+    std::ifstream in(path, std::ios::binary);
+    EXPECT_TRUE(in.good()) << "missing font " << path;
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const std::vector<std::uint8_t>& dejavu_sans() {
+    static const std::vector<std::uint8_t> bytes = read_font("DejaVuSans.ttf");
+    return bytes;
+}
+
+ReferenceFont open_dejavu() {
+    std::string error;
+    auto font = ReferenceFont::open(dejavu_sans(), 0, &error);
+    if (!font) throw std::runtime_error("DejaVuSans.ttf: " + error);
+    return std::move(*font);
+}
+
+double outline_length_px(std::span<const Contour> polygons) {
+    double len = 0.0;
+    for (const Contour& c : polygons)
+        for (std::size_t i = 0; i < c.size(); ++i)
+            len += std::hypot(c[(i + 1) % c.size()].x - c[i].x, c[(i + 1) % c.size()].y - c[i].y);
+    return len;
+}
+
+// ---- Rasterizer --------------------------------------------------------------
+
+TEST(ExactCoverage, SquareAtFractionalPositionIsExactPerCell) {
+    for (double cw : {1.0, 1.0 / 3.0}) {
+        const double x0 = 1.3 * cw, x1 = 4.55 * cw, y0 = 0.25, y1 = 2.8;
+        for (bool cw_orient : {true, false}) {
+            const std::vector<Contour> poly{rect(x0, y0, x1, y1, cw_orient)};
+            const CoverageGrid g = rasterize_nonzero(poly, 7, 4, cw, 1.0);
+            ASSERT_EQ(g.width, 7);
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 7; ++i)
+                    EXPECT_NEAR(g.at(i, j),
+                                overlap(x0, x1, i * cw, (i + 1) * cw) * overlap(y0, y1, j, j + 1.0) / cw,
+                                1e-12)
+                        << i << "," << j;
+        }
+    }
+}
+
+TEST(ExactCoverage, RightTriangleCutsDiagonalCellsInHalf) {
+    const std::vector<Contour> tri{{{0, 0}, {4, 0}, {0, 4}}};
+    const CoverageGrid g = rasterize_nonzero(tri, 5, 5, 1.0, 1.0);
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i) {
+            const double want = i + j < 3 ? 1.0 : i + j == 3 ? 0.5 : 0.0;
+            EXPECT_NEAR(g.at(i, j), want, 1e-14) << i << "," << j;
+        }
+}
+
+TEST(ExactCoverage, TriangleMatchesClipping) {
+    const Contour tri{{0.2, 0.1}, {5.7, 1.3}, {2.1, 4.9}};
+    const std::vector<Contour> polys{tri};
+    const CoverageGrid g = rasterize_nonzero(polys, 7, 6, 1.0, 1.0);
+    expect_grids_near(g.coverage, clipped_coverage(tri, 7, 6, 1.0, 1.0), 1e-12);
+}
+
+TEST(ExactCoverage, RandomConcavePolygonsMatchClippingAndShoelace) {
+    std::mt19937 rng(12345);
+    for (int trial = 0; trial < 40; ++trial) {
+        const double cw = trial % 2 ? 1.0 / 3.0 : 1.0;
+        const int w = static_cast<int>(std::lround(12 / cw)), h = 12;
+        const Contour star = random_star(rng, 6.0, 6.0, 1.0, 5.5, 5 + trial % 20);
+        const std::vector<Contour> polys{star};
+        const CoverageGrid g = rasterize_nonzero(polys, w, h, cw, 1.0);
+        expect_grids_near(g.coverage, clipped_coverage(star, w, h, cw, 1.0), 1e-11);
+        const double area = std::abs(signed_area(polys));
+        EXPECT_NEAR(total(g) * cw, area, 1e-9 * area);
+    }
+}
+
+TEST(ExactCoverage, HoleIsSubtracted) {
+    const Contour outer = rect(0.5, 0.5, 5.5, 5.25, true);
+    const Contour inner = rect(1.75, 1.6, 4.2, 3.9, false);  // opposite direction
+    const std::vector<Contour> polys{outer, inner};
+    const CoverageGrid g = rasterize_nonzero(polys, 6, 6, 1.0, 1.0);
+    const auto o = clipped_coverage(outer, 6, 6, 1.0, 1.0);
+    const auto in = clipped_coverage(inner, 6, 6, 1.0, 1.0);
+    for (std::size_t i = 0; i < o.size(); ++i) EXPECT_NEAR(g.coverage[i], o[i] - in[i], 1e-12) << i;
+    EXPECT_NEAR(total(g), std::abs(signed_area(polys)), 1e-9);
+}
+
+TEST(ExactCoverage, SameDirectionOverlapIsTheUnion) {
+    // The two squares overlap inside partially covered cells, where summing
+    // signed areas would count the overlap twice.
+    const double a[4] = {0.3, 0.2, 2.6, 2.45}, b[4] = {0.9, 0.7, 3.4, 3.1};
+    const std::vector<Contour> polys{rect(a[0], a[1], a[2], a[3]), rect(b[0], b[1], b[2], b[3])};
+    const CoverageGrid g = rasterize_nonzero(polys, 4, 4, 1.0, 1.0);
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const double ca = overlap(a[0], a[2], i, i + 1.0) * overlap(a[1], a[3], j, j + 1.0);
+            const double cb = overlap(b[0], b[2], i, i + 1.0) * overlap(b[1], b[3], j, j + 1.0);
+            const double both = overlap(std::max(a[0], b[0]), std::min(a[2], b[2]), i, i + 1.0) *
+                                overlap(std::max(a[1], b[1]), std::min(a[3], b[3]), j, j + 1.0);
+            EXPECT_NEAR(g.at(i, j), ca + cb - both, 1e-12) << i << "," << j;
+        }
+}
+
+TEST(ExactCoverage, OverlappingTrianglesAreTheirUnion) {
+    // Inclusion-exclusion over convex intersections gives the exact union.
+    std::mt19937 rng(2024);
+    std::uniform_real_distribution<double> coord(0.2, 5.8);
+    for (int trial = 0; trial < 20; ++trial) {
+        std::vector<Contour> tris;
+        while (tris.size() < 3) {
+            Contour t{{coord(rng), coord(rng)}, {coord(rng), coord(rng)}, {coord(rng), coord(rng)}};
+            const std::vector<Contour> one{t};
+            if (std::abs(signed_area(one)) < 0.5) continue;
+            if (signed_area(one) < 0) std::reverse(t.begin(), t.end());
+            tris.push_back(t);
+        }
+        const CoverageGrid g = rasterize_nonzero(tris, 6, 6, 1.0, 1.0);
+        const Contour ab = clip_convex(tris[0], tris[1]), ac = clip_convex(tris[0], tris[2]),
+                      bc = clip_convex(tris[1], tris[2]), abc = clip_convex(ab, tris[2]);
+        for (int j = 0; j < 6; ++j)
+            for (int i = 0; i < 6; ++i) {
+                const auto in_cell = [&](const Contour& c) {
+                    return c.empty() ? 0.0 : area_in_rect(c, i, j, i + 1.0, j + 1.0);
+                };
+                const double want = in_cell(tris[0]) + in_cell(tris[1]) + in_cell(tris[2]) - in_cell(ab) -
+                                    in_cell(ac) - in_cell(bc) + in_cell(abc);
+                EXPECT_NEAR(g.at(i, j), want, 1e-12) << "trial " << trial << " cell " << i << "," << j;
+            }
+    }
+}
+
+TEST(ExactCoverage, AbuttingSquaresLeaveNoSeam) {
+    const std::vector<Contour> polys{rect(0.4, 0.3, 2.37, 2.7), rect(2.37, 0.3, 3.6, 2.7)};
+    const CoverageGrid g = rasterize_nonzero(polys, 4, 3, 1.0, 1.0);
+    EXPECT_NEAR(g.at(2, 1), 1.0, 1e-15);
+    EXPECT_NEAR(g.at(1, 1), 1.0, 1e-15);
+    EXPECT_NEAR(total(g), (3.6 - 0.4) * (2.7 - 0.3), 1e-12);
+}
+
+TEST(ExactCoverage, OppositeDirectionOverlapCancels) {
+    const std::vector<Contour> polys{rect(0.3, 0.2, 2.6, 2.45, true), rect(0.9, 0.7, 3.4, 3.1, false)};
+    const CoverageGrid g = rasterize_nonzero(polys, 4, 4, 1.0, 1.0);
+    const double both = (2.6 - 0.9) * (2.45 - 0.7);
+    const double sym_diff = (2.6 - 0.3) * (2.45 - 0.2) + (3.4 - 0.9) * (3.1 - 0.7) - 2 * both;
+    EXPECT_NEAR(total(g), sym_diff, 1e-12);
+}
+
+TEST(ExactCoverage, SelfIntersectingBowtieCoversBothLobes) {
+    // Signed area is 0; nonzero fill covers both triangles.
+    const std::vector<Contour> bowtie{{{0, 0}, {4, 4}, {4, 0}, {0, 4}}};
+    EXPECT_NEAR(signed_area(bowtie), 0.0, 1e-15);
+    const CoverageGrid g = rasterize_nonzero(bowtie, 4, 4, 1.0, 1.0);
+    EXPECT_NEAR(total(g), 8.0, 1e-12);
+    // Left lobe: x < min(y, 4 - y); right lobe: x > max(y, 4 - y).
+    EXPECT_NEAR(g.at(0, 0), 0.5, 1e-12);
+    EXPECT_NEAR(g.at(0, 1), 1.0, 1e-12);
+    EXPECT_NEAR(g.at(1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(g.at(1, 1), 0.5, 1e-12);
+    EXPECT_NEAR(g.at(3, 0), 0.5, 1e-12);
+    EXPECT_NEAR(g.at(3, 2), 1.0, 1e-12);
+}
+
+TEST(ExactCoverage, WholeColumnTranslationShiftsCoverage) {
+    std::mt19937 rng(7);
+    const double cw = 1.0 / 3.0;
+    const Contour star = random_star(rng, 3.0, 3.0, 0.5, 2.2, 17);
+    for (int k : {1, 2, 5}) {
+        Contour moved = star;
+        for (Point& p : moved) p.x += k * cw;
+        const std::vector<Contour> a{star}, b{moved};
+        const CoverageGrid ga = rasterize_nonzero(a, 30, 6, cw, 1.0);
+        const CoverageGrid gb = rasterize_nonzero(b, 30, 6, cw, 1.0);
+        for (int j = 0; j < 6; ++j) {
+            for (int i = 0; i < k; ++i) EXPECT_EQ(gb.at(i, j), 0.0);
+            for (int i = 0; i + k < 30; ++i) EXPECT_NEAR(gb.at(i + k, j), ga.at(i, j), 1e-12);
+        }
+    }
+}
+
+TEST(ExactCoverage, GeometryOutsideTheGridIsClipped) {
+    std::mt19937 rng(99);
+    const Contour star = random_star(rng, 0.5, 3.5, 1.0, 4.0, 23);  // crosses all four edges
+    const std::vector<Contour> polys{star};
+    const CoverageGrid g = rasterize_nonzero(polys, 5, 5, 1.0, 1.0);
+    expect_grids_near(g.coverage, clipped_coverage(star, 5, 5, 1.0, 1.0), 1e-11);
+    const std::vector<Contour> far{rect(-10, -3, -5, 9)};
+    EXPECT_EQ(total(rasterize_nonzero(far, 5, 5, 1.0, 1.0)), 0.0);
+    const std::vector<Contour> around{rect(-10, -3, 50, 90)};  // edges outside, cells inside
+    EXPECT_NEAR(total(rasterize_nonzero(around, 5, 5, 1.0, 1.0)), 25.0, 1e-12);
+}
+
+TEST(ExactCoverage, RejectsBadInputAndToleratesDegenerateContours) {
+    const std::vector<Contour> nan{{{0, 0}, {std::nan(""), 1}, {1, 1}}};
+    EXPECT_TRUE(rasterize_nonzero(nan, 4, 4, 1, 1).coverage.empty());
+    const std::vector<Contour> inf{{{0, 0}, {std::numeric_limits<double>::infinity(), 1}, {1, 1}}};
+    EXPECT_TRUE(rasterize_nonzero(inf, 4, 4, 1, 1).coverage.empty());
+    const std::vector<Contour> huge{{{0, 0}, {1e13, 1}, {1, 1}}};
+    EXPECT_TRUE(rasterize_nonzero(huge, 4, 4, 1, 1).coverage.empty());
+    const std::vector<Contour> ok{rect(0, 0, 1, 1)};
+    EXPECT_TRUE(rasterize_nonzero(ok, 0, 4, 1, 1).coverage.empty());
+    EXPECT_TRUE(rasterize_nonzero(ok, 4, -1, 1, 1).coverage.empty());
+    EXPECT_TRUE(rasterize_nonzero(ok, 4, 4, 0, 1).coverage.empty());
+    EXPECT_TRUE(rasterize_nonzero(ok, 4, 4, 1, std::nan("")).coverage.empty());
+    EXPECT_TRUE(rasterize_nonzero(ok, 1 << 20, 1 << 20, 1, 1).coverage.empty());
+    const std::vector<Contour> degenerate{{}, {{1, 1}}, {{0, 0}, {3, 3}}, {{0, 1}, {2, 1}, {3, 1}}};
+    const CoverageGrid g = rasterize_nonzero(degenerate, 4, 4, 1, 1);
+    ASSERT_EQ(g.coverage.size(), 16u);
+    EXPECT_EQ(total(g), 0.0);
+}
+
+// ---- Flattening and outline area ----------------------------------------------
+
+double distance_to_polyline(Point p, const Contour& poly) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+        const Point a = poly[i], b = poly[i + 1];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double len2 = dx * dx + dy * dy;
+        const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy));
+    }
+    return best;
+}
+
+TEST(Flattening, CurvesStayWithinTolerance) {
+    const OutlineSegment quad{OutlineSegment::Kind::quadratic, {0, 0}, {7, 13}, {}, {15, 1}};
+    const OutlineSegment cubic{OutlineSegment::Kind::cubic, {0, 0}, {2, 14}, {20, -9}, {11, 6}};
+    for (const OutlineSegment& s : {quad, cubic}) {
+        for (double tol : {1e-2, flatten_tolerance_px}) {
+            Contour poly{s.p0};
+            flatten_segment(s, tol, poly);
+            EXPECT_GT(poly.size(), 3u);
+            EXPECT_EQ(poly.back().x, s.p1.x);
+            EXPECT_EQ(poly.back().y, s.p1.y);
+            for (int i = 0; i <= 2000; ++i) {
+                const double t = i / 2000.0, u = 1 - t;
+                const Point p = s.kind == OutlineSegment::Kind::quadratic
+                                    ? Point{u * u * s.p0.x + 2 * u * t * s.c0.x + t * t * s.p1.x,
+                                            u * u * s.p0.y + 2 * u * t * s.c0.y + t * t * s.p1.y}
+                                    : Point{u * u * u * s.p0.x + 3 * u * u * t * s.c0.x +
+                                                3 * u * t * t * s.c1.x + t * t * t * s.p1.x,
+                                            u * u * u * s.p0.y + 3 * u * u * t * s.c0.y +
+                                                3 * u * t * t * s.c1.y + t * t * t * s.p1.y};
+                ASSERT_LE(distance_to_polyline(p, poly), tol * (1 + 1e-9));
+            }
+        }
+    }
+    Contour line{{0, 0}};
+    flatten_segment({OutlineSegment::Kind::line, {0, 0}, {}, {}, {3, 4}}, flatten_tolerance_px, line);
+    EXPECT_EQ(line.size(), 2u);
+}
+
+TEST(Flattening, OutlineAreaIsExactForCurves) {
+    // A quadratic "circle" of four arcs, and a cubic one: the closed-form area
+    // must match a very fine polygon's shoelace area.
+    const auto quad = [](Point a, Point c, Point b) {
+        return OutlineSegment{OutlineSegment::Kind::quadratic, a, c, {}, b};
+    };
+    const std::vector<OutlineContour> q{{quad({1, 0}, {1, 1}, {0, 1}), quad({0, 1}, {-1, 1}, {-1, 0}),
+                                         quad({-1, 0}, {-1, -1}, {0, -1}), quad({0, -1}, {1, -1}, {1, 0})}};
+    const double k = 0.5522847498;
+    const auto cub = [](Point a, Point c0, Point c1, Point b) {
+        return OutlineSegment{OutlineSegment::Kind::cubic, a, c0, c1, b};
+    };
+    const std::vector<OutlineContour> c{
+        {cub({1, 0}, {1, k}, {k, 1}, {0, 1}), cub({0, 1}, {-k, 1}, {-1, k}, {-1, 0}),
+         cub({-1, 0}, {-1, -k}, {-k, -1}, {0, -1}), cub({0, -1}, {k, -1}, {1, -k}, {1, 0})}};
+    for (const auto* outline : {&q, &c}) {
+        const double exact = outline_signed_area(*outline);
+        const auto fine = flatten_outline(*outline, {1.0, 0.0, 0.0}, 1e-9);
+        EXPECT_NEAR(-signed_area(fine), exact, 1e-8);  // the placement flips y
+    }
+    EXPECT_NEAR(outline_signed_area(q), 2.0 + 4.0 / 3.0, 1e-14);  // diamond plus 4 parabolic segments
+}
+
+// ---- Font outlines ---------------------------------------------------------------
+
+TEST(ReferenceFont, OutlinesMatchStbWithinItsHalfUnitRounding) {
+    // stb_truetype floors implied on-curve points to whole units; our reader
+    // keeps the half. Segment structure must agree exactly; coordinates within
+    // 0.5 unit (DejaVu Sans has no scaled composites, which stb truncates).
+    const ReferenceFont font = open_dejavu();
+    stbtt_fontinfo info;
+    ASSERT_TRUE(stbtt_InitFont(&info, dejavu_sans().data(), 0));
+    std::size_t differing = 0, compared = 0;
+    double worst = 0.0;
+    for (int glyph = 0; glyph < font.glyph_count(); ++glyph) {
+        const auto outline = font.outline(glyph);
+        ASSERT_TRUE(outline) << glyph;
+        stbtt_vertex* raw = nullptr;
+        const int n = stbtt_GetGlyphShape(&info, glyph, &raw);
+        const auto free_shape = [&info](stbtt_vertex* p) { stbtt_FreeShape(&info, p); };
+        const std::unique_ptr<stbtt_vertex, decltype(free_shape)> v(raw, free_shape);
+        std::vector<OutlineSegment> flat;
+        std::size_t moves = 0;
+        for (const OutlineContour& contour : *outline)
+            flat.insert(flat.end(), contour.begin(), contour.end());
+        std::size_t k = 0;
+        for (int i = 0; i < n; ++i) {
+            if (v.get()[i].type == STBTT_vmove) {
+                // stb keeps one-point contours (a move and a line onto itself);
+                // they bound nothing and the reader drops them.
+                const bool single = (i + 2 >= n || v.get()[i + 2].type == STBTT_vmove) && i + 1 < n &&
+                                    v.get()[i + 1].x == v.get()[i].x && v.get()[i + 1].y == v.get()[i].y;
+                if (single) {
+                    ++i;
+                    continue;
+                }
+                ++moves;
+                continue;
+            }
+            ASSERT_LT(k, flat.size()) << "glyph " << glyph;
+            const OutlineSegment& s = flat[k++];
+            EXPECT_EQ(s.kind == OutlineSegment::Kind::quadratic, v.get()[i].type == STBTT_vcurve) << glyph;
+            const double d =
+                std::max({std::abs(s.p1.x - v.get()[i].x), std::abs(s.p1.y - v.get()[i].y),
+                          v.get()[i].type == STBTT_vcurve ? std::abs(s.c0.x - v.get()[i].cx) : 0.0,
+                          v.get()[i].type == STBTT_vcurve ? std::abs(s.c0.y - v.get()[i].cy) : 0.0});
+            worst = std::max(worst, d);
+            differing += d > 0.0;
+            ++compared;
+        }
+        EXPECT_EQ(k, flat.size()) << "glyph " << glyph;
+        EXPECT_EQ(moves, outline->size()) << "glyph " << glyph;
+    }
+    RecordProperty("segments_compared", std::to_string(compared));
+    RecordProperty("segments_stb_rounded", std::to_string(differing));
+    RecordProperty("worst_difference_units", std::to_string(worst));
+    EXPECT_GT(compared, 10000u);
+    EXPECT_GT(differing, 0u);  // the rounding this reader exists to avoid
+    EXPECT_LE(worst, 0.5);
+}
+
+TEST(ReferenceFont, RejectsBadFiles) {
+    std::string error;
+    EXPECT_FALSE(ReferenceFont::open({}, 0, &error));
+    EXPECT_FALSE(error.empty());
+    const std::vector<std::uint8_t> junk(64, 0x5a);
+    EXPECT_FALSE(ReferenceFont::open(junk, 0, &error));
+    std::vector<std::uint8_t> truncated(dejavu_sans().begin(), dejavu_sans().begin() + 4096);
+    EXPECT_FALSE(ReferenceFont::open(truncated, 0, &error));
+    EXPECT_FALSE(ReferenceFont::open(dejavu_sans(), 1, &error));
+    EXPECT_FALSE(ReferenceFont::open(dejavu_sans(), -1, &error));
+    const ReferenceFont font = open_dejavu();
+    EXPECT_FALSE(font.outline(-1));
+    EXPECT_FALSE(font.outline(font.glyph_count()));
+    EXPECT_EQ(font.advance_units(font.glyph_count()), 0);
+    EXPECT_EQ(font.glyph_index(0x110000), 0);
+}
+
+TEST(ReferenceGlyph, LetterOCoverageEqualsItsOutlineArea) {
+    const ReferenceFont font = open_dejavu();
+    const int glyph = font.glyph_index(U'o');
+    const double size = 24.0, scale = size / font.units_per_em();
+    const double origin_x = 3.37, baseline = 22.61;
+    const auto outline = font.outline(glyph);
+    ASSERT_TRUE(outline);
+    ASSERT_EQ(outline->size(), 2u);  // outer and counter
+    const auto polygons = flatten_outline(*outline, {scale, origin_x, baseline});
+    const double polygon_area = std::abs(signed_area(polygons));
+    const double curve_area = std::abs(outline_signed_area(*outline)) * scale * scale;
+
+    const CoverageGrid g =
+        reference_glyph_coverage(font, glyph, size, origin_x, baseline, 3 * 24, 30, 1.0 / 3.0, 1.0);
+    ASSERT_EQ(g.coverage.size(), 72u * 30u);
+    const double covered = total(g) / 3.0;  // cells are 1/3 px^2
+    EXPECT_NEAR(covered, polygon_area, 1e-9 * polygon_area);
+    // Flattening: each chord lies within the tolerance of its arc, and the
+    // area between them is at most 2/3 * tolerance * chord length.
+    EXPECT_LE(std::abs(curve_area - polygon_area),
+              2.0 / 3.0 * flatten_tolerance_px * outline_length_px(polygons));
+    EXPECT_NE(curve_area, polygon_area);
+    EXPECT_GT(polygon_area, 50.0);  // sanity: an 'o' at 24 px is a sizeable blob
+
+    // Per cell: the two contours don't overlap, so the coverage is the signed
+    // sum of each contour clipped to the cell.
+    double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9;
+    for (const Contour& c : polygons)
+        for (const Point& p : c) {
+            x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
+            y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+        }
+    for (int j = 0; j < 30; ++j)
+        for (int i = 0; i < 72; ++i) {
+            const Contour cell = rect(i / 3.0, j, (i + 1) / 3.0, j + 1.0);
+            double want = 0.0;
+            if ((i + 1) / 3.0 > x_lo && i / 3.0 < x_hi && j + 1.0 > y_lo && j < y_hi)
+                for (const Contour& c : polygons) {
+                    const std::vector<Contour> one{clip_convex(c, cell)};
+                    want += signed_area(one);
+                }
+            EXPECT_NEAR(g.at(i, j), std::abs(want) * 3.0, 1e-9) << i << "," << j;
+        }
+}
+
+TEST(ReferenceGlyph, OverlappingComponentsAreCoveredOnce) {
+    // DejaVu Sans builds U+00C7 from C and a cedilla that overlap: summing
+    // signed areas would count the overlap twice.
+    const ReferenceFont font = open_dejavu();
+    const double size = 16.0, scale = size / font.units_per_em();
+    const auto outline = font.outline(font.glyph_index(U'\u00C7'));
+    ASSERT_TRUE(outline);
+    const auto polygons = flatten_outline(*outline, {scale, 1.3, 14.6});
+    const CoverageGrid g = rasterize_nonzero(polygons, 42, 20, 1.0 / 3.0, 1.0);
+    const double covered = total(g) / 3.0;
+    EXPECT_LT(covered, std::abs(signed_area(polygons)) - 0.05);
+    const auto sampled = sampled_coverage(polygons, 42, 20, 1.0 / 3.0, 64);
+    expect_grids_near(g.coverage, sampled, 0.02);  // 64 x 64 samples per cell
+    EXPECT_NEAR(covered, std::accumulate(sampled.begin(), sampled.end(), 0.0) / 3.0, 0.01);
+}
+
+// ---- Layout -----------------------------------------------------------------------
+
+TEST(ReferenceLayout, AdvancesAndKerningAreUnrounded) {
+    const ReferenceFont font = open_dejavu();
+    const double size = 15.3, scale = size / font.units_per_em();
+    const auto plain = layout_reference_line(font, U"AVAT", size, 1.25, false);
+    const auto kerned = layout_reference_line(font, U"AVAT", size, 1.25, true);
+    ASSERT_EQ(plain.size(), 4u);
+    const int a = font.glyph_index(U'A'), v = font.glyph_index(U'V');
+    EXPECT_EQ(plain[0].origin_x, 1.25);
+    EXPECT_DOUBLE_EQ(plain[1].origin_x, 1.25 + font.advance_units(a) * scale);
+    const int kern = font.kerning_units(a, v);
+    EXPECT_LT(kern, 0);  // DejaVu Sans kerns "AV"
+    EXPECT_DOUBLE_EQ(kerned[1].origin_x, 1.25 + (font.advance_units(a) + kern) * scale);
+    EXPECT_TRUE(layout_reference_line(font, U"", size, 0, true).empty());
+}
+
+// ---- LCD filter, sRGB, blending -------------------------------------------------------
+
+TEST(LcdFilter, ImpulseSumAndFullRun) {
+    std::vector<double> impulse(11, 0.0);
+    impulse[5] = 1.0;
+    const auto out = lcd_filter_rows(impulse, 11);
+    for (int k = -2; k <= 2; ++k)
+        EXPECT_EQ(out[static_cast<std::size_t>(5 + k)], lcd_filter_weights[static_cast<std::size_t>(k + 2)]);
+    EXPECT_NEAR(std::accumulate(out.begin(), out.end(), 0.0), 1.0, 1e-15);
+
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> rows(60, 0.0);  // two rows of 30
+    for (std::size_t i : {4u, 5u, 9u, 20u, 25u, 34u, 40u, 55u})
+        rows[i] = u(rng);  // >= 2 from each row's ends
+    const auto f = lcd_filter_rows(rows, 30);
+    EXPECT_NEAR(std::accumulate(f.begin(), f.end(), 0.0), std::accumulate(rows.begin(), rows.end(), 0.0),
+                1e-14);
+    EXPECT_EQ(f[29], 0.0);  // nothing leaks across rows
+    EXPECT_EQ(f[30], 0.0);
+
+    const std::vector<double> full(12, 1.0);
+    const auto g = lcd_filter_rows(full, 12);
+    for (std::size_t i = 2; i < 10; ++i) EXPECT_NEAR(g[i], 1.0, 1e-15);
+    EXPECT_NEAR(g[0], (86 + 77 + 8) / 256.0, 1e-15);  // zeros beyond the row
+    EXPECT_NEAR(g[1], (77 + 86 + 77 + 8) / 256.0, 1e-15);
+    EXPECT_TRUE(lcd_filter_rows(full, 5).empty());
+    EXPECT_TRUE(lcd_filter_rows(full, 0).empty());
+}
+
+TEST(Srgb, RoundTripAndKnownValues) {
+    for (int code = 0; code < 256; ++code) {
+        const double v = code / 255.0;
+        EXPECT_NEAR(linear_to_srgb(srgb_to_linear(v)), v, 1e-12) << code;
+    }
+    EXPECT_EQ(srgb_to_linear(0.0), 0.0);
+    EXPECT_NEAR(srgb_to_linear(1.0), 1.0, 1e-15);
+    EXPECT_NEAR(srgb_to_linear(0.5), 0.21404114048223255, 1e-15);
+    EXPECT_NEAR(srgb_to_linear(0.04045), 0.04045 / 12.92, 1e-17);
+    EXPECT_NEAR(linear_to_srgb(0.0031308), 0.0031308 * 12.92, 1e-17);
+    // The two pieces meet (to the standard's 1e-7 precision) at the threshold.
+    EXPECT_NEAR(std::pow((0.04045 + 0.055) / 1.055, 2.4), 0.04045 / 12.92, 1e-8);
+    // Not a 2.2 gamma.
+    EXPECT_GT(std::abs(srgb_to_linear(0.2) - std::pow(0.2, 2.2)), 1e-3);
+}
+
+TEST(Blend, ZeroAndFullCoverage) {
+    const ReferenceColor fg{0.2, 0.6, 0.9, 0.75}, bg{0.95, 0.4, 0.1, 0.5};
+    const auto none = blend_pixel(fg, bg, ReferenceBlend::perceptual, {0, 0, 0});
+    EXPECT_EQ(none[0], 0.95 * 0.5);  // premultiplied background, exactly
+    EXPECT_EQ(none[1], 0.4 * 0.5);
+    EXPECT_EQ(none[2], 0.1 * 0.5);
+    EXPECT_EQ(none[3], 0.5);
+    const ReferenceColor opaque_bg{0.95, 0.4, 0.1, 1.0};
+    const auto none_linear = blend_pixel(fg, opaque_bg, ReferenceBlend::linear_light, {0, 0, 0});
+    EXPECT_NEAR(none_linear[0], 0.95, 1e-14);
+    EXPECT_NEAR(none_linear[1], 0.4, 1e-14);
+    EXPECT_NEAR(none_linear[2], 0.1, 1e-14);
+    EXPECT_EQ(none_linear[3], 1.0);
+
+    const auto full = blend_pixel(fg, bg, ReferenceBlend::perceptual, {1, 1, 1});
+    EXPECT_NEAR(full[0], 0.2 * 0.75 + 0.95 * 0.5 * 0.25, 1e-15);
+    EXPECT_NEAR(full[3], 0.75 + 0.5 * 0.25, 1e-15);
+    const ReferenceColor solid{0.2, 0.6, 0.9, 1.0};
+    const auto cover = blend_pixel(solid, bg, ReferenceBlend::perceptual, {1, 1, 1});
+    EXPECT_EQ(cover[0], 0.2);
+    EXPECT_EQ(cover[3], 1.0);
+    const auto full_linear = blend_pixel(fg, opaque_bg, ReferenceBlend::linear_light, {1, 1, 1});
+    EXPECT_NEAR(full_linear[1], linear_to_srgb(srgb_to_linear(0.6) * 0.75 + srgb_to_linear(0.4) * 0.25),
+                1e-15);
+
+    // Per channel: each channel sees only its own coverage; alpha the mean.
+    const auto split = blend_pixel({0, 0, 0, 1}, {1, 1, 1, 1}, ReferenceBlend::perceptual, {1.0, 0.5, 0.0});
+    EXPECT_EQ(split[0], 0.0);
+    EXPECT_EQ(split[1], 0.5);
+    EXPECT_EQ(split[2], 1.0);
+    EXPECT_EQ(split[3], 1.0);
+}
+
+// ---- Whole renderer -------------------------------------------------------------------
+
+TEST(ReferenceRender, BlankTextIsTheBackground) {
+    ReferenceTextOptions o;
+    o.size_px = 16;
+    o.baseline_y = 12;
+    o.background = {0.3, 0.5, 0.7, 1.0};
+    for (std::u32string_view text : {std::u32string_view(U""), std::u32string_view(U"   ")}) {
+        const ReferenceImage img = render_reference_text(dejavu_sans(), 0, text, o, 10, 16);
+        ASSERT_EQ(img.rgba.size(), 10u * 16u * 4u);
+        for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+            EXPECT_EQ(img.rgba[i], 0.3);
+            EXPECT_EQ(img.rgba[i + 1], 0.5);
+            EXPECT_EQ(img.rgba[i + 2], 0.7);
+            EXPECT_EQ(img.rgba[i + 3], 1.0);
+        }
+    }
+}
+
+TEST(ReferenceRender, RejectsBadInput) {
+    ReferenceTextOptions good;
+    good.baseline_y = 12;
+    const auto rejected = [&](const ReferenceTextOptions& o, int w = 10, int h = 16) {
+        std::string error;
+        const ReferenceImage img = render_reference_text(dejavu_sans(), 0, U"Ag", o, w, h, &error);
+        return img.width == 0 && img.height == 0 && img.rgba.empty() && !error.empty();
+    };
+    EXPECT_FALSE(rejected(good));
+    const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+    for (double bad : {nan, inf, -1.0, 0.0, 1e6}) {
+        ReferenceTextOptions o = good;
+        o.size_px = bad;
+        EXPECT_TRUE(rejected(o)) << bad;
+    }
+    for (double bad : {nan, inf, -inf}) {
+        ReferenceTextOptions o = good;
+        o.pen_x = bad;
+        EXPECT_TRUE(rejected(o));
+        o = good;
+        o.baseline_y = bad;
+        EXPECT_TRUE(rejected(o));
+        o = good;
+        o.foreground.g = bad;
+        EXPECT_TRUE(rejected(o));
+        o = good;
+        o.background.a = bad;
+        EXPECT_TRUE(rejected(o));
+    }
+    ReferenceTextOptions o = good;
+    o.foreground.r = 1.5;
+    EXPECT_TRUE(rejected(o));
+    EXPECT_TRUE(rejected(good, 0, 16));
+    EXPECT_TRUE(rejected(good, 10, -2));
+    EXPECT_TRUE(rejected(good, 1 << 20, 16));
+    std::string error;
+    const std::vector<std::uint8_t> junk(100, 1);
+    EXPECT_TRUE(render_reference_text(junk, 0, U"A", good, 4, 4, &error).rgba.empty());
+    EXPECT_NE(error.find("font"), std::string::npos);
+}
+
+TEST(ReferenceRender, InkEqualsGlyphArea) {
+    // Black on white, perceptual: 1 - out_k is the filtered coverage, and the
+    // filter preserves the sum away from the image's edges, so the total ink
+    // is the glyph's area in subpixel cells.
+    const ReferenceFont font = open_dejavu();
+    ReferenceTextOptions o;
+    o.size_px = 24;
+    o.pen_x = 4.41;
+    o.baseline_y = 21.3;
+    const ReferenceImage img = render_reference_text(font, U"o", o, 24, 28);
+    ASSERT_EQ(img.rgba.size(), 24u * 28u * 4u);
+    double ink = 0.0;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4)
+        for (std::size_t k = 0; k < 3; ++k) ink += 1.0 - img.rgba[i + k];
+    const auto polygons = flatten_outline(*font.outline(font.glyph_index(U'o')),
+                                          {o.size_px / font.units_per_em(), o.pen_x, o.baseline_y});
+    EXPECT_NEAR(ink / 3.0, std::abs(signed_area(polygons)), 1e-9 * ink);
+}
+
+TEST(ReferenceRender, ThirdPixelShiftMovesOneSubpixel) {
+    const ReferenceFont font = open_dejavu();
+    ReferenceTextOptions o;
+    o.size_px = 13;
+    o.pen_x = 2.1;
+    o.baseline_y = 11.7;
+    for (bool filter : {false, true}) {
+        o.lcd_filter = filter;
+        ReferenceTextOptions shifted = o;
+        shifted.pen_x += 1.0 / 3.0;
+        const ReferenceImage a = render_reference_text(font, U"ae", o, 20, 15);
+        const ReferenceImage b = render_reference_text(font, U"ae", shifted, 20, 15);
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        // Colour channel of subpixel s: pixel s / 3, channel s % 3.
+        const auto sub = [](const ReferenceImage& img, int row, int s) {
+            return img.rgba[(static_cast<std::size_t>(row) * 20 + static_cast<std::size_t>(s / 3)) * 4 +
+                            static_cast<std::size_t>(s % 3)];
+        };
+        for (int row = 0; row < 15; ++row)
+            for (int s = 0; s + 1 < 60; ++s)
+                EXPECT_NEAR(sub(b, row, s + 1), sub(a, row, s), 1e-12) << row << "," << s;
+    }
+}
+
+TEST(ReferenceRender, GrayscaleUsesOneCoveragePerPixel) {
+    ReferenceTextOptions o;
+    o.size_px = 16;
+    o.pen_x = 1.6;
+    o.baseline_y = 13;
+    o.subpixel = false;
+    o.foreground = {0.1, 0.3, 0.8, 1.0};
+    o.background = {1, 1, 0.9, 1};
+    o.blend = ReferenceBlend::linear_light;
+    const ReferenceImage img = render_reference_text(dejavu_sans(), 0, U"Wg", o, 30, 18);
+    ASSERT_FALSE(img.rgba.empty());
+    bool inked = false;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+        // Same coverage in each channel: (out - bg) / (fg - bg) agrees in linear light.
+        const double cr = (srgb_to_linear(img.rgba[i]) - 1.0) / (srgb_to_linear(0.1) - 1.0);
+        const double cb = (srgb_to_linear(img.rgba[i + 2]) - srgb_to_linear(0.9)) /
+                          (srgb_to_linear(0.8) - srgb_to_linear(0.9));
+        EXPECT_NEAR(cr, cb, 1e-9);
+        inked = inked || cr > 0.5;
+    }
+    EXPECT_TRUE(inked);
+}
+
+TEST(ReferenceRender, FortyCharacterLineIsFast) {
+    const std::u32string text = U"The quick brown fox jumps over lazy dogs!";
+    ASSERT_GE(text.size(), 40u);
+    ReferenceTextOptions o;
+    o.size_px = 16;
+    o.pen_x = 0.37;
+    o.baseline_y = 14;
+    const std::vector<std::uint8_t>& bytes = dejavu_sans();  // read the file before timing
+    const auto start = std::chrono::steady_clock::now();
+    const ReferenceImage img = render_reference_text(bytes, 0, text, o, 340, 20);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_FALSE(img.rgba.empty());
+    RecordProperty("render_seconds", std::to_string(seconds));
+    EXPECT_LT(seconds, 10.0);  // a hang guard, not a benchmark
+    const auto stats = compare_with_reference(img, quantize_rgba8(img), o);
+    ASSERT_TRUE(stats);
+    EXPECT_GT(stats->pixels, 500u);
+    EXPECT_LE(stats->max_abs, 0.5 + 1e-9);  // 8-bit rounding is all that is left
+}
+
+// ---- Error statistics --------------------------------------------------------------
+
+TEST(ErrorStats, IdenticalImagesHaveZeroErrorAndInfinitePsnr) {
+    ReferenceTextOptions o;  // black on opaque white
+    ReferenceImage ref{3, 2, {}};
+    std::vector<std::uint8_t> img;
+    for (int p = 0; p < 6; ++p)
+        for (int k = 0; k < 4; ++k) {
+            const int level = k == 3 ? 255 : (p * 37 + k * 11) % 256;
+            ref.rgba.push_back(level / 255.0);
+            img.push_back(static_cast<std::uint8_t>(level));
+        }
+    const auto stats = compare_with_reference(ref, img, o);
+    ASSERT_TRUE(stats);
+    EXPECT_EQ(stats->mean_abs, 0.0);
+    EXPECT_EQ(stats->max_abs, 0.0);
+    EXPECT_EQ(stats->psnr_db, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(stats->pixels, 6u);  // none is pure white
+
+    // Only the pixels the text touches count: make one a background pixel.
+    std::fill(ref.rgba.begin(), ref.rgba.begin() + 4, 1.0);
+    std::fill(img.begin(), img.begin() + 4, std::uint8_t{255});
+    img[4] = static_cast<std::uint8_t>(img[4] + 3);  // pixel 1, red: 3 levels off
+    const auto off = compare_with_reference(ref, img, o);
+    ASSERT_TRUE(off);
+    EXPECT_EQ(off->pixels, 5u);
+    EXPECT_NEAR(off->max_abs, 3.0, 1e-9);
+    EXPECT_NEAR(off->mean_abs, 3.0 / 15.0, 1e-9);
+    EXPECT_NEAR(off->psnr_db, 10 * std::log10(255.0 * 255.0 / (9.0 / 15.0)), 1e-9);
+
+    // A stray mark where the reference is background counts too.
+    img[0] = 200;
+    EXPECT_EQ(compare_with_reference(ref, img, o)->pixels, 6u);
+
+    EXPECT_FALSE(compare_with_reference(ref, std::span(img).first(8), o));
+    const ReferenceImage blank{2, 2, std::vector<double>(16, 1.0)};
+    const auto none = compare_with_reference(blank, std::vector<std::uint8_t>(16, 255), o);
+    ASSERT_TRUE(none);
+    EXPECT_EQ(none->pixels, 0u);
+    EXPECT_EQ(none->psnr_db, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace

@@ -1,0 +1,218 @@
+#include "text/glyph_cache.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "support/test_fonts.hpp"
+
+// Every heap allocation of this test binary is counted, so a test can prove
+// that a code path allocates nothing.
+namespace {
+std::atomic<std::size_t> heap_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+    ++heap_allocations;
+    if (void* p = std::malloc(size ? size : 1)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace lucid;
+
+namespace {
+
+// One glyph under different flatness values: distinct keys whose bitmaps
+// all have the same box, so a freed entry makes room for exactly one other.
+RasterSettings variant(int i) {
+    RasterSettings s;
+    s.curve_flatness_px = 0.05 + 0.01 * i;
+    return s;
+}
+
+std::vector<std::uint8_t> read_back(const GlyphAtlas& atlas, const AtlasRect& r) {
+    std::vector<std::uint8_t> out;
+    const auto px = atlas.pixels();
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        const auto row = px.begin() + (static_cast<std::ptrdiff_t>(y) * atlas.width() + r.x) * 3;
+        out.insert(out.end(), row, row + r.width * 3);
+    }
+    return out;
+}
+
+class GlyphCacheTest : public ::testing::Test {
+protected:
+    const Font font = test::load_font(test::dejavu_sans());
+    const GlyphId o = font.glyph_for(U'o');
+
+    // How many variants of 'o' at 16 px one 64x64 atlas holds.
+    int capacity() {
+        GlyphAtlas atlas(64, 64, 64);
+        GlyphCache cache(atlas);
+        int n = 0;
+        while (cache.get_or_insert(font, o, 16, variant(n))) ++n;
+        return n;
+    }
+};
+
+}  // namespace
+
+TEST_F(GlyphCacheTest, AHitAllocatesNothing) {
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    std::vector<GlyphId> glyphs;
+    for (char32_t c : std::u32string(U"The quick brown fox, 0123456789")) glyphs.push_back(font.glyph_for(c));
+    const std::size_t at_start = heap_allocations;
+    for (GlyphId g : glyphs) ASSERT_TRUE(cache.get_or_insert(font, g, 14.5));
+    EXPECT_GT(heap_allocations - at_start, 0u);  // misses do allocate: the counter works
+
+    const std::size_t before = heap_allocations;
+    bool all_ok = true;
+    for (int frame = 0; frame < 10; ++frame) {
+        cache.begin_frame();
+        for (GlyphId g : glyphs) all_ok &= cache.get_or_insert(font, g, 14.5).ok();
+    }
+    const std::size_t allocated = heap_allocations - before;
+    EXPECT_TRUE(all_ok);
+    EXPECT_EQ(allocated, 0u);
+    EXPECT_EQ(cache.stats().misses, cache.size());  // nothing missed after the first pass
+}
+
+TEST_F(GlyphCacheTest, SizesShareAnEntryWithin1_64Px) {
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    ASSERT_TRUE(cache.get_or_insert(font, o, 12.0));
+    ASSERT_TRUE(cache.get_or_insert(font, o, 12.0 + 0.4 / 64));
+    EXPECT_EQ(cache.stats().hits, 1u);
+    ASSERT_TRUE(cache.get_or_insert(font, o, 12.0 + 1.0 / 64));
+    RasterSettings gray;
+    gray.mode = RasterMode::pixel;
+    ASSERT_TRUE(cache.get_or_insert(font, o, 12.0, gray));
+    EXPECT_EQ(cache.stats().misses, 3u);
+    EXPECT_EQ(cache.size(), 3u);
+}
+
+TEST_F(GlyphCacheTest, EvictsTheLeastRecentlyUsedGlyphFirst) {
+    const int n = capacity();
+    ASSERT_GE(n, 4);
+    GlyphAtlas atlas(64, 64, 64);
+    GlyphCache cache(atlas);
+    for (int i = 0; i < n; ++i) {  // one new glyph per frame fills the atlas
+        cache.begin_frame();
+        ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(i)));
+    }
+    cache.begin_frame();
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(0)));  // the oldest is used again
+    cache.begin_frame();
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(n)));  // needs room
+    EXPECT_EQ(cache.stats().evictions, 1u);
+    EXPECT_EQ(cache.size(), static_cast<std::size_t>(n));
+
+    cache.begin_frame();
+    const auto misses = cache.stats().misses;
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(0)));
+    EXPECT_EQ(cache.stats().misses, misses);      // kept: it was used more recently than variant 1
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(1)));
+    EXPECT_EQ(cache.stats().misses, misses + 1);  // variant 1 was the one evicted...
+    EXPECT_EQ(cache.stats().evictions, 2u);       // ...and coming back evicted variant 2
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(3)));
+    EXPECT_EQ(cache.stats().misses, misses + 1);
+}
+
+TEST_F(GlyphCacheTest, NeverEvictsAGlyphUsedInTheCurrentFrame) {
+    const int n = capacity();
+    const int first_frame = n / 2;
+    GlyphAtlas atlas(64, 64, 64);
+    GlyphCache cache(atlas);
+    cache.begin_frame();
+    for (int i = 0; i < first_frame; ++i) ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(i)));
+
+    cache.begin_frame();
+    std::vector<std::pair<int, CachedGlyph>> in_use;
+    for (int i = 0; i < 2; ++i) in_use.emplace_back(i, *cache.get_or_insert(font, o, 16, variant(i)));
+    Result<CachedGlyph> r = CachedGlyph{};
+    int next = first_frame;
+    while ((r = cache.get_or_insert(font, o, 16, variant(next)))) in_use.emplace_back(next++, *r);
+    ASSERT_EQ(r.error().code, ErrorCode::atlas_full);
+    EXPECT_EQ(in_use.size(), static_cast<std::size_t>(n));  // the whole atlas is this frame's
+    EXPECT_EQ(cache.stats().evictions, static_cast<std::uint64_t>(first_frame - 2));  // every unused glyph went
+    const std::string& message = r.error().message;
+    EXPECT_EQ(message.find("glyph atlas is full: no room for a "), 0u) << message;
+    EXPECT_NE(message.find("in 64x64 texels (its maximum), which hold " + std::to_string(n) + " glyphs"),
+              std::string::npos) << message;
+    EXPECT_NE(message.find("every one was used in frame 2, so none can be evicted"), std::string::npos) << message;
+
+    // Every glyph handed out this frame is still there, intact, at its rect.
+    const auto hits = cache.stats().hits;
+    for (const auto& [i, glyph] : in_use) {
+        auto again = cache.get_or_insert(font, o, 16, variant(i));
+        ASSERT_TRUE(again);
+        EXPECT_EQ(again->rect.x, glyph.rect.x);
+        EXPECT_EQ(again->rect.y, glyph.rect.y);
+        auto bitmap = rasterize_glyph(font, o, 16, variant(i));
+        ASSERT_TRUE(bitmap);
+        EXPECT_EQ(read_back(atlas, glyph.rect), bitmap->rgb) << i;
+    }
+    EXPECT_EQ(cache.stats().hits, hits + n);
+
+    cache.begin_frame();  // next frame: the old glyphs may go
+    EXPECT_TRUE(cache.get_or_insert(font, o, 16, variant(next)));
+}
+
+TEST_F(GlyphCacheTest, WithoutFramesNothingIsEvicted) {
+    const int n = capacity();
+    GlyphAtlas atlas(64, 64, 64);
+    GlyphCache cache(atlas);
+    for (int i = 0; i < n; ++i) ASSERT_TRUE(cache.get_or_insert(font, o, 16, variant(i)));
+    auto r = cache.get_or_insert(font, o, 16, variant(n));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::atlas_full);
+    EXPECT_EQ(cache.stats().evictions, 0u);
+}
+
+// The path of a glyph larger than the page: the atlas doubles its height,
+// and its width when no column can become wide enough, until the glyph
+// fits, up to the maximum side; everything cached before keeps its place.
+TEST_F(GlyphCacheTest, A1024PxGlyphGrowsTheAtlasToFit) {
+    GlyphAtlas atlas(1024, 256, 4096);
+    GlyphCache cache(atlas);
+    auto small = cache.get_or_insert(font, o, 16);
+    ASSERT_TRUE(small);
+    const auto small_pixels = read_back(atlas, small->rect);
+    // 949x747, 890x899, then 1067x747 and 1669x775 bitmaps: wider than the page.
+    for (char32_t c : {U'W', U'@', U'\u0416', U'\u2031'}) {
+        const GlyphId g = font.glyph_for(c);
+        auto huge = cache.get_or_insert(font, g, 1024);
+        ASSERT_TRUE(huge) << huge.error().message;
+        ASSERT_FALSE(huge->empty());
+        auto bitmap = rasterize_glyph(font, g, 1024);
+        ASSERT_TRUE(bitmap);
+        EXPECT_EQ(huge->rect.width, bitmap->width);
+        EXPECT_EQ(huge->rect.height, bitmap->height);
+        EXPECT_EQ(read_back(atlas, huge->rect), bitmap->rgb);
+    }
+    EXPECT_GE(atlas.width(), 2048);  // the 949-texel W already needs more than 1024 - 256
+    EXPECT_LE(atlas.width(), 4096);
+    EXPECT_GE(atlas.height(), 1024);
+    EXPECT_EQ(read_back(atlas, small->rect), small_pixels);
+    ASSERT_TRUE(cache.get_or_insert(font, o, 16));
+    EXPECT_EQ(cache.stats().hits, 1u);
+}
+
+TEST_F(GlyphCacheTest, AGlyphLargerThanTheLargestPageIsRefused) {
+    GlyphAtlas atlas(256, 256, 512);
+    GlyphCache cache(atlas);
+    auto r = cache.get_or_insert(font, font.glyph_for(U'W'), 1024);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::glyph_too_large);
+    EXPECT_NE(r.error().message.find("does not fit the largest atlas page of 512x512 texels"), std::string::npos)
+        << r.error().message;
+    EXPECT_EQ(cache.size(), 0u);
+    EXPECT_TRUE(cache.get_or_insert(font, o, 16));  // the cache still works
+}

@@ -1,0 +1,469 @@
+// layout_text and measure_text share one engine, templated on where its
+// output goes (LayoutSink keeps glyphs and lines, MeasureSink only counts),
+// so measuring cannot drift from layout.
+//
+// [SECTION] Characters: clusters, spaces, hyphens, line breaks
+// [SECTION] Sinks
+// [SECTION] Engine: lines, then clusters within a line
+// [SECTION] Public API: validation, alignment
+#include "text/text_layout.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "text/utf8.hpp"
+
+namespace lucid {
+
+static_assert(sizeof(TextGlyph) == 40, "the header promises 40 bytes a glyph");
+
+namespace {
+
+// [SECTION] Characters: clusters, spaces, hyphens, line breaks
+
+constexpr char32_t zero_width_joiner = 0x200D;
+constexpr char32_t horizontal_ellipsis = 0x2026;
+constexpr double unbounded = std::numeric_limits<double>::infinity();
+
+bool is_variation_selector(char32_t c) {
+    return (c >= 0xFE00 && c <= 0xFE0F) || (c >= 0xE0100 && c <= 0xE01EF);
+}
+
+bool is_extending(char32_t c) {
+    return (c >= 0x0300 && c <= 0x036F) || (c >= 0x1AB0 && c <= 0x1AFF) ||
+           (c >= 0x1DC0 && c <= 0x1DFF) || (c >= 0x20D0 && c <= 0x20FF) ||
+           (c >= 0xFE20 && c <= 0xFE2F) || c == zero_width_joiner || is_variation_selector(c);
+}
+
+bool is_space(char32_t c) { return c == U' ' || c == U'\t'; }
+bool is_hyphen(char32_t c) { return c == U'-' || c == 0x2010; }
+
+// Most text is ASCII: skip the call for it.
+Utf8Step step_at(std::string_view text, std::size_t pos) {
+    const auto byte = static_cast<unsigned char>(text[pos]);
+    if (byte < 0x80) return {byte, 1, true};
+    return decode_utf8_step(text, pos);
+}
+
+// Bytes of the line break starting with `step` at `pos`, 0 for none.
+std::size_t line_break_length(std::string_view text, std::size_t pos, const Utf8Step& step) {
+    switch (step.code_point) {
+        case U'\n': case 0x2028: case 0x2029: return step.length;
+        case U'\r': return pos + 1 < text.size() && text[pos + 1] == '\n' ? 2 : 1;
+        default: return 0;
+    }
+}
+
+Error bad_number(const char* what, double value, const char* rule) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s must be %s (got %g)", what, rule, value);
+    return make_error(ErrorCode::invalid_argument, buf);
+}
+
+// [SECTION] Sinks
+
+// Where layout output goes: the layout itself, or only its size.
+struct LayoutSink {
+    TextLayout& out;
+    std::size_t size() const { return out.glyphs.size(); }
+    void push(const TextGlyph& g) { out.glyphs.push_back(g); }
+    void set_advance(std::size_t index, double advance) { out.glyphs[index].advance = advance; }
+    void truncate(std::size_t count) { out.glyphs.resize(count); }
+    std::size_t line_count() const { return out.lines.size(); }
+    void add_line(const TextLine& line) {
+        out.lines.push_back(line);
+        out.width = std::max(out.width, line.width);
+    }
+};
+
+struct MeasureSink {
+    std::size_t glyphs = 0, lines = 0;
+    double width = 0;
+    std::size_t size() const { return glyphs; }
+    void push(const TextGlyph&) { ++glyphs; }
+    void set_advance(std::size_t, double) {}
+    void truncate(std::size_t count) { glyphs = count; }
+    std::size_t line_count() const { return lines; }
+    void add_line(const TextLine& line) {
+        ++lines;
+        width = std::max(width, line.width);
+    }
+};
+
+// [SECTION] Engine: lines, then clusters within a line
+
+// One layout pass. A line is laid out by run_line(); when it must end
+// earlier (a wrap, an ellipsis) the glyphs past the new end are dropped and
+// the next line lays those bytes out again, so each glyph is placed at most
+// twice and positions never need shifting.
+template <typename Sink>
+class Engine {
+public:
+    Engine(FontFallback& fonts, std::string_view text, double size_px, const TextLayoutOptions& options,
+           Sink& sink)
+        : fonts_(fonts), text_(text), options_(options), sink_(sink) {
+        const Font& primary = fonts.primary();
+        primary_upem_ = primary.metrics().units_per_em;
+        primary_scale_ = primary.scale_for_size(size_px);
+        for (std::size_t i = 0; i < fonts.size(); ++i) {
+            const Font& f = fonts.font(i);
+            const double scale = f.scale_for_size(size_px);
+            faces_[i] = {&f, scale, f.metrics().units_per_em == primary_upem_, f.metrics().ascent * scale,
+                         -f.metrics().descent * scale};
+        }
+        const FontMetrics& m = primary.metrics();
+        const double natural = (m.ascent - m.descent) * primary_scale_;
+        line_height_ = options.line_height > 0 ? options.line_height : natural + m.line_gap * primary_scale_;
+        baseline_offset_ = (line_height_ - natural) / 2 + m.ascent * primary_scale_;
+
+        space_ = fonts.resolve(U' ');
+        space_advance_ = space_.advance_units * faces_[space_.font].scale;
+        tab_width_ = options.tab.unit == TabUnit::px ? options.tab.value : options.tab.value * space_advance_;
+
+        ellipsis_ = fonts.resolve(horizontal_ellipsis);
+        ellipsis_width_ = ellipsis_.advance_units * faces_[ellipsis_.font].scale;
+    }
+
+    double line_height() const { return line_height_; }
+    double space_advance() const { return space_advance_; }
+    bool truncated() const { return truncated_; }
+
+    void run() {
+        const bool bounded = options_.max_width.has_value();
+        const double max_width = bounded ? *options_.max_width : unbounded;
+        const bool wrap = options_.wrap && bounded;
+        const bool cut_wide_lines = !wrap && bounded && options_.ellipsis;
+        std::size_t pos = 0;
+        for (;;) {
+            const std::size_t index = sink_.line_count();
+            const double top = static_cast<double>(index) * line_height_;
+            const double baseline = top + baseline_offset_;
+            const std::size_t first = sink_.size();
+            const Fit fit = wrap ? Fit::wrap : cut_wide_lines ? Fit::truncate : Fit::none;
+            fonts_used_ = 1;  // the primary's metrics always count
+            LineEnd r = run_line(pos, text_.size(), fit, max_width, baseline);
+            std::size_t next = r.next;
+            bool more = r.stop != Stop::text_end;
+            if (r.stop == Stop::overflowed) {  // too wide, not wrapping: cut to the next line break
+                next = skip_line(r.end, more);
+            }
+            const bool last_allowed = options_.max_lines != 0 && index + 1 == options_.max_lines;
+            const bool dropping = last_allowed && more;
+
+            TextLine line;
+            line.begin = pos;
+            line.first_glyph = static_cast<std::uint32_t>(first);
+            line.top = top;
+            line.baseline = baseline;
+            if (options_.ellipsis && (r.stop == Stop::overflowed || dropping)) {
+                // Lay the line out again leaving room for the ellipsis.
+                sink_.truncate(first);
+                fonts_used_ = 1;
+                const double room = bounded ? max_width - ellipsis_width_ : unbounded;
+                const std::size_t stop_at = r.stop == Stop::overflowed ? text_.size() : r.end;
+                const LineEnd t = run_line(pos, stop_at, Fit::truncate, room, baseline);
+                drop_after(t.content, first);
+                sink_.push({t.content.x, baseline, ellipsis_width_, static_cast<std::uint32_t>(t.content.byte),
+                            ellipsis_.glyph, ellipsis_.font});
+                fonts_used_ |= std::uint64_t{1} << ellipsis_.font;
+                line.end = t.content.byte;
+                line.ellipsis = true;
+                line.width = t.content.x + ellipsis_width_;
+                truncated_ = true;
+            } else {
+                line.end = r.end;
+                line.wrapped = r.stop == Stop::wrapped;
+                // Trailing spaces hang at a wrap; before a line break only
+                // past the box, so typing a space never pushes a line out.
+                line.width = line.wrapped ? r.content.x : std::max(r.content.x, std::min(r.end_x, max_width));
+                line.hang = r.end_x - line.width;
+            }
+            line.glyph_count = static_cast<std::uint32_t>(sink_.size() - first);
+            for (std::size_t f = 0; f < fonts_.size(); ++f) {
+                if (!(fonts_used_ >> f & 1)) continue;
+                line.ascent = std::max(line.ascent, faces_[f].ascent);
+                line.descent = std::max(line.descent, faces_[f].descent);
+            }
+            sink_.add_line(line);
+            if (!more) break;
+            if (dropping) {
+                truncated_ = true;
+                break;
+            }
+            pos = next;
+        }
+    }
+
+private:
+    enum class Fit : std::uint8_t {
+        none,       // never ends a line early
+        wrap,       // ends it at a break opportunity (or between clusters)
+        truncate,   // stops before the first cluster past the limit
+    };
+    enum class Stop : std::uint8_t {
+        text_end,
+        stop_byte,   // reached the `stop_at` it was given
+        hard_break,
+        wrapped,
+        overflowed,  // Fit::truncate only: the next cluster passes the limit
+    };
+
+    struct Face {
+        const Font* font;
+        double scale;
+        bool primary_units;  // same units per em as the primary: the pen stays an integer
+        double ascent, descent;
+    };
+
+    // The pen: integer primary-font units (exact, like layout_line) plus
+    // pixels for tab stops and fonts with another units-per-em.
+    struct Pen {
+        long long units = 0;
+        double px = 0;
+    };
+
+    struct Mark {
+        std::size_t byte = 0;
+        std::size_t glyphs = 0;    // sink size there
+        double x = 0;              // pen there
+        double last_advance = 0;   // unkerned advance of the glyph before it
+    };
+
+    struct LineEnd {
+        Stop stop = Stop::text_end;
+        std::size_t end = 0;   // end of the line's bytes (overflowed: where it overflowed)
+        std::size_t next = 0;  // start of the next line
+        double end_x = 0;      // pen at `end`
+        Mark content;          // after the last non-space cluster
+    };
+
+    struct Previous {  // the glyph kerning pairs with
+        bool valid = false;
+        std::uint8_t font = 0;
+        GlyphId glyph = 0;
+        int advance_units = 0;
+        std::size_t index = 0;
+    };
+
+    double pen_x(const Pen& pen) const { return static_cast<double>(pen.units) * primary_scale_ + pen.px; }
+
+    void move_pen(Pen& pen, const Face& face, int units) const {
+        if (face.primary_units) {
+            pen.units += units;
+        } else {
+            pen.px += units * face.scale;
+        }
+    }
+
+    // Drops the glyphs after `mark`; the glyph before it loses its kerning
+    // with a glyph that is no longer its neighbour.
+    void drop_after(const Mark& mark, std::size_t line_first) {
+        sink_.truncate(mark.glyphs);
+        if (mark.glyphs > line_first) sink_.set_advance(mark.glyphs - 1, mark.last_advance);
+    }
+
+    void place(char32_t cp, bool in_cluster, std::uint32_t cluster, Pen& pen, Previous& prev,
+               double& last_advance, double baseline) {
+        if (cp == U'\t') {
+            const double x = pen_x(pen);
+            const double stop = tab_width_ > 0 ? (std::floor(x / tab_width_) + 1) * tab_width_ : x;
+            last_advance = stop - x;
+            sink_.push({x, baseline, last_advance, cluster, space_.glyph, space_.font});
+            fonts_used_ |= std::uint64_t{1} << space_.font;
+            pen = {0, stop};
+            prev.valid = false;
+            return;
+        }
+        const FallbackGlyph g = fonts_.resolve(cp);
+        if (g.glyph == 0 && in_cluster && (cp == zero_width_joiner || is_variation_selector(cp))) return;
+        const Face& face = faces_[g.font];
+        if (options_.kerning && prev.valid && prev.font == g.font) {
+            if (const int k = face.font->kerning_units(prev.glyph, g.glyph); k != 0) {
+                move_pen(pen, face, k);
+                sink_.set_advance(prev.index, (prev.advance_units + k) * face.scale);
+            }
+        }
+        last_advance = g.advance_units * face.scale;
+        sink_.push({pen_x(pen), baseline, last_advance, cluster, g.glyph, g.font});
+        move_pen(pen, face, g.advance_units);
+        prev = {true, g.font, g.glyph, g.advance_units, sink_.size() - 1};
+        fonts_used_ |= std::uint64_t{1} << g.font;
+    }
+
+    // Lays out one line from `begin` until a line break, `stop_at` or, per
+    // `fit`, the limit. Returns where and how it ended.
+    LineEnd run_line(std::size_t begin, std::size_t stop_at, Fit fit, double limit, double baseline) {
+        const std::size_t first = sink_.size();
+        Pen pen;
+        Previous prev;
+        double last_advance = 0;
+        Mark content{begin, first, 0.0, 0.0};
+        Mark brk, brk_content;  // the last break opportunity, and `content` as it was there
+        bool have_brk = false, after_space = false, after_hyphen = false;
+        std::size_t pos = begin;
+        while (pos < stop_at) {
+            Utf8Step step = step_at(text_, pos);
+            if (const std::size_t length = line_break_length(text_, pos, step); length != 0) {
+                return {Stop::hard_break, pos, pos + length, pen_x(pen), content};
+            }
+            const char32_t base = step.code_point;
+            const bool space = is_space(base);
+            if (!space && (after_space || after_hyphen)) {
+                brk = {pos, sink_.size(), pen_x(pen), last_advance};
+                brk_content = content;
+                have_brk = true;
+            }
+            const std::size_t cluster = pos;
+            const std::size_t cluster_glyphs = sink_.size();
+            const auto cluster32 = static_cast<std::uint32_t>(cluster);
+            place(base, false, cluster32, pen, prev, last_advance, baseline);
+            pos += step.length;
+            bool joined = base == zero_width_joiner;
+            while (pos < stop_at) {
+                step = step_at(text_, pos);
+                const bool joins = is_extending(step.code_point) ||
+                                   (joined && !is_space(step.code_point) &&
+                                    line_break_length(text_, pos, step) == 0);
+                if (!joins) break;
+                place(step.code_point, true, cluster32, pen, prev, last_advance, baseline);
+                joined = step.code_point == zero_width_joiner;
+                pos += step.length;
+            }
+            const double right = pen_x(pen);
+            if (!space) {
+                const bool past = right > limit;
+                if (past && fit == Fit::truncate) {
+                    drop_after(content, first);
+                    return {Stop::overflowed, cluster, cluster, content.x, content};
+                }
+                if (past && fit == Fit::wrap && cluster_glyphs > first) {
+                    if (have_brk) {
+                        drop_after(brk, first);
+                        return {Stop::wrapped, brk.byte, brk.byte, brk.x, brk_content};
+                    }
+                    // No opportunity: the previous cluster was not a space
+                    // (that would have made one), so `content` ends right here.
+                    drop_after(content, first);
+                    return {Stop::wrapped, cluster, cluster, content.x, content};
+                }
+                content = {pos, sink_.size(), right, last_advance};
+            }
+            after_hyphen = !space && !after_space && cluster_glyphs > first && is_hyphen(base);
+            after_space = space;
+        }
+        return {pos == text_.size() ? Stop::text_end : Stop::stop_byte, pos, pos, pen_x(pen), content};
+    }
+
+    // From `pos` to just after the next line break; `more` says one was found.
+    std::size_t skip_line(std::size_t pos, bool& more) const {
+        while (pos < text_.size()) {
+            const Utf8Step step = step_at(text_, pos);
+            if (const std::size_t length = line_break_length(text_, pos, step); length != 0) {
+                more = true;
+                return pos + length;
+            }
+            pos += step.length;
+        }
+        more = false;
+        return pos;
+    }
+
+    FontFallback& fonts_;
+    std::string_view text_;
+    const TextLayoutOptions& options_;
+    Sink& sink_;
+    std::array<Face, max_fallback_fonts> faces_{};  // per font of the chain
+    int primary_upem_ = 0;
+    double primary_scale_ = 0;
+    double line_height_ = 0;
+    double baseline_offset_ = 0;
+    FallbackGlyph space_;
+    double space_advance_ = 0;
+    double tab_width_ = 0;
+    FallbackGlyph ellipsis_;
+    double ellipsis_width_ = 0;
+    std::uint64_t fonts_used_ = 0;  // bit per font index on the current line
+    bool truncated_ = false;
+};
+
+Status check_inputs(std::string_view text, double size_px, const TextLayoutOptions& options) {
+    if (auto ok = check_font_size(size_px); !ok) return ok;
+    if (text.size() > max_layout_text_bytes) {
+        return make_error(ErrorCode::invalid_argument, "text longer than 4 GiB cannot be laid out");
+    }
+    return check_text_layout_options(options);
+}
+
+}  // namespace
+
+// [SECTION] Public API: validation, alignment
+
+Status check_text_layout_options(const TextLayoutOptions& options) {
+    if (options.max_width && (!std::isfinite(*options.max_width) || *options.max_width < 0)) {
+        return bad_number("max width", *options.max_width, "a finite number of pixels >= 0");
+    }
+    if (!std::isfinite(options.line_height) || options.line_height < 0) {
+        return bad_number("line height", options.line_height,
+                          "a finite number of pixels >= 0 (0 takes it from the font)");
+    }
+    if (!std::isfinite(options.tab.value) || options.tab.value <= 0) {
+        return bad_number("tab width", options.tab.value, "a finite number > 0");
+    }
+    return Ok{};
+}
+
+Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,
+                   const TextLayoutOptions& options) {
+    out.lines.clear();
+    out.glyphs.clear();
+    out.width = out.height = out.line_height = out.break_width = 0;
+    out.text_size = 0;
+    out.truncated = false;
+    if (auto ok = check_inputs(text, size_px, options); !ok) return ok;
+
+    // A hint: one glyph per code point; each has one byte that is not a
+    // continuation byte (invalid input can make more, and then it grows).
+    out.glyphs.reserve(static_cast<std::size_t>(std::count_if(
+        text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; })));
+    LayoutSink sink{out};
+    Engine<LayoutSink> engine(fonts, text, size_px, options, sink);
+    engine.run();
+    out.line_height = engine.line_height();
+    out.height = static_cast<double>(out.lines.size()) * out.line_height;
+    out.break_width = engine.space_advance();
+    out.text_size = text.size();
+    out.truncated = engine.truncated();
+
+    if (options.align != TextAlign::left) {
+        const double box = options.max_width ? *options.max_width : out.width;
+        const double share = options.align == TextAlign::center ? 0.5 : 1.0;
+        for (TextLine& line : out.lines) {
+            const double offset = std::max(0.0, (box - line.width) * share);
+            if (offset == 0) continue;
+            line.x = offset;
+            for (std::uint32_t i = 0; i < line.glyph_count; ++i) out.glyphs[line.first_glyph + i].x += offset;
+        }
+    }
+    return Ok{};
+}
+
+Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, double size_px,
+                               const TextLayoutOptions& options) {
+    TextLayout out;
+    if (auto ok = layout_text(out, fonts, text, size_px, options); !ok) return ok.error();
+    return out;
+}
+
+Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,
+                              const TextLayoutOptions& options) {
+    if (auto ok = check_inputs(text, size_px, options); !ok) return ok.error();
+    MeasureSink sink;
+    Engine<MeasureSink> engine(fonts, text, size_px, options, sink);
+    engine.run();
+    return TextSize{sink.width, static_cast<double>(sink.lines) * engine.line_height(), sink.lines};
+}
+
+}  // namespace lucid
