@@ -260,6 +260,40 @@ Status DrawList::add_image(double x, double y, double w, double h, const ImageEn
     return Ok{};
 }
 
+std::uint8_t DrawList::glyph_flags(const TextStyle& style) {
+    std::uint8_t flags = 0;
+    if (style.render == TextRender::grayscale) flags |= flag_grayscale;
+    if (style.render == TextRender::single_alpha) flags |= flag_single_alpha;
+    if (style.curve == CoverageCurve::pow) flags |= flag_coverage_pow;
+    return flags;
+}
+
+Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
+                            double baseline, const TextStyle& style, std::uint8_t flags) {
+    auto cached = cache.get_or_insert(font, glyph, target_size, style.raster);
+    if (!cached) return cached.error();
+    if (cached->empty()) return Ok{};
+    const GlyphPlacement at = place_glyph(pen_x, cached->left, style.subpixel_positioning);
+    const double top = baseline + cached->top;
+    if (!on_float_grid(at.pixel_x) || !on_float_grid(top)) return Ok{};  // far off any target
+    Instance inst{};
+    inst.x = static_cast<float>(at.pixel_x);
+    inst.y = static_cast<float>(top);
+    inst.width = cached->rect.width;
+    inst.height = cached->rect.height;
+    inst.atlas_x = cached->rect.x;
+    inst.atlas_y = cached->rect.y;
+    inst.atlas_w = cached->rect.width;
+    inst.atlas_h = cached->rect.height;
+    inst.color = pack_rgba8(style.color);
+    inst.param0 = at.shift;
+    inst.param1 = style.coverage_adjust;
+    inst.kind = static_cast<std::uint8_t>(InstanceKind::glyph);
+    inst.flags = flags;
+    push(inst);
+    return Ok{};
+}
+
 Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, const LineLayout& line,
                           double origin_x, double baseline_y, const TextStyle& style) {
     if (!std::isfinite(origin_x) || !std::isfinite(baseline_y)) {
@@ -268,36 +302,35 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     if (auto ok = check_text_style(style); !ok) return ok;
     const double target_size = size_px * scale_;
     if (auto ok = check_font_size(target_size); !ok) return ok;
-
-    std::uint8_t flags = 0;
-    if (style.render == TextRender::grayscale) flags |= flag_grayscale;
-    if (style.render == TextRender::single_alpha) flags |= flag_single_alpha;
-    if (style.curve == CoverageCurve::pow) flags |= flag_coverage_pow;
+    const std::uint8_t flags = glyph_flags(style);
     const double baseline = std::floor(baseline_y * scale_ + 0.5);
     const double origin = origin_x * scale_;
-
     for (const PositionedGlyph& g : line.glyphs) {
-        auto cached = cache.get_or_insert(font, g.glyph, target_size, style.raster);
-        if (!cached) return cached.error();
-        if (cached->empty()) continue;
-        const GlyphPlacement at = place_glyph(origin + g.x * scale_, cached->left, style.subpixel_positioning);
-        const double top = baseline + cached->top;
-        if (!on_float_grid(at.pixel_x) || !on_float_grid(top)) continue;  // far off any target
-        Instance inst{};
-        inst.x = static_cast<float>(at.pixel_x);
-        inst.y = static_cast<float>(top);
-        inst.width = cached->rect.width;
-        inst.height = cached->rect.height;
-        inst.atlas_x = cached->rect.x;
-        inst.atlas_y = cached->rect.y;
-        inst.atlas_w = cached->rect.width;
-        inst.atlas_h = cached->rect.height;
-        inst.color = pack_rgba8(style.color);
-        inst.param0 = at.shift;
-        inst.param1 = style.coverage_adjust;
-        inst.kind = static_cast<std::uint8_t>(InstanceKind::glyph);
-        inst.flags = flags;
-        push(inst);
+        if (auto ok = push_glyph(cache, font, target_size, g.glyph, origin + g.x * scale_, baseline, style, flags); !ok) {
+            return ok;
+        }
+    }
+    return Ok{};
+}
+
+Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px,
+                                 const TextLayout& layout, double origin_x, double origin_y, const TextStyle& style) {
+    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+        return make_error(ErrorCode::invalid_argument, "text origin must be finite");
+    }
+    if (auto ok = check_text_style(style); !ok) return ok;
+    const double target_size = size_px * scale_;
+    if (auto ok = check_font_size(target_size); !ok) return ok;
+    const std::uint8_t flags = glyph_flags(style);
+    // Glyph positions (alignment included) are relative to the layout
+    // origin; baselines snap to whole target pixels, pens keep their fractions.
+    for (const TextGlyph& g : layout.glyphs) {
+        if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
+        const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
+        const double pen = (origin_x + g.x) * scale_;
+        if (auto ok = push_glyph(cache, fonts.font(g.font), target_size, g.glyph, pen, baseline, style, flags); !ok) {
+            return ok;
+        }
     }
     return Ok{};
 }

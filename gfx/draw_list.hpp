@@ -15,6 +15,7 @@
 #include "gfx/instance.hpp"
 #include "text/glyph_cache.hpp"
 #include "text/line_layout.hpp"
+#include "text/text_layout.hpp"
 
 namespace lucid {
 
@@ -110,6 +111,12 @@ public:
     Status add_text(GlyphCache& cache, const Font& font, double size_px, const LineLayout& line,
                     double origin_x, double baseline_y, const TextStyle& style);
 
+    // Multi-line text (text/text_layout.hpp) with its layout origin at
+    // (origin_x, origin_y): the top-left of the first line box. Each glyph
+    // comes from the fallback chain's font it was laid out with.
+    Status add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px, const TextLayout& layout,
+                           double origin_x, double origin_y, const TextStyle& style);
+
     // Replaces one instance of a layer in place (retained UIs re-emit a node).
     void set_instance(Layer layer, std::size_t index, const Instance& instance);
 
@@ -133,6 +140,10 @@ private:
     };
     static std::size_t index(Layer l) { return static_cast<std::size_t>(l); }
     void push(const Instance& instance);
+    // One glyph at a pen position and baseline already in target pixels.
+    Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
+                      double baseline, const TextStyle& style, std::uint8_t flags);
+    static std::uint8_t glyph_flags(const TextStyle& style);
     static void mark_dirty(LayerData& layer, std::size_t first, std::size_t count);
 
     std::uint64_t id_;

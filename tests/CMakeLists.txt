@@ -13,7 +13,14 @@ function(lucid_test name)
   target_link_libraries(${name} PRIVATE lucid_render_lib lucid::lucid GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${LUCID_TEST_DEFINITIONS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(LUCID_SANITIZE)
+    # One process per binary: under the sanitizers, starting a process per
+    # test case (a GL context each) would dominate CI time.
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 # The exact reference renderer (tests/reference): shares nothing with
@@ -42,6 +49,8 @@ lucid_test(test_font_validation test_font_validation.cpp broken_fonts.cpp)
 # HarfBuzz is the oracle for kerning values, linked into this test only.
 lucid_test(test_kerning test_kerning.cpp broken_fonts.cpp)
 target_link_libraries(test_kerning PRIVATE PkgConfig::HARFBUZZ)
+lucid_test(test_kerning_pixels test_kerning_pixels.cpp)
+target_link_libraries(test_kerning_pixels PRIVATE PkgConfig::HARFBUZZ)
 lucid_test(test_exact_reference test_exact_reference.cpp)
 target_link_libraries(test_exact_reference PRIVATE lucid_exact_reference)
 lucid_test(test_accuracy test_accuracy.cpp)

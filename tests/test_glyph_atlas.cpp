@@ -78,7 +78,8 @@ TEST(GlyphAtlas, GrowsThenReportsFullClearly) {
     EXPECT_EQ(atlas.height(), 32);
     EXPECT_EQ(r.error().code, ErrorCode::atlas_full);
     EXPECT_EQ(r.error().message,
-              "glyph atlas is full: no room for a 30x7 glyph in 32x32 texels (its maximum), which hold 4 glyphs");
+              "glyph atlas is full: no room for a 30x7 glyph in 32x32 texels holding 4 glyphs, and it cannot grow "
+              "(largest side 32)");
     // Nothing was corrupted: earlier entries are intact.
     EXPECT_EQ(atlas.pixels()[0], 1);
     EXPECT_EQ(atlas.entry_count(), 4u);

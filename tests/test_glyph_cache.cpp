@@ -144,9 +144,10 @@ TEST_F(GlyphCacheTest, NeverEvictsAGlyphUsedInTheCurrentFrame) {
     EXPECT_EQ(cache.stats().evictions, static_cast<std::uint64_t>(first_frame - 2));  // every unused glyph went
     const std::string& message = r.error().message;
     EXPECT_EQ(message.find("glyph atlas is full: no room for a "), 0u) << message;
-    EXPECT_NE(message.find("in 64x64 texels (its maximum), which hold " + std::to_string(n) + " glyphs"),
+    EXPECT_NE(message.find(" glyph in 64x64 texels holding " + std::to_string(n) +
+                           " glyphs, and it cannot grow (largest side 64); all of them were used in frame 2, so "
+                           "none can be evicted"),
               std::string::npos) << message;
-    EXPECT_NE(message.find("every one was used in frame 2, so none can be evicted"), std::string::npos) << message;
 
     // Every glyph handed out this frame is still there, intact, at its rect.
     const auto hits = cache.stats().hits;

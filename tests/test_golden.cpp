@@ -27,14 +27,14 @@ struct Golden {
 std::vector<Golden> goldens() {
     std::vector<Golden> g;
     TextRenderJob a;
-    a.font_path = test::dejavu_sans();
+    a.font_paths = {test::dejavu_sans()};
     a.size_px = 15;
     a.x = 8.3;
     a.text = "The quick brown fox jumps over the lazy dog. AVA Wavy 0123456789";
     g.push_back({"dejavu-sans-15-dark-on-light.png", a});
 
     TextRenderJob b = a;
-    b.font_path = test::dejavu("DejaVuSerif.ttf");
+    b.font_paths = {test::dejavu("DejaVuSerif.ttf")};
     b.size_px = 13.5;
     b.x = 5.71;
     b.foreground = {235, 235, 220, 255};
@@ -43,7 +43,7 @@ std::vector<Golden> goldens() {
     g.push_back({"dejavu-serif-13.5-light-on-dark-bolder.png", b});
 
     TextRenderJob c = a;
-    c.font_path = test::liberation("LiberationSans-Regular.ttf");
+    c.font_paths = {test::liberation("LiberationSans-Regular.ttf")};
     c.size_px = 18;
     c.x = 6.6;
     c.foreground = {30, 140, 255, 200};
@@ -51,6 +51,15 @@ std::vector<Golden> goldens() {
     c.blend = BlendSpace::linear_light;
     c.text = "Colour on colour, linear light: fringes stay away";
     g.push_back({"liberation-sans-18-colour-linear.png", c});
+    TextRenderJob d = a;
+    d.font_paths = {test::liberation("LiberationMono-Regular.ttf"), test::dejavu_sans()};
+    d.size_px = 14;
+    d.x = 10.4;
+    d.wrap = 300;
+    d.align = TextAlign::center;
+    d.text = "Wrapped, centred, multi-line text.\nFallback: Liberation Mono lacks \u01FA and \u2603, "
+             "DejaVu Sans has them. Greek \u03B1\u03B2\u03B3, Cyrillic \u0436\u0448.";
+    g.push_back({"liberation-mono-14-wrapped-centred-fallback.png", d});
     g.push_back({"scene-panels.png", {}, "panels.json"});
     return g;
 }

@@ -97,6 +97,22 @@ TEST_F(LucidRenderExe, ExplicitSizeAndColoursAreHonoured) {
     EXPECT_EQ(image->pixels[2], 0x99);
 }
 
+TEST_F(LucidRenderExe, WrapsAlignsAndFallsBack) {
+    const std::string png = out("wrap.png");
+    const ProcessResult r = run({"--font", lucid::test::liberation("LiberationMono-Regular.ttf"), "--font",
+                                 lucid::test::dejavu_sans(), "--size", "14", "--text", "one two three four five six\nsnow \u2603",
+                                 "--wrap", "90", "--align", "right", "--out", png, "--stats"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto image = lucid::read_png(png);
+    ASSERT_TRUE(image);
+    EXPECT_GT(image->height, 4 * 14);  // at least four lines
+    EXPECT_NE(r.output.find("draw calls: 1\n"), std::string::npos);
+    const ProcessResult bad = run({"--font", lucid::test::dejavu_sans(), "--size", "14", "--text", "x", "--align", "justify",
+                                   "--out", out("no.png")});
+    EXPECT_NE(bad.exit_code, 0);
+    EXPECT_NE(bad.output.find("--align"), std::string::npos);
+}
+
 TEST_F(LucidRenderExe, MissingFontIsRefused) {
     expect_refused({"--font", out("nope.ttf"), "--size", "16", "--text", "a"}, "does not exist");
 }

@@ -21,11 +21,13 @@ std::uint32_t take(std::vector<T>& pool, std::vector<std::uint32_t>& released) {
 }  // namespace
 
 // Heights up to 15 are exact; above, a step of 1/8 of the power of two at
-// or below the height (16-31: 2, 32-63: 4, 64-127: 8, ...), so at most 1/8
-// of a shelf is wasted above its shortest entry. First-failure occupancy of
-// the 1024x1024 mix (5 shuffles) per quantization, 256-texel columns:
-//   exact 75.8-86.1 %   multiples of 4: 81.4-82.2 %   1/4 octave: 81.9-82.6 %
-//   1/8 octave: 85.3-86.2 %   1/16 octave: 85.6-86.8 % (more shelves to search)
+// or below the height (16-31: 2, 32-63: 4, 64-127: 8, ...), so an entry of
+// the shelf's class leaves under 1/8 of it empty above. First-failure
+// occupancy of the 1024x1024 mix (5 shuffles) per quantization, 256-texel
+// columns:
+//   exact 75.8-86.1 %, multiples of 2: 83.7-85.0 %, of 4: 81.4-82.2 %,
+//   1/4 octave: 81.9-82.6 %, 1/8: 85.3-86.2 %, 1/16: 85.6-86.8 % (but
+//   more shelves to search);
 // and per column width, 1/8 octave: page-wide 79.2 %, 512: 83.8 %, 256:
 // 85.6 %, 128: 84.9 % (one shuffle). Exact heights on page-wide shelves, the
 // first version: 26.9 %.

@@ -11,13 +11,14 @@
 //
 // Why shelves, and why columns: glyph heights cluster (a font size gives a
 // few), so one height class per shelf wastes little above each entry, and a
-// freed slot is an interval, trivial to merge; a skyline would have to
-// rebuild its outline on every free. Columns keep shelves short: a height
-// class that is rarely used wastes at most the rest of a 256-texel shelf,
-// not of a page-wide one. Figures (bench_glyph_cache, a 1024x1024 page
-// filled with the shuffled mix of 5 fonts x 18 sizes from 8 to 48 px x Latin,
-// Greek, Cyrillic until the first entry fails; occupancy counts entry
-// texels, the 1-texel gaps cost another ~9 %): see atlas_allocator.cpp.
+// freed slot is an interval, trivial to merge; a skyline only tracks the
+// outline above what it placed, so freed space below needs a second
+// structure before it can be reused. Columns keep shelves short: a rarely
+// used height class wastes at most the rest of a 256-texel shelf, not of a
+// page-wide one. A 1024x1024 page filled with a shuffled mix (5 fonts x 18
+// sizes from 8 to 48 px x Latin, Greek, Cyrillic; bench_glyph_cache) holds
+// 85.6 % entry texels when the first entry fails (the 1-texel gaps take
+// another 9 %); page-wide shelves: 79.2 %. More figures in the .cpp.
 #pragma once
 
 #include <cstdint>

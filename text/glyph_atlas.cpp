@@ -10,6 +10,12 @@ namespace {
 
 constexpr int entry_gap = 1;               // texels between entries
 constexpr int max_atlas_side = 65535;      // AtlasRect holds 16-bit coordinates
+// Upload bytes per frame by the limit (BM_DirtyUploadBytes: a first screen,
+// then 300 frames of 0-12 new glyphs and a new style every 50th; the new
+// entries themselves are 8.2 KB a frame): 1 (a single union) 484 KB,
+// 4: 81 KB, 16: 9.5 KB in 5.2 uploads, 64: 8.7 KB in 5.4 uploads. Entries
+// land on shelves far apart, so a union spans most of the page; past 16
+// there is little left to save.
 constexpr int default_max_dirty_rects = 16;
 
 std::uint64_t area(const AtlasRect& r) { return std::uint64_t{r.width} * r.height; }
@@ -48,8 +54,8 @@ Result<AtlasAllocation> GlyphAtlas::insert(int w, int h, std::span<const std::ui
         if (!grow_for(w)) {
             return make_error(ErrorCode::atlas_full,
                               "glyph atlas is full: no room for a " + size_text(w, h) + " glyph in " +
-                                  size_text(width_, height_) + " texels (its maximum), which hold " +
-                                  std::to_string(entry_count()) + " glyphs");
+                                  size_text(width_, height_) + " texels holding " + std::to_string(entry_count()) +
+                                  " glyphs, and it cannot grow (largest side " + std::to_string(max_side_) + ")");
         }
         placed = allocator_.allocate(w, h);
     }

@@ -79,9 +79,10 @@ Result<AtlasAllocation> GlyphCache::insert_evicting(const GlyphBitmap& bitmap) {
         if (placed || placed.error().code != ErrorCode::atlas_full) return placed;
         if (!oldest_ || oldest_->last_frame == frame_) {
             return make_error(ErrorCode::atlas_full,
-                              placed.error().message + "; every one was used in frame " + std::to_string(frame_) +
+                              placed.error().message + "; all of them were used in frame " +
+                                  std::to_string(frame_) +
                                   ", so none can be evicted (draw fewer distinct glyphs per frame, call "
-                                  "begin_frame() each frame, or allow a larger atlas)");
+                                  "begin_frame() every frame, or allow a larger atlas)");
         }
         Entry& victim = *oldest_;
         unlink(victim);

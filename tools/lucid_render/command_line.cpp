@@ -15,8 +15,11 @@ const char* const lucid_render_usage =
     "                    [--coverage-adjust K] [--coverage-curve linear|pow]\n"
     "                    [--blend perceptual|linear] [--no-subpixel-positioning]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
+    "                    [--wrap WIDTH] [--align left|center|right]\n"
     "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
     "OpenGL 4.5 path, headless, into an RGBA PNG.\n"
+    "--font may repeat: the first is the primary font, the others fallbacks for\n"
+    "characters it lacks. Newlines in --text break lines; --wrap wraps at a width.\n"
     "--x is the pen position of the first glyph origin (fractional: subpixel positioned);\n"
     "--y is the baseline from the top edge (rounded to a whole pixel). Colours are\n"
     "straight-alpha sRGB hex; the default is black on white, kerning on.\n";
@@ -70,7 +73,7 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
             const std::string& s = *v;
             if (a == "--font") {
                 if (s.empty()) return bad("--font needs a file name");
-                job.font_path = s;
+                job.font_paths.push_back(s);
                 have_font = true;
             } else if (a == "--size") {
                 auto n = parse_number(a, s);
@@ -87,6 +90,16 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
             } else if (a == "--out") {
                 if (s.empty()) return bad("--out needs a file name");
                 cmd.out_path = s;
+            } else if (a == "--wrap") {
+                auto n = parse_number(a, s);
+                if (!n) return n.error();
+                if (*n <= 0 || *n > max_render_side_px) return bad("--wrap must be a width in (0, 16384] px");
+                job.wrap = *n;
+            } else if (a == "--align") {
+                if (s == "left") job.align = TextAlign::left;
+                else if (s == "center") job.align = TextAlign::center;
+                else if (s == "right") job.align = TextAlign::right;
+                else return bad("--align must be 'left', 'center' or 'right', not '" + s + "'");
             } else if (a == "--x" || a == "--y") {
                 auto n = parse_number(a, s);
                 if (!n) return n.error();

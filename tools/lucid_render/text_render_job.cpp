@@ -36,14 +36,31 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     style.color = job.foreground;
     if (auto ok = check_text_style(style); !ok) return ok.error();
 
-    auto font = Font::load_file(job.font_path, job.face_index);
-    if (!font) return font.error();
-    auto line = layout_line(*font, job.size_px, decode_utf8(job.text), {job.kerning});
-    if (!line) return line.error();
+    if (job.font_paths.empty()) return make_error(ErrorCode::invalid_argument, "no font given");
+    std::vector<Font> fonts;
+    for (const std::string& path : job.font_paths) {
+        auto font = Font::load_file(path, job.face_index);
+        if (!font) return font.error();
+        fonts.push_back(std::move(font).value());
+    }
+    std::vector<const Font*> chain;
+    for (const Font& f : fonts) chain.push_back(&f);
+    auto fallback = FontFallback::create(chain);
+    if (!fallback) return fallback.error();
+    TextLayoutOptions options;
+    options.max_width = job.wrap;
+    options.align = job.align;
+    options.kerning = job.kerning;
+    auto layout = layout_text(*fallback, job.text, job.size_px, options);
+    if (!layout) return layout.error();
 
-    const double baseline = job.y.value_or(render_margin_px + std::ceil(line->ascent));
-    const int width = job.width.value_or(static_cast<int>(std::ceil(job.x + line->advance)) + render_margin_px);
-    const int height = job.height.value_or(static_cast<int>(std::ceil(baseline + line->descent)) + render_margin_px);
+    // --y is the first baseline; the layout's origin is its first line's top.
+    const TextLine& first = layout->lines.front();
+    const double baseline = job.y.value_or(render_margin_px + std::ceil(first.baseline - first.top));
+    const double origin_y = baseline - first.baseline;
+    const double box_width = job.wrap ? std::max(*job.wrap, layout->width) : layout->width;
+    const int width = job.width.value_or(static_cast<int>(std::ceil(job.x + box_width)) + render_margin_px);
+    const int height = job.height.value_or(static_cast<int>(std::ceil(origin_y + layout->height)) + render_margin_px);
     if (auto ok = check_side("width", width); !ok) return ok.error();
     if (auto ok = check_side("height", height); !ok) return ok.error();
 
@@ -54,7 +71,9 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     GlyphAtlas atlas(1024, 256, context->capabilities().max_texture_size);
     GlyphCache cache(atlas);
     DrawList list;
-    if (auto ok = list.add_text(cache, *font, job.size_px, *line, job.x, baseline, style); !ok) return ok.error();
+    if (auto ok = list.add_text_layout(cache, *fallback, job.size_px, *layout, job.x, origin_y, style); !ok) {
+        return ok.error();
+    }
 
     auto target = RenderTarget::create(width, height, job.blend);
     if (!target) return target.error();

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gfx/draw_list.hpp"
 #include "gfx/png_io.hpp"
@@ -16,10 +17,12 @@ inline constexpr int render_margin_px = 8;
 inline constexpr int max_render_side_px = 16384;
 
 struct TextRenderJob {
-    std::string font_path;
+    std::vector<std::string> font_paths;  // primary first; the rest are fallbacks
     int face_index = 0;
     double size_px = 16;
-    std::string text;               // UTF-8, must be valid
+    std::string text;               // UTF-8, must be valid; newlines break lines
+    std::optional<double> wrap;     // wrap width in px (also the alignment box)
+    TextAlign align = TextAlign::left;
     double x = render_margin_px;    // pen position of the first glyph origin
     std::optional<double> y;        // baseline from the top; default: margin + ascent
     std::optional<int> width, height;  // default: text box plus margin
