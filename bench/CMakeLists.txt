@@ -11,3 +11,6 @@ target_compile_definitions(bench_text_layout PRIVATE LUCID_DEJAVU_DIR="${LUCID_D
 add_executable(bench_kerning bench_kerning.cpp)
 target_link_libraries(bench_kerning PRIVATE lucid::text benchmark::benchmark_main)
 target_compile_definitions(bench_kerning PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+add_executable(bench_flatness bench_flatness.cpp)
+target_link_libraries(bench_flatness PRIVATE lucid::text benchmark::benchmark)
+target_compile_definitions(bench_flatness PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")

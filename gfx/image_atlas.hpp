@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "text/atlas_allocator.hpp"
 #include "text/glyph_atlas.hpp"
 
 namespace lucid {
@@ -33,9 +34,7 @@ public:
 private:
     int width_, height_, max_side_;
     std::vector<std::uint8_t> pixels_;
-    struct Shelf { int y, height, used; };
-    std::vector<Shelf> shelves_;
-    int next_y_ = 0;
+    AtlasAllocator allocator_;
     bool resized_ = true;
     std::optional<AtlasRect> dirty_;
 };

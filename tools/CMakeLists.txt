@@ -8,3 +8,12 @@ target_include_directories(lucid_render_lib SYSTEM PRIVATE ${LUCID_NLOHMANN_JSON
 
 add_executable(lucid-render lucid_render/main.cpp)
 target_link_libraries(lucid-render PRIVATE lucid_render_lib)
+
+# flatness-report: the error table of issue #3 (curve flatness) against the
+# exact reference, which is defined in tests/ (resolved at generate time).
+if(LUCID_BUILD_TESTS)
+  add_executable(flatness-report flatness_report/main.cpp)
+  target_link_libraries(flatness-report PRIVATE lucid::lucid lucid_exact_reference)
+  target_compile_definitions(flatness-report PRIVATE
+    LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}" LUCID_LIBERATION_DIR="${LUCID_LIBERATION_DIR}")
+endif()
