@@ -17,6 +17,7 @@ add_library(lucid_gfx STATIC
   instance_buffer.cpp
   atlas_texture.cpp
   image_atlas.cpp
+  offscreen_render.cpp
   png_io.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 add_library(lucid::gfx ALIAS lucid_gfx)

@@ -16,15 +16,26 @@ Result<ImageEntry> ImageAtlas::insert(int w, int h, std::span<const std::uint8_t
     if (w <= 0 || h <= 0 || rgba.size() != static_cast<std::size_t>(w) * h * 4) {
         return make_error(ErrorCode::invalid_argument, "image has an invalid size or pixel count");
     }
-    if (w + allocator_.gap() > width_ || h + allocator_.gap() > max_side_) {
+    if (w + allocator_.gap() > max_side_ || h + allocator_.gap() > max_side_) {
         return make_error(ErrorCode::glyph_too_large, "image of " + std::to_string(w) + "x" + std::to_string(h) +
                                                           " does not fit an atlas of " + std::to_string(width_) + "x" +
                                                           std::to_string(max_side_));
     }
     auto slot = allocator_.allocate(w, h);
-    while (!slot && height_ < max_side_) {  // grow downwards; entries stay where they are
-        height_ = std::min(height_ * 2, max_side_);
-        pixels_.resize(static_cast<std::size_t>(width_) * height_ * 4, 0);
+    // Grow (entries stay where they are): wider when no column can ever
+    // hold the image, otherwise taller.
+    while (!slot && (height_ < max_side_ || width_ < max_side_)) {
+        const bool wider = (!allocator_.has_column_for(w) || height_ >= max_side_) && width_ < max_side_;
+        const int new_width = wider ? std::min(width_ * 2, max_side_) : width_;
+        const int new_height = wider ? height_ : std::min(height_ * 2, max_side_);
+        std::vector<std::uint8_t> grown(static_cast<std::size_t>(new_width) * new_height * 4, 0);
+        for (int row = 0; row < height_; ++row) {
+            std::memcpy(&grown[static_cast<std::size_t>(row) * new_width * 4],
+                        &pixels_[static_cast<std::size_t>(row) * width_ * 4], static_cast<std::size_t>(width_) * 4);
+        }
+        pixels_ = std::move(grown);
+        width_ = new_width;
+        height_ = new_height;
         allocator_.grow(width_, height_);
         resized_ = true;
         slot = allocator_.allocate(w, h);

@@ -16,7 +16,7 @@
 #include "examples/showcase/comparison_scene.hpp"
 #include "gfx/gl_context.hpp"
 #include "gfx/png_io.hpp"
-#include "gfx/render_target.hpp"
+#include "gfx/offscreen_render.hpp"
 #include "gfx/renderer.hpp"
 
 #ifndef LUCID_FONT_DIR
@@ -66,14 +66,12 @@ std::string default_png_path() {
 
 // The scene, then a first rendering offscreen to take the magnified spots
 // from; the frame itself is still one draw call.
-Status build_scene(Renderer& renderer, RenderTarget& scratch, GlyphAtlas& atlas, GlyphCache& cache,
-                   const Fonts& fonts, DrawList& list) {
+Status build_scene(Renderer& renderer, GlyphAtlas& atlas, GlyphCache& cache, const Fonts& fonts, DrawList& list) {
     std::vector<showcase::MagnifierSpot> spots;
     if (auto ok = showcase::build_comparison_scene(list, cache, fonts.view(), spots); !ok) return ok;
-    scratch.bind();
-    scratch.clear({0, 0, 0, 255});
-    if (auto ok = renderer.render(list, atlas, {scratch.width(), scratch.height()}); !ok) return ok;
-    return showcase::add_magnifiers(list, spots, scratch.read_rgba(), scratch.width(), scratch.height());
+    auto first = render_offscreen(renderer, list, atlas, showcase::scene_width, showcase::scene_height, {0, 0, 0, 255});
+    if (!first) return first.error();
+    return showcase::add_magnifiers(list, spots, first->pixels, first->width, first->height);
 }
 
 Status render_headless(const Fonts& fonts, const std::string& path) {
@@ -84,15 +82,12 @@ Status render_headless(const Fonts& fonts, const std::string& path) {
     GlyphAtlas atlas(1024, 256, context->capabilities().max_texture_size);
     GlyphCache cache(atlas);
     DrawList list;
-    auto target = RenderTarget::create(showcase::scene_width, showcase::scene_height, BlendSpace::perceptual);
-    if (!target) return target.error();
-    if (auto ok = build_scene(*renderer, *target, atlas, cache, fonts, list); !ok) return ok;
-    target->bind();
-    target->clear({0, 0, 0, 255});
-    if (auto ok = renderer->render(list, atlas, {showcase::scene_width, showcase::scene_height}); !ok) return ok;
+    if (auto ok = build_scene(*renderer, atlas, cache, fonts, list); !ok) return ok;
+    auto image = render_offscreen(*renderer, list, atlas, showcase::scene_width, showcase::scene_height, {0, 0, 0, 255});
+    if (!image) return image.error();
     const FrameStats& s = renderer->last_frame();
     std::printf("%zu instances, %u draw call, %zu bytes uploaded\n", s.instances, s.draw_calls, s.bytes_uploaded());
-    return write_png(path, {showcase::scene_width, showcase::scene_height, target->read_rgba()});
+    return write_png(path, *image);
 }
 
 Status save_window(int width, int height, const std::string& path) {
@@ -133,9 +128,7 @@ std::optional<int> run_window(const Fonts& fonts, const Options& options) {
             GlyphAtlas atlas(1024, 256, renderer->capabilities().max_texture_size);
             GlyphCache cache(atlas);
             DrawList list;
-            auto scratch = RenderTarget::create(showcase::scene_width, showcase::scene_height, BlendSpace::perceptual);
-            if (!scratch) code = fail(scratch.error().message);
-            else if (auto ok = build_scene(*renderer, *scratch, atlas, cache, fonts, list); !ok) code = fail(ok.error().message);
+            if (auto ok = build_scene(*renderer, atlas, cache, fonts, list); !ok) code = fail(ok.error().message);
             for (int frame = 0; code == 0 && !glfwWindowShouldClose(window); ++frame) {
                 int w = 0, h = 0;
                 glfwGetFramebufferSize(window, &w, &h);

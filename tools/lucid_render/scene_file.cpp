@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gfx/gl_context.hpp"
-#include "gfx/render_target.hpp"
+#include "gfx/offscreen_render.hpp"
 #include "text/utf8.hpp"
 
 namespace lucid {
@@ -280,13 +280,10 @@ Result<TextRenderOutput> render_scene_file(const std::string& path) {
     if (auto ok = builder.items(j, ""); !ok) return ok.error();
 
     const int w = static_cast<int>(std::lround(*width * *scale)), h = static_cast<int>(std::lround(*height * *scale));
-    auto target = RenderTarget::create(w, h, blend);
-    if (!target) return target.error();
-    target->bind();
-    target->clear(*background);
-    if (auto ok = renderer->render(list, glyphs, {w, h, blend}, &images); !ok) return ok.error();
+    auto image = render_offscreen(*renderer, list, glyphs, w, h, *background, blend, &images);
+    if (!image) return image.error();
     TextRenderOutput out;
-    out.image = {w, h, target->read_rgba()};
+    out.image = std::move(image).value();
     out.stats = renderer->last_frame();
     out.atlas_width = glyphs.width();
     out.atlas_height = glyphs.height();

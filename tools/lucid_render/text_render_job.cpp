@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "gfx/gl_context.hpp"
-#include "gfx/render_target.hpp"
+#include "gfx/offscreen_render.hpp"
 #include "text/utf8.hpp"
 
 namespace lucid {
@@ -75,14 +75,10 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
         return ok.error();
     }
 
-    auto target = RenderTarget::create(width, height, job.blend);
-    if (!target) return target.error();
-    target->bind();
-    target->clear(job.background);
-    if (auto ok = renderer->render(list, atlas, {width, height, job.blend}); !ok) return ok.error();
-
+    auto image = render_offscreen(*renderer, list, atlas, width, height, job.background, job.blend);
+    if (!image) return image.error();
     TextRenderOutput out;
-    out.image = {width, height, target->read_rgba()};
+    out.image = std::move(image).value();
     out.stats = renderer->last_frame();
     out.atlas_width = atlas.width();
     out.atlas_height = atlas.height();

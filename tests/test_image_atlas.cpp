@@ -1,0 +1,53 @@
+#include "gfx/image_atlas.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using namespace lucid;
+
+namespace {
+std::vector<std::uint8_t> solid(int w, int h, std::uint8_t v) {
+    return std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4, v);
+}
+}  // namespace
+
+TEST(ImageAtlas, CopiesImagesInAndReportsTheDirtyRegion) {
+    ImageAtlas atlas(64, 64, 256);
+    (void)atlas.take_dirty();  // the first upload is the whole image
+    auto a = atlas.insert(8, 6, solid(8, 6, 7));
+    ASSERT_TRUE(a);
+    const auto px = atlas.pixels();
+    EXPECT_EQ(px[(static_cast<std::size_t>(a->rect.y) * atlas.width() + a->rect.x) * 4], 7);
+    auto d = atlas.take_dirty();
+    ASSERT_TRUE(d);
+    EXPECT_FALSE(d->resized);
+    EXPECT_EQ(d->rect.width, 8);
+    EXPECT_EQ(d->rect.height, 6);
+    EXPECT_FALSE(atlas.take_dirty());
+}
+
+TEST(ImageAtlas, GrowsWiderForWideImagesAndKeepsEarlierPixels) {
+    ImageAtlas atlas(64, 64, 512);
+    auto small = atlas.insert(10, 10, solid(10, 10, 99));
+    ASSERT_TRUE(small);
+    auto wide = atlas.insert(300, 20, solid(300, 20, 5));
+    ASSERT_TRUE(wide) << wide.error().message;
+    EXPECT_GE(atlas.width(), 301);
+    EXPECT_EQ(atlas.pixels()[(static_cast<std::size_t>(small->rect.y) * atlas.width() + small->rect.x) * 4], 99);
+    auto d = atlas.take_dirty();
+    ASSERT_TRUE(d);
+    EXPECT_TRUE(d->resized);
+}
+
+TEST(ImageAtlas, RejectsBadSizesAndReportsFull) {
+    ImageAtlas atlas(32, 32, 64);
+    EXPECT_EQ(atlas.insert(0, 4, {}).error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(atlas.insert(4, 4, solid(3, 4, 1)).error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(atlas.insert(100, 4, solid(100, 4, 1)).error().code, ErrorCode::glyph_too_large);
+    Result<ImageEntry> r = ImageEntry{};
+    int n = 0;
+    while ((r = atlas.insert(30, 30, solid(30, 30, 1))) && n < 100) ++n;
+    EXPECT_EQ(n, 4);
+    EXPECT_EQ(r.error().code, ErrorCode::atlas_full);
+}
