@@ -25,7 +25,9 @@ using namespace lucid;
 
 namespace {
 
-constexpr double flatness_values[] = {stb_default_flatness_px, 0.2, 0.1, 0.05, 0.02, 0.01};
+// The issue asks for 0.35 .. 0.01; the error (tools/flatness_report) still
+// falls at 0.01, so the list goes on to where it stops falling.
+constexpr double flatness_values[] = {stb_default_flatness_px, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001};
 constexpr int sizes_px[] = {12, 16, 24, 48};
 constexpr char32_t first_code_point = U'!', last_code_point = U'~';
 

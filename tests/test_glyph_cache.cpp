@@ -8,21 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "support/allocation_counter.hpp"
 #include "support/test_fonts.hpp"
 
-// Every heap allocation of this test binary is counted, so a test can prove
-// that a code path allocates nothing.
-namespace {
-std::atomic<std::size_t> heap_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-    ++heap_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace lucid;
 
@@ -68,17 +56,17 @@ TEST_F(GlyphCacheTest, AHitAllocatesNothing) {
     GlyphCache cache(atlas);
     std::vector<GlyphId> glyphs;
     for (char32_t c : std::u32string(U"The quick brown fox, 0123456789")) glyphs.push_back(font.glyph_for(c));
-    const std::size_t at_start = heap_allocations;
+    const std::size_t at_start = lucid::test::heap_allocations();
     for (GlyphId g : glyphs) ASSERT_TRUE(cache.get_or_insert(font, g, 14.5));
-    EXPECT_GT(heap_allocations - at_start, 0u);  // misses do allocate: the counter works
+    EXPECT_GT(lucid::test::heap_allocations() - at_start, 0u);  // misses do allocate: the counter works
 
-    const std::size_t before = heap_allocations;
+    const std::size_t before = lucid::test::heap_allocations();
     bool all_ok = true;
     for (int frame = 0; frame < 10; ++frame) {
         cache.begin_frame();
         for (GlyphId g : glyphs) all_ok &= cache.get_or_insert(font, g, 14.5).ok();
     }
-    const std::size_t allocated = heap_allocations - before;
+    const std::size_t allocated = lucid::test::heap_allocations() - before;
     EXPECT_TRUE(all_ok);
     EXPECT_EQ(allocated, 0u);
     EXPECT_EQ(cache.stats().misses, cache.size());  // nothing missed after the first pass

@@ -21,20 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "support/allocation_counter.hpp"
 #include "support/test_fonts.hpp"
 #include "tests/broken_fonts.hpp"
 #include "text/line_layout.hpp"
 
-// Counts heap allocations, to prove that lookups make none. (Not inlined:
-// GCC would otherwise pair a caller's new with the free() inside delete.)
-static std::atomic<long> g_allocations{0};
-[[gnu::noinline]] void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace lucid;
 using test_fonts::Bytes;
@@ -817,11 +808,11 @@ TEST(Kerning, FontLoadRejectsGposTheReaderCannotRead) {
 TEST(Kerning, LookupsAllocateNothing) {
     const Font font = test::load_font(test::dejavu_sans());
     const KerningTable& t = font.kerning();
-    const long before = g_allocations.load();
+    const std::size_t before = lucid::test::heap_allocations();
     long sum = 0;
     for (GlyphId l = 0; l < 600; ++l)
         for (GlyphId r = 0; r < 600; ++r) sum += t.lookup(l, r).advance + font.kerning_units(r, l);
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(lucid::test::heap_allocations() - before, 0u);
     EXPECT_NE(sum, 0);
 }
 
