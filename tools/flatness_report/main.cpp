@@ -16,6 +16,8 @@
 //    reference, the exact outline with its implied on-curve points rounded
 //    the way stbtt_GetGlyphShape rounds them ((a + b) >> 1 in font units),
 //    separates that rounding from flattening.
+// 3. Line pieces per glyph after stb's flattening, for the mix that
+//    bench_flatness times: a count that machine load cannot blur.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +26,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <stb/stb_truetype.h>
 
 #include "gfx/draw_list.hpp"
 #include "gfx/gl_context.hpp"
@@ -474,6 +478,69 @@ bool raster_table(std::vector<CorpusFont>& fonts) {
     return true;
 }
 
+// [SECTION] Line pieces after flattening
+
+// The pieces stbtt__tesselate_curve makes of one quadratic: the same float
+// arithmetic and the same test (the curve's midpoint against the chord's),
+// the same recursion limit (beyond depth 16 stb adds no point).
+int stb_curve_pieces(float x0, float y0, float x1, float y1, float x2, float y2, float flatness_sq, int depth) {
+    const float mx = (x0 + 2 * x1 + x2) / 4, my = (y0 + 2 * y1 + y2) / 4;
+    const float dx = (x0 + x2) / 2 - mx, dy = (y0 + y2) / 2 - my;
+    if (depth > 16) return 0;
+    if (dx * dx + dy * dy <= flatness_sq) return 1;
+    return stb_curve_pieces(x0, y0, (x0 + x1) / 2.0f, (y0 + y1) / 2.0f, mx, my, flatness_sq, depth + 1) +
+           stb_curve_pieces(mx, my, (x1 + x2) / 2.0f, (y1 + y2) / 2.0f, x2, y2, flatness_sq, depth + 1);
+}
+
+// Line pieces of one glyph as stbtt_Rasterize flattens it (TrueType: lines
+// and quadratics) at `flatness` px measured against the vertical scale, as
+// rasterize_glyph passes it.
+std::size_t stb_line_pieces(const Font& font, GlyphId glyph, double size, double flatness) {
+    stbtt_vertex* v = nullptr;
+    const int count = stbtt_GetGlyphShape(&font.stb_info(), static_cast<int>(glyph), &v);
+    const float objspace = static_cast<float>(flatness) / static_cast<float>(font.scale_for_size(size));
+    std::size_t pieces = 0;
+    float x = 0, y = 0;
+    for (int i = 0; i < count; ++i) {
+        if (v[i].type == STBTT_vline) ++pieces;
+        if (v[i].type == STBTT_vcurve)
+            pieces += static_cast<std::size_t>(
+                stb_curve_pieces(x, y, v[i].cx, v[i].cy, v[i].x, v[i].y, objspace * objspace, 0));
+        x = v[i].x;
+        y = v[i].y;
+    }
+    stbtt_FreeShape(&font.stb_info(), v);
+    return pieces;
+}
+
+void pieces_table(const std::vector<CorpusFont>& fonts) {
+    constexpr double bench_sizes_px[] = {12, 16, 24, 48};  // as bench_flatness
+    const std::size_t bench_fonts = 2;                      // DejaVu Sans and Serif
+    std::printf("## Line pieces per glyph after flattening (the bench_flatness mix)\n\n");
+    std::printf("Printable ASCII of DejaVu Sans and DejaVu Serif; stb's subdivision replayed (no timing).\n\n");
+    std::printf("| flatness px |");
+    for (double size : bench_sizes_px) std::printf(" %g px | ratio |", size);
+    std::printf("\n|---|");
+    for (std::size_t i = 0; i < std::size(bench_sizes_px); ++i) std::printf("---:|---:|");
+    std::printf("\n");
+    std::map<double, double> base;
+    for (double flatness : flatness_values) {
+        std::printf("| %g |", flatness);
+        for (double size : bench_sizes_px) {
+            std::size_t pieces = 0, glyphs = 0;
+            for (std::size_t f = 0; f < bench_fonts && f < fonts.size(); ++f) {
+                for (char32_t c = first_code_point; c <= last_code_point; ++c, ++glyphs)
+                    pieces += stb_line_pieces(fonts[f].font, fonts[f].font.glyph_for(c), size, flatness);
+            }
+            const double per_glyph = static_cast<double>(pieces) / static_cast<double>(glyphs);
+            if (flatness == stb_default_flatness_px) base[size] = per_glyph;
+            std::printf(" %.1f | %.2f |", per_glyph, per_glyph / base[size]);
+        }
+        std::printf("\n");
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main() {
@@ -498,5 +565,6 @@ int main() {
     if (!raster_table(fonts)) return 1;
     std::printf("\n");
     if (!gl_table(fonts)) return 1;
+    pieces_table(fonts);
     return 0;
 }
