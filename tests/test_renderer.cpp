@@ -6,6 +6,8 @@
 
 #include <epoxy/gl.h>
 
+#include <cmath>
+
 #include "gfx/draw_list.hpp"
 #include "gfx/shading_model.hpp"
 #include "support/gl_fixture.hpp"
@@ -232,4 +234,26 @@ TEST_F(RendererTest, RejectsAnEmptyFrame) {
     auto ok = renderer_->render({}, atlas, {0, 10});
     ASSERT_FALSE(ok);
     EXPECT_EQ(ok.error().code, ErrorCode::invalid_argument);
+}
+
+TEST_F(RendererTest, GpuAndCpuSrgbConversionsAgreeForAll256Codes) {
+    // Linear light: ui.vert decodes each code with its GLSL transfer
+    // function, the GPU's sRGB target encodes the blend. An opaque rect
+    // must come back as the same code; at alpha 128 over black the GPU
+    // result must match the CPU's exact curves within one level.
+    for (const std::uint8_t alpha : {std::uint8_t{255}, std::uint8_t{128}}) {
+        SCOPED_TRACE(static_cast<int>(alpha));
+        GlyphAtlas atlas;
+        DrawList list;
+        for (int code = 0; code < 256; ++code) {
+            const auto c = static_cast<std::uint8_t>(code);
+            ASSERT_TRUE(list.add_rect(code % 16, code / 16, 1, 1, Rgba8{c, c, c, alpha}));
+        }
+        const auto gl = render(list, atlas, 16, 16, {0, 0, 0, 255}, BlendSpace::linear_light);
+        for (int code = 0; code < 256; ++code) {
+            const double expected = 255.0 * linear_to_srgb(srgb_to_linear(code / 255.0) * (alpha / 255.0));
+            const int got = gl[static_cast<std::size_t>(code) * 4];
+            EXPECT_LE(std::fabs(got - expected), alpha == 255 ? 0.5 : 1.0) << "code " << code;
+        }
+    }
 }
