@@ -27,6 +27,10 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LucidDependencies)
 include(EmbedShaders)
 
+if(LUCID_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(text)
 add_subdirectory(gfx)
 
@@ -39,7 +43,6 @@ add_subdirectory(tools)
 add_subdirectory(examples)
 
 if(LUCID_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(LUCID_BUILD_BENCHMARKS)

@@ -2,3 +2,16 @@
 add_executable(lucid-showcase showcase/main.cpp showcase/comparison_scene.cpp)
 target_link_libraries(lucid-showcase PRIVATE lucid::lucid glfw)
 target_compile_definitions(lucid-showcase PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
+
+# The README's example, built so that it stays true.
+add_executable(hello-text hello_text/main.cpp)
+target_link_libraries(hello-text PRIVATE lucid::lucid)
+target_compile_definitions(hello-text PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
+
+if(LUCID_BUILD_TESTS)
+  # The programs run as a user runs them (headless here).
+  add_test(NAME examples.hello_text COMMAND hello-text ${CMAKE_CURRENT_BINARY_DIR}/hello_text.png)
+  add_test(NAME examples.showcase_headless
+           COMMAND lucid-showcase --headless --out ${CMAKE_CURRENT_BINARY_DIR}/showcase_test.png)
+  set_tests_properties(examples.showcase_headless PROPERTIES PASS_REGULAR_EXPRESSION "1 draw call")
+endif()
