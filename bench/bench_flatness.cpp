@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 #include "text/glyph_raster.hpp"
 
 using namespace lucid;
@@ -89,6 +91,9 @@ std::string benchmark_name(int size_px, double flatness_px) {
 // single runs when there are no repetitions).
 class TableReporter : public benchmark::ConsoleReporter {
 public:
+    // A custom display reporter does not see --benchmark_color: colour only on a terminal.
+    TableReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_Defaults : OO_Tabular) {}
+
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const Run& run : runs) {

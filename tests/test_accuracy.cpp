@@ -122,7 +122,7 @@ TEST_F(AccuracyTest, LucidIsCloseToTheExactReference) {
                 const ref::ErrorStats s = measure(font_path(f), size, pen, dark_on_light);
                 std::printf("%-28s %6.1f %5.2f %9.3f %8.1f %8.1f\n", f.c_str(), size, pen, s.mean_abs, s.max_abs, s.psnr_db);
                 all.add(s);
-                // Stated bounds (measured on llvmpipe: worst line 3.9, see
+                // Stated bounds (measured on llvmpipe: worst line 3.5, see
                 // docs/ACCURACY.md), in 8-bit levels over the touched pixels.
                 EXPECT_LT(s.mean_abs, 4.5) << f << " " << size << " " << pen;
             }
@@ -130,8 +130,8 @@ TEST_F(AccuracyTest, LucidIsCloseToTheExactReference) {
     }
     std::printf("dark on light, %d lines: mean %.3f levels, worst pixel %.1f, mean PSNR %.1f dB\n", all.cases,
                 all.mean(), all.worst, all.psnr());
-    EXPECT_LT(all.mean(), 3.0);   // measured 2.64
-    EXPECT_GT(all.psnr(), 33.0);  // measured 35.8 dB
+    EXPECT_LT(all.mean(), 3.0);   // measured 2.11
+    EXPECT_GT(all.psnr(), 33.0);  // measured 36.9 dB
 }
 
 TEST_F(AccuracyTest, EveryColourCaseIsClose) {
@@ -139,7 +139,7 @@ TEST_F(AccuracyTest, EveryColourCaseIsClose) {
         Accumulator acc;
         for (const std::string& f : fonts) acc.add(measure(font_path(f), 16, 4.37, c));
         std::printf("%-18s mean %.3f levels, worst %.1f, PSNR %.1f dB\n", c.name, acc.mean(), acc.worst, acc.psnr());
-        EXPECT_LT(acc.mean(), 2.5) << c.name;  // measured 0.8 .. 2.1
+        EXPECT_LT(acc.mean(), 2.5) << c.name;  // measured 0.7 .. 1.7
     }
 }
 
@@ -155,7 +155,7 @@ TEST_F(AccuracyTest, TheDemosFlawsCostAccuracyAndLucidAvoidsThem) {
     std::printf("Lucid:                    mean %.3f levels, worst %.1f, PSNR %.1f dB\n", fixed.mean(), fixed.worst, fixed.psnr());
     std::printf("stb flatness 0.35 px:     mean %.3f levels, worst %.1f, PSNR %.1f dB\n", coarse.mean(), coarse.worst, coarse.psnr());
     std::printf("demo placement (lsb*s):   mean %.3f levels, worst %.1f, PSNR %.1f dB\n", misplaced.mean(), misplaced.worst, misplaced.psnr());
-    // Measured: 2.4 vs 6.4 (stb flatness) vs 15.1 (demo placement).
+    // Measured: 1.85 vs 6.4 (stb flatness) vs 14.9 (demo placement).
     EXPECT_LT(fixed.mean() * 2, coarse.mean());
     EXPECT_LT(fixed.mean() * 4, misplaced.mean());
 }

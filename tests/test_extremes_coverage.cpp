@@ -140,55 +140,108 @@ constexpr Rgba8 background{200, 40, 90, 255};
 
 class ExtremesCoverageGl : public test::GlTest {
 protected:
-    // Glyphs of every shape at several fractional pens, one style.
+    // Glyphs of every shape at fractional pens, one style. Each glyph is
+    // 4 px clear of the next, so every pixel is blended at most once: two
+    // overlapping translucent glyphs would rightly go beyond one blend's range.
     DrawList scene(GlyphCache& cache, const Font& font, const TextStyle& style) {
         DrawList list;
-        double pen = 0.7;
-        for (const char* text : {"Wavy@gj", "iIl1 .,", "AVW{}%&"}) {
-            auto line = layout_line(font, 13.5, decode_utf8(text));
-            EXPECT_TRUE(line);
-            auto ok = list.add_text(cache, font, 13.5, *line, pen, 14 + pen * 4, style);
-            EXPECT_TRUE(ok) << ok.error().message;
-            pen += 7.377;
+        double row_pen = 0.7, baseline = 14;
+        for (const char* text : {"Wavy@gj", "iIl1.,", "AVW{}%&"}) {
+            double pen = row_pen;
+            for (char32_t c : decode_utf8(text)) {
+                auto line = layout_line(font, 13.5, std::u32string(1, c));
+                EXPECT_TRUE(line);
+                auto ok = list.add_text(cache, font, 13.5, *line, pen, baseline, style);
+                EXPECT_TRUE(ok) << ok.error().message;
+                pen += line->advance + 4.137;
+            }
+            row_pen += 3.377;
+            baseline += 17.4;  // more than the ascent plus the descent
         }
         return list;
     }
 };
 
+// What blending can produce in one channel, in levels: straight colour f
+// with alpha a over an opaque background b. Subpixel and grayscale text is
+// f a c + b (1 - a c) for a coverage c in [0, 1]: between b and f a + b (1 - a).
+// Single alpha weighs the channel's c with the pixel's mean m, which lies in
+// [c / 3, (c + 2) / 3]: f a c + b (1 - a m) is linear in c for either end of m.
+struct Range {
+    double lo, hi;
+};
+Range blend_range(TextRender mode, double f, double a, double b) {
+    if (mode != TextRender::single_alpha) return {std::min(b, f * a + b * (1 - a)), std::max(b, f * a + b * (1 - a))};
+    const double lo = std::min(b * (1 - 2 * a / 3), f * a + b * (1 - a));
+    const double hi = std::max(b, f * a + b * (1 - a / 3));
+    return {lo, hi};
+}
+
+// The 8-bit roundings between the real-valued blend and a stored pixel:
+// src0 (half a level), src1 (half a level of the weight, times b <= 1) and
+// the result (half a level).
+constexpr double rounding_slack = 1.5;
+
+// Channels outside their blend range by more than the rounding slack, plus
+// alpha values that are not 255 (an opaque target must stay opaque).
+int outside_blend_range(const std::vector<std::uint8_t>& rgba, TextRender mode, Rgba8 fg) {
+    const double f[3] = {double(fg.r), double(fg.g), double(fg.b)}, b[3] = {double(background.r), double(background.g),
+                                                                            double(background.b)};
+    int outside = 0;
+    for (std::size_t i = 0; i < rgba.size(); i += 4) {
+        for (int ch = 0; ch < 3; ++ch) {
+            const Range r = blend_range(mode, f[ch], fg.a / 255.0, b[ch]);
+            outside += rgba[i + ch] < r.lo - rounding_slack || rgba[i + ch] > r.hi + rounding_slack;
+        }
+        outside += rgba[i + 3] != 255;
+    }
+    return outside;
+}
+
+TEST(ExtremesCoverage, TheBlendRangesLeaveNoRoomForNaNOrInfinity) {
+    // A NaN reaches an unorm8 target as 0 and an infinity as 255; both must
+    // lie outside every range the test accepts, slack included.
+    for (TextRender mode : {TextRender::subpixel, TextRender::grayscale, TextRender::single_alpha}) {
+        for (Rgba8 fg : {text_colour, translucent_text}) {
+            const double f[3] = {double(fg.r), double(fg.g), double(fg.b)};
+            const double b[3] = {double(background.r), double(background.g), double(background.b)};
+            for (int ch = 0; ch < 3; ++ch) {
+                const Range r = blend_range(mode, f[ch], fg.a / 255.0, b[ch]);
+                EXPECT_GT(r.lo - rounding_slack, 1.0);
+                EXPECT_LT(r.hi + rounding_slack, 254.0);
+            }
+        }
+    }
+}
+
 TEST_F(ExtremesCoverageGl, NoPixelLeavesTheBlendRangeOfTextAndBackgroundAtAnyExtremeAdjustment) {
+    // Both GL and the CPU model, which rounds like llvmpipe's fixed-point
+    // blender (measured at the extremes: 1 level outside the real range at
+    // most, e.g. 59 where opaque text is 60).
     const Font font = test::load_font(test::dejavu_sans());
     GlyphAtlas atlas;
     GlyphCache cache(atlas);
-    const int w = 120, h = 44;
-    for (const TextRender render_mode : {TextRender::subpixel, TextRender::grayscale, TextRender::single_alpha}) {
+    const int w = 140, h = 54;
+    for (const TextRender mode : {TextRender::subpixel, TextRender::grayscale, TextRender::single_alpha}) {
         for (const Rgba8 colour : {text_colour, translucent_text}) {
             for (const Adjustment& a : extreme_adjustments()) {
-                SCOPED_TRACE(testing::Message() << "mode " << int(render_mode) << " alpha " << int(colour.a)
+                SCOPED_TRACE(testing::Message() << "mode " << int(mode) << " alpha " << int(colour.a)
                                                 << (a.curve == CoverageCurve::pow ? " pow " : " linear ") << a.value);
                 TextStyle style;
                 style.color = colour;
-                style.render = render_mode;
+                style.render = mode;
                 style.curve = a.curve;
                 style.coverage_adjust = a.value;
                 DrawList list = scene(cache, font, style);
                 const auto gl = render(list, atlas, w, h, background);
-                const std::uint8_t fg[3] = {colour.r, colour.g, colour.b}, bg[3] = {background.r, background.g, background.b};
-                int outside = 0, changed = 0;
-                for (std::size_t i = 0; i < gl.size(); i += 4) {
-                    for (int ch = 0; ch < 3; ++ch) {
-                        const int v = gl[i + ch];
-                        outside += v < std::min(fg[ch], bg[ch]) || v > std::max(fg[ch], bg[ch]);
-                        if (v < std::min(fg[ch], bg[ch]) || v > std::max(fg[ch], bg[ch])) if (render_mode != TextRender::single_alpha) printf("DBG ch %d v %d fg %d bg %d px %zu,%zu\n", ch, v, fg[ch], bg[ch], (i/4)%w, (i/4)/w);
-                        changed += v != bg[ch];
-                    }
-                    outside += gl[i + 3] != 255;  // an opaque target stays opaque
-                }
-                EXPECT_EQ(outside, 0);
-                EXPECT_GT(changed, 1000);  // the text is there
-                // And the pixels are the CPU model's, within one level.
                 shading::CpuFramebuffer cpu(w, h, background, BlendSpace::perceptual);
                 cpu.draw(list.flattened(), atlas, list.clips());
+                EXPECT_EQ(outside_blend_range(gl, mode, colour), 0);
+                EXPECT_EQ(outside_blend_range(cpu.rgba(), mode, colour), 0);
                 EXPECT_LE(test::max_channel_difference(gl, cpu.rgba()), 1);
+                int changed = 0;
+                for (std::size_t i = 0; i < gl.size(); i += 4) changed += gl[i] != background.r || gl[i + 1] != background.g;
+                EXPECT_GT(changed, 30);  // the text is there, even at its thinnest (linear -10: ~60 pixels)
             }
         }
     }

@@ -91,7 +91,7 @@ protected:
         return target->read_rgba();
     }
 
-    // Three wrapped, centred lines with the layout's top-left at (x, y).
+    // Four wrapped, centred lines with the layout's top-left at (x, y).
     std::vector<std::uint8_t> layout_at(double x, double y) {
         auto fonts = FontFallback::create({&font_});
         EXPECT_TRUE(fonts);
@@ -121,8 +121,8 @@ protected:
 };
 
 TEST_F(ExtremesPosition, ScrolledLineLandingOnAnExactFractionMatchesTheDirectLineExactly) {
-    // 7.25 is exact at every magnitude here (1e9 + 7.25 needs 33 bits), so
-    // offset - scroll is exactly 7.25 and the instances are bit-identical.
+    // 7.25 survives every magnitude here (1e9 + 7.25 needs 32 of double's 53
+    // bits), so offset - scroll is exactly 7.25: bit-identical instances.
     auto direct_list = line_list(7.25, screen_y);
     const auto direct = render_list(direct_list);
     ASSERT_GT(inked_pixels(direct, paper), 300u);
@@ -142,10 +142,11 @@ TEST_F(ExtremesPosition, ScrolledLineFarInTheDocumentMatchesTheSameLineNearTheOr
     // 1e9, so the text really lands up to 6e-8 px off 7.3. At 1e6 that is
     // 1e-10 px, below the float shift's resolution (3e-8 at 0.3): identical
     // instances. At 1e9 the shifts differ by 1-2 float ulps (6e-8). A shift
-    // of 0.3 px is 0.9 subpixel, so interpolated coverages often sit exactly
-    // on a half level (0.1 * an odd multiple of 5 levels), and any change
-    // breaks those ties the other way: 1 level, in 9 of ~400 inked pixels
-    // (measured; the CPU model shows the same). Allowed: 1 level in 5%.
+    // of 0.3 px is 0.9 subpixel, so an interpolated coverage sits exactly on
+    // a half level wherever neighbours differ by an odd multiple of 5
+    // levels, and any change breaks that tie the other way: 1 level, in 9
+    // of ~400 inked pixels (measured; the CPU model shows the same, 12
+    // channels). Allowed: 1 level, in at most 5% of the inked pixels.
     auto direct_list = line_list(screen_x, screen_y);
     const auto direct = render_list(direct_list);
     ASSERT_GT(inked_pixels(direct, paper), 300u);
@@ -168,6 +169,7 @@ TEST_F(ExtremesPosition, ScrolledLineFarInTheDocumentMatchesTheSameLineNearTheOr
         } else {
             EXPECT_LE(test::max_channel_difference(far, direct), 1);
             EXPECT_LE(differing_pixels(far, direct), inked_pixels(direct, paper) / 20);
+            RecordProperty("differing_pixels_" + std::to_string(offset), static_cast<int>(differing_pixels(far, direct)));
         }
     }
 }
@@ -183,7 +185,9 @@ TEST_F(ExtremesPosition, ScrolledMultiLineLayoutFarInTheDocumentMatchesItNearThe
         const auto far_7_3 = layout_at(scrolled_origin(offset, screen_x), scrolled_origin(offset, screen_y));
         EXPECT_LE(test::max_channel_difference(far_7_3, direct_7_3), std::fabs(offset) <= 1e6 ? 0 : 1);
         EXPECT_LE(differing_pixels(far_7_3, direct_7_3), inked_pixels(direct_7_3, paper) / 20);
+        RecordProperty("differing_pixels_" + std::to_string(offset), static_cast<int>(differing_pixels(far_7_3, direct_7_3)));
     }
+    RecordProperty("inked_pixels", static_cast<int>(inked_pixels(direct_7_3, paper)));
 }
 
 TEST_F(ExtremesPosition, UnscrolledTextFarOffEveryTargetIsSkippedWithoutError) {

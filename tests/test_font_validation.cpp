@@ -13,6 +13,7 @@
 
 #include "tests/broken_fonts.hpp"
 #include "text/font_validation.hpp"
+#include "text/stb_diagnostics.hpp"
 
 namespace lucid {
 namespace {
@@ -49,6 +50,12 @@ bool is_bad(const FontValidation& v, int glyph) {
 // Everything Font asks of stb_truetype, under the validation contract:
 // glyph ids below numGlyphs, no outline calls for bad glyphs.
 void exercise_stb(const Bytes& font, const FontValidation& v) {
+    // No stb assertion may fire on an accepted font (they are counted, not
+    // fatal, so the count is checked on the way out).
+    struct AssertionCheck {
+        unsigned before = lucid::stb_assertion_failures();
+        ~AssertionCheck() { EXPECT_EQ(lucid::stb_assertion_failures(), before) << "stb_truetype assertion failed"; }
+    } assertion_check;
     ASSERT_TRUE(std::is_sorted(v.bad_glyphs.begin(), v.bad_glyphs.end()));
     ASSERT_TRUE(std::adjacent_find(v.bad_glyphs.begin(), v.bad_glyphs.end()) == v.bad_glyphs.end());
     stbtt_fontinfo info;

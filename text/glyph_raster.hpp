@@ -24,8 +24,10 @@ struct RasterSettings {
     // Maximum distance between a curve and its flattened polygon, in pixels.
     // stb_truetype's built-in 0.35 px is measured against its *smaller*
     // (vertical) scale, i.e. 1.05 subpixels at 3x: the largest error in the
-    // demo's pipeline. Lucid measures the error per value (docs/ACCURACY.md).
-    double curve_flatness_px = 0.05;
+    // demo's pipeline. 0.005 px is the cheapest value whose output cannot be
+    // told from 0.001 px (within 2 levels; docs/ACCURACY.md, "Curve
+    // flatness"), at 1.4x-2.2x stb's raster cost, paid on cache misses only.
+    double curve_flatness_px = 0.005;
 };
 
 // stb_truetype's own flatness, for comparisons.

@@ -405,12 +405,13 @@ Status check_text_layout_options(const TextLayoutOptions& options) {
     if (options.max_width && (!std::isfinite(*options.max_width) || *options.max_width < 0)) {
         return bad_number("max width", *options.max_width, "a finite number of pixels >= 0");
     }
-    if (!std::isfinite(options.line_height) || options.line_height < 0) {
+    // Upper bounds too: lines * line_height and tabs * tab width must stay finite.
+    if (!std::isfinite(options.line_height) || options.line_height < 0 || options.line_height > max_layout_step) {
         return bad_number("line height", options.line_height,
-                          "a finite number of pixels >= 0 (0 takes it from the font)");
+                          "a number of pixels in [0, 2^24] (0 takes it from the font)");
     }
-    if (!std::isfinite(options.tab.value) || options.tab.value <= 0) {
-        return bad_number("tab width", options.tab.value, "a finite number > 0");
+    if (!std::isfinite(options.tab.value) || options.tab.value <= 0 || options.tab.value > max_layout_step) {
+        return bad_number("tab width", options.tab.value, "a number in (0, 2^24]");
     }
     return Ok{};
 }

@@ -137,8 +137,14 @@ struct TextSize {
 // Longest text accepted (byte offsets are stored in 32 bits).
 inline constexpr std::size_t max_layout_text_bytes = 0xFFFFFFFFu;
 
+// Largest line height (px) and tab width (px or spaces) accepted: any count
+// of lines or tabs times this stays finite, so no position becomes infinite
+// (a line height of DBL_MAX made every line after the first start at inf).
+inline constexpr double max_layout_step = 1 << 24;
+
 // invalid_argument with a sentence for a NaN, infinite or negative width or
-// line height, or a tab width that is not a positive finite number.
+// line height, or a tab width that is not a positive finite number, or a
+// line height or tab width above max_layout_step.
 Status check_text_layout_options(const TextLayoutOptions& options);
 
 // Lays out `text` into `out`, reusing its vectors' storage (no allocation

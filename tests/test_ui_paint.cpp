@@ -1,0 +1,239 @@
+// ui/paint and Ui::frame: only dirty nodes repaint, unchanged frames touch
+// nothing, and same-size repaints update their instances in place.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "gfx/draw_list.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/test_fonts.hpp"
+#include "text/font_fallback.hpp"
+#include "text/glyph_atlas.hpp"
+#include "text/glyph_cache.hpp"
+#include "ui/ui.hpp"
+
+namespace lucid::ui {
+namespace {
+
+bool same_instances(const std::vector<Instance>& a, const std::vector<Instance>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0;
+}
+
+struct UiPaint : ::testing::Test {
+    Font font = test::load_font(test::dejavu_sans());
+    FontFallback fonts = FontFallback::create({&font}).value();
+    GlyphAtlas atlas;
+    GlyphCache cache{atlas};
+    DrawList list;
+    Ui ui;
+    NodeId panel, labels[3], badge;
+
+    NodeId add(NodeId parent) {
+        NodeId n = ui.tree().create().value();
+        EXPECT_TRUE(ui.tree().append_child(parent, n).ok());
+        return n;
+    }
+
+    // root > panel (fixed 300x200, blue, column) > 3 labels; root > badge (red 20x20)
+    void SetUp() override {
+        NodeTree& t = ui.tree();
+        ui.set_fonts(&fonts);
+        ASSERT_TRUE(ui.set_viewport(800, 600).ok());
+        panel = add(t.root());
+        ASSERT_TRUE(t.set_width(panel, Size::px(300)).ok());
+        ASSERT_TRUE(t.set_height(panel, Size::px(200)).ok());
+        ASSERT_TRUE(t.set_direction(panel, Direction::column).ok());
+        ASSERT_TRUE(t.set_padding(panel, Edges::all(8)).ok());
+        ASSERT_TRUE(t.set_fill(panel, Rgba8{0, 0, 255, 255}).ok());
+        for (NodeId& l : labels) {
+            l = add(panel);
+            ASSERT_TRUE(t.set_text(l, "Hello").ok());
+        }
+        badge = add(t.root());
+        ASSERT_TRUE(t.set_width(badge, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_height(badge, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_fill(badge, Rgba8{255, 0, 0, 255}).ok());
+        frame(true);
+        first_frame = ui.stats();
+        list.mark_uploaded();
+    }
+    FrameStats first_frame;
+
+    void frame(bool expect_changed) {
+        cache.begin_frame();
+        auto changed = ui.frame(list, cache);
+        ASSERT_TRUE(changed.ok()) << changed.error().message;
+        EXPECT_EQ(*changed, expect_changed);
+    }
+};
+
+TEST_F(UiPaint, FirstFrameBuildsTheListInTreeOrder) {
+    EXPECT_TRUE(first_frame.rebuilt);
+    EXPECT_EQ(first_frame.layout_calls, 6u);  // root, panel, 3 labels, badge
+    EXPECT_EQ(first_frame.paint_calls, 6u);
+    const auto content = list.layer_instances(Layer::content);
+    ASSERT_EQ(content.size(), 1u + 3 * 5 + 1);  // panel, 3 x "Hello", badge
+    EXPECT_EQ(content[0].x, 0);
+    EXPECT_EQ(content[0].width, 300);
+    EXPECT_EQ(content[0].color, pack_rgba8(Rgba8{0, 0, 255, 255}));
+    EXPECT_EQ(content[1].kind, static_cast<std::uint8_t>(InstanceKind::glyph));
+    EXPECT_EQ(content.back().x, 300);  // the badge follows the panel in the root row
+    EXPECT_EQ(content.back().color, pack_rgba8(Rgba8{255, 0, 0, 255}));
+}
+
+TEST_F(UiPaint, ANewListGetsTheCachesWithoutRepainting) {
+    DrawList other;
+    cache.begin_frame();
+    ASSERT_TRUE(ui.frame(other, cache).value());
+    EXPECT_TRUE(ui.stats().rebuilt);
+    EXPECT_EQ(ui.stats().paint_calls, 0u);
+    EXPECT_TRUE(same_instances(other.flattened(), list.flattened()));
+}
+
+TEST_F(UiPaint, ANewScaleRepaintsEverything) {
+    list.set_scale(2, false);
+    frame(true);
+    EXPECT_EQ(ui.stats().layout_calls, 0u);
+    EXPECT_EQ(ui.stats().paint_calls, 6u);
+    EXPECT_TRUE(ui.stats().rebuilt);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].width, 600);
+}
+
+TEST_F(UiPaint, NothingChangedMeansNoWorkAndAnUntouchedList) {
+    const std::vector<Instance> before = list.flattened();
+    frame(false);
+    EXPECT_EQ(ui.stats().layout_calls, 0u);
+    EXPECT_EQ(ui.stats().paint_calls, 0u);
+    EXPECT_FALSE(ui.stats().rebuilt);
+    EXPECT_TRUE(list.dirty_ranges(Layer::content).empty());
+    EXPECT_FALSE(list.clips_dirty());
+    EXPECT_TRUE(same_instances(before, list.flattened()));
+    // Setting properties to the values they have is no change either.
+    ASSERT_TRUE(ui.tree().set_fill(badge, Rgba8{255, 0, 0, 255}).ok());
+    ASSERT_TRUE(ui.tree().set_text(labels[0], "Hello").ok());
+    frame(false);
+}
+
+TEST_F(UiPaint, AColourChangeRepaintsThatNodeInPlaceWithoutLayout) {
+    const std::size_t badge_index = list.layer_instances(Layer::content).size() - 1;
+    ASSERT_TRUE(ui.tree().set_fill(badge, Rgba8{0, 255, 0, 255}).ok());
+    frame(true);
+    EXPECT_EQ(ui.stats().layout_calls, 0u);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_FALSE(ui.stats().rebuilt);
+    EXPECT_EQ(ui.stats().instances_updated, 1u);
+    const auto dirty = list.dirty_ranges(Layer::content);
+    ASSERT_EQ(dirty.size(), 1u);
+    EXPECT_EQ(dirty[0].first, badge_index);
+    EXPECT_EQ(dirty[0].count, 1u);
+    EXPECT_EQ(list.layer_instances(Layer::content)[badge_index].color, pack_rgba8(Rgba8{0, 255, 0, 255}));
+}
+
+TEST_F(UiPaint, ATextColourChangeRepaintsOnlyThatLabel) {
+    ASSERT_TRUE(ui.tree().set_text_color(labels[2], Rgba8{9, 9, 9, 255}).ok());
+    frame(true);
+    EXPECT_EQ(ui.stats().layout_calls, 0u);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_EQ(ui.stats().instances_updated, 5u);
+    const auto dirty = list.dirty_ranges(Layer::content);
+    ASSERT_EQ(dirty.size(), 1u);
+    EXPECT_EQ(dirty[0].first, 1u + 2 * 5);
+    EXPECT_EQ(dirty[0].count, 5u);
+}
+
+TEST_F(UiPaint, ChangingALabelsTextRelaysOutToItsBoundaryAndRepaintsThatLabel) {
+    const auto panel_layouts = ui.tree().get(panel)->layout_count;
+    const auto root_layouts = ui.tree().get(ui.tree().root())->layout_count;
+    ASSERT_TRUE(ui.tree().set_text(labels[1], "Jello").ok());  // as many glyphs
+    frame(true);
+    EXPECT_EQ(ui.stats().layout_calls, 2u);  // panel + label
+    EXPECT_EQ(ui.tree().get(panel)->layout_count, panel_layouts + 1);
+    EXPECT_EQ(ui.tree().get(ui.tree().root())->layout_count, root_layouts);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_EQ(ui.tree().get(labels[1])->paint_count, 2u);
+    EXPECT_EQ(ui.tree().get(labels[0])->paint_count, 1u);
+    EXPECT_EQ(ui.tree().get(panel)->paint_count, 1u);
+    EXPECT_FALSE(ui.stats().rebuilt);
+    EXPECT_EQ(list.dirty_ranges(Layer::content)[0].first, 1u + 5);
+
+    // A different glyph count cannot be patched in place: the list is rebuilt
+    // from the caches, still repainting only that label.
+    list.mark_uploaded();
+    ASSERT_TRUE(ui.tree().set_text(labels[1], "Hi").ok());
+    frame(true);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_TRUE(ui.stats().rebuilt);
+    EXPECT_EQ(list.layer_instances(Layer::content).size(), 1u + 5 + 2 + 5 + 1);
+    frame(false);
+}
+
+TEST_F(UiPaint, ARebuildEqualsAFreshPaint) {
+    ASSERT_TRUE(ui.tree().set_text(labels[0], "Hey").ok());
+    frame(true);
+    Ui other;
+    // The same tree built from scratch paints the same instances.
+    other.set_fonts(&fonts);
+    ASSERT_TRUE(other.set_viewport(800, 600).ok());
+    NodeTree& t = other.tree();
+    NodeId p = t.create().value();
+    ASSERT_TRUE(t.append_child(t.root(), p).ok());
+    ASSERT_TRUE(t.set_width(p, Size::px(300)).ok());
+    ASSERT_TRUE(t.set_height(p, Size::px(200)).ok());
+    ASSERT_TRUE(t.set_direction(p, Direction::column).ok());
+    ASSERT_TRUE(t.set_padding(p, Edges::all(8)).ok());
+    ASSERT_TRUE(t.set_fill(p, Rgba8{0, 0, 255, 255}).ok());
+    for (const char* s : {"Hey", "Hello", "Hello"}) {
+        NodeId l = t.create().value();
+        ASSERT_TRUE(t.append_child(p, l).ok());
+        ASSERT_TRUE(t.set_text(l, s).ok());
+    }
+    NodeId b = t.create().value();
+    ASSERT_TRUE(t.append_child(t.root(), b).ok());
+    ASSERT_TRUE(t.set_width(b, Size::px(20)).ok());
+    ASSERT_TRUE(t.set_height(b, Size::px(20)).ok());
+    ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
+    DrawList fresh;
+    ASSERT_TRUE(other.frame(fresh, cache).value());
+    EXPECT_TRUE(same_instances(fresh.flattened(), list.flattened()));
+}
+
+TEST_F(UiPaint, StructureChangesRebuildAndMovedSiblingsRepaint) {
+    NodeId first = ui.tree().create().value();
+    ASSERT_TRUE(ui.tree().set_width(first, Size::px(50)).ok());
+    ASSERT_TRUE(ui.tree().set_height(first, Size::px(50)).ok());
+    ASSERT_TRUE(ui.tree().insert_child(ui.tree().root(), 0, first).ok());
+    frame(true);
+    EXPECT_TRUE(ui.stats().rebuilt);
+    // The new node, and the panel subtree and badge it pushed right.
+    EXPECT_EQ(ui.stats().paint_calls, 1u + 4 + 1);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].x, 50);  // the panel; `first` has no fill
+    ASSERT_TRUE(ui.tree().destroy(first).ok());
+    frame(true);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].x, 0);
+}
+
+TEST_F(UiPaint, TheDocumentOriginMovesPaintNotLayout) {
+    ui.tree().set_origin(0.5, 100);
+    frame(true);
+    EXPECT_EQ(ui.stats().layout_calls, 0u);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].x, 0.5f);
+    EXPECT_EQ(list.layer_instances(Layer::content)[0].y, 100.0f);
+}
+
+TEST_F(UiPaint, SteadyStateFramesDoNotAllocate) {
+    const char* texts[2] = {"Hello", "Hi"};  // alternately patched in place and rebuilt
+    auto step = [&](int i) {
+        ASSERT_TRUE(ui.tree().set_fill(badge, Rgba8{static_cast<std::uint8_t>(i), 0, 0, 255}).ok());
+        ASSERT_TRUE(ui.tree().set_text(labels[1], texts[i % 2]).ok());
+        cache.begin_frame();
+        ASSERT_TRUE(ui.frame(list, cache).ok());
+        list.mark_uploaded();
+    };
+    for (int i = 0; i < 4; ++i) step(i);  // warm up every vector
+    const std::size_t before = test::heap_allocations();
+    for (int i = 4; i < 20; ++i) step(i);
+    EXPECT_EQ(test::heap_allocations(), before);
+}
+
+}  // namespace
+}  // namespace lucid::ui

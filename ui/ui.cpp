@@ -1,0 +1,43 @@
+#include "ui/ui.hpp"
+
+#include <cmath>
+
+namespace lucid::ui {
+
+void Ui::set_fonts(FontFallback* fonts) {
+    if (fonts == fonts_) return;
+    fonts_ = fonts;
+    // Every text measurement is stale; a full pass is the simple answer.
+    for (Node& n : tree_.nodes()) {
+        if (n.alive) n.needs_layout = true;
+    }
+    tree_.layout_roots().push_back(0);
+    tree_.mark_paint_subtree(0);
+}
+
+Status Ui::set_viewport(float width, float height) {
+    if (!std::isfinite(width) || !std::isfinite(height) || width < 0 || height < 0) {
+        return make_error(ErrorCode::invalid_argument, "the viewport size must be finite and not negative");
+    }
+    width_ = width;
+    height_ = height;
+    return Ok{};
+}
+
+Status Ui::layout() {
+    stats_ = {};
+    auto ok = layout_.run(tree_, fonts_, width_, height_);
+    stats_.layout_calls = layout_.stats.layout_calls;
+    return ok;
+}
+
+Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
+    if (auto ok = layout(); !ok) return ok.error();
+    auto changed = paint_.run(tree_, fonts_, list, cache);
+    stats_.paint_calls = paint_.stats.paint_calls;
+    stats_.instances_updated = paint_.stats.instances_updated;
+    stats_.rebuilt = paint_.stats.rebuilt;
+    return changed;
+}
+
+}  // namespace lucid::ui

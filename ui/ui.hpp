@@ -1,0 +1,45 @@
+// Ui: one frame of the retained core, layout then paint (ui/node_tree.hpp
+// has the module overview).
+#pragma once
+
+#include "ui/layout.hpp"
+#include "ui/node_tree.hpp"
+#include "ui/paint.hpp"
+
+namespace lucid::ui {
+
+struct FrameStats {
+    std::uint32_t layout_calls = 0;
+    std::uint32_t paint_calls = 0;
+    std::uint32_t instances_updated = 0;  // replaced in place
+    bool rebuilt = false;                 // the content layer was rebuilt
+};
+
+class Ui {
+public:
+    NodeTree& tree() { return tree_; }
+    const NodeTree& tree() const { return tree_; }
+
+    // The fonts every text node uses; they must outlive the Ui. Changing them
+    // relayouts everything on the next frame.
+    void set_fonts(FontFallback* fonts);
+    Status set_viewport(float width, float height);
+
+    // Layout alone (tests stop the pipeline here).
+    Status layout();
+    // Layout, then paint into `list`. false: nothing changed and `list` was
+    // not touched (the application may sleep until the next event).
+    Result<bool> frame(DrawList& list, GlyphCache& cache);
+
+    const FrameStats& stats() const { return stats_; }
+
+private:
+    NodeTree tree_;
+    LayoutPass layout_;
+    PaintPass paint_;
+    FontFallback* fonts_ = nullptr;
+    float width_ = 0, height_ = 0;
+    FrameStats stats_;
+};
+
+}  // namespace lucid::ui
