@@ -114,9 +114,11 @@ TEST_F(ExtremesFontSize, TinySizesRenderWithTheInkTheirAreaCallsFor) {
     // times (s / 64)^2. Glyphs are drawn 4 px apart, since overlapping
     // coverage adds up to less than its sum (1 - (1 - a)(1 - b) < a + b),
     // and at 1-2 px the filter's spill would overlap the neighbours.
-    // Measured ratios (got / expected): 0.25 px 1.093, 0.5 px 1.028, 1 px
-    // 0.978, 2 px 0.983, 4 px 0.997. Tolerances, about twice those, grow as
-    // the 8-bit rounding of a few faint pixels weighs more against less ink.
+    // Measured ratios (got / expected) at the default flatness of 0.005 px:
+    // 0.25 px 1.105, 0.5 px 1.043, 1 px 1.000, 2 px 1.001, 4 px 1.003 (at
+    // 0.05 px: 1.093, 1.028, 0.978, 0.983, 0.997). Tolerances, about twice
+    // the worst, grow as the 8-bit rounding of a few faint pixels weighs
+    // more against less ink.
     const auto apart = [&](double size, int width, int height, double baseline) {
         GlyphAtlas atlas;
         GlyphCache cache(atlas);
@@ -139,7 +141,7 @@ TEST_F(ExtremesFontSize, TinySizesRenderWithTheInkTheirAreaCallsFor) {
     struct Case {
         double size, tolerance;  // relative
     };
-    for (const Case& c : {Case{min_font_size_px, 0.2}, Case{0.5, 0.06}, Case{1, 0.05}, Case{2, 0.04}, Case{4, 0.01}}) {
+    for (const Case& c : {Case{min_font_size_px, 0.2}, Case{0.5, 0.09}, Case{1, 0.05}, Case{2, 0.04}, Case{4, 0.01}}) {
         SCOPED_TRACE(c.size);
         const auto pixels = apart(c.size, 160, 12, 8);
         EXPECT_TRUE(within_blend_range(pixels));
