@@ -17,7 +17,8 @@ int hex_digit(char c) {
 }  // namespace
 
 Result<Rgba8> parse_hex_color(std::string_view text) {
-    const std::string original(text);
+    // Quoted in messages, cut short: the input may be anything, of any length.
+    const std::string original(text.substr(0, 24));
     if (!text.empty() && text.front() == '#') text.remove_prefix(1);
     if (text.size() != 6 && text.size() != 8) {
         return make_error(ErrorCode::invalid_argument,

@@ -216,12 +216,17 @@ Status DrawList::add_rect(double x, double y, double w, double h, const RectStyl
 Status DrawList::add_shadow(double x, double y, double w, double h, const ShadowStyle& s) {
     if (auto ok = check_box(x * scale_, y * scale_, w * scale_, h * scale_, "shadow"); !ok) return ok;
     if (auto ok = check_radii(s.radii); !ok) return ok;
-    if (!finite({s.blur, s.spread, s.offset_x, s.offset_y}) || s.blur < 0 || s.blur > max_shadow_blur_px) {
-        return make_error(ErrorCode::invalid_argument, "shadow blur must be within [0, 256] px, and all values finite");
+    if (!finite({s.spread, s.offset_x, s.offset_y})) {
+        return make_error(ErrorCode::invalid_argument, "shadow spread and offsets must be finite");
+    }
+    if (!std::isfinite(s.blur) || s.blur < 0 || s.blur > max_shadow_blur_px) {
+        return make_error(ErrorCode::invalid_argument, "shadow blur must be within [0, 256] px");
     }
     const double x0 = (x + s.offset_x - s.spread) * scale_, y0 = (y + s.offset_y - s.spread) * scale_;
     const double sw = std::max(0.0, (w + 2 * s.spread) * scale_), sh = std::max(0.0, (h + 2 * s.spread) * scale_);
-    if (!on_float_grid(x0) || !on_float_grid(y0)) return make_error(ErrorCode::invalid_argument, "shadow lies beyond +-2^24 px");
+    if (!on_float_grid(x0) || !on_float_grid(y0) || !on_float_grid(x0 + sw) || !on_float_grid(y0 + sh)) {
+        return make_error(ErrorCode::invalid_argument, "shadow lies beyond +-2^24 px");
+    }
     Instance inst{};
     inst.x = static_cast<float>(x0);
     inst.y = static_cast<float>(y0);

@@ -87,7 +87,8 @@ public:
 
     // Logical-to-target scale (the window's content scale). With pixel
     // snapping, rect edges land on whole target pixels, so UIs stay crisp at
-    // 1.25x and 1.5x; text is always rasterized at size * scale.
+    // 1.25x and 1.5x; text is always rasterized at size * scale. A scale
+    // that is not a positive finite number is taken as 1.
     void set_scale(float scale, bool snap_rects);
     float scale() const { return scale_; }
 
