@@ -6,7 +6,24 @@
 #include "gfx/render_target.hpp"
 #include "gfx/renderer.hpp"
 
+#include <memory>
+
+#include "gfx/gl_context.hpp"
+#include "text/glyph_cache.hpp"
+
 namespace lucid {
+
+// Everything a headless program draws with: a current GL 4.5 context, a
+// renderer, and a glyph atlas (up to the GL's largest texture) with its cache.
+struct HeadlessSession {
+    HeadlessGlContext context;
+    Renderer renderer;
+    GlyphAtlas glyphs;
+    GlyphCache cache{glyphs};
+
+    // Heap-allocated: the cache refers to the atlas, which must not move.
+    static Result<std::unique_ptr<HeadlessSession>> create();
+};
 
 Result<ImageRgba8> render_offscreen(Renderer& renderer, DrawList& list, GlyphAtlas& glyphs, int width, int height,
                                     Rgba8 background, BlendSpace blend = BlendSpace::perceptual,

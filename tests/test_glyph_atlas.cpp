@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/atlas_read_back.hpp"
+
 #include <vector>
 
 using namespace lucid;
@@ -19,16 +21,7 @@ std::vector<std::uint8_t> pattern(int w, int h, int seed) {
     return rgb;
 }
 
-// The entry's texels as they are in the atlas image now.
-std::vector<std::uint8_t> read_back(const GlyphAtlas& atlas, const AtlasRect& r) {
-    std::vector<std::uint8_t> out;
-    const auto px = atlas.pixels();
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        const auto row = px.begin() + (static_cast<std::ptrdiff_t>(y) * atlas.width() + r.x) * 3;
-        out.insert(out.end(), row, row + r.width * 3);
-    }
-    return out;
-}
+using test::read_back;
 
 std::uint64_t area(const AtlasRect& r) { return std::uint64_t{r.width} * r.height; }
 

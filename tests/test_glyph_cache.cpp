@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/allocation_counter.hpp"
+#include "support/atlas_read_back.hpp"
 #include "support/test_fonts.hpp"
 
 
@@ -24,15 +25,7 @@ RasterSettings variant(int i) {
     return s;
 }
 
-std::vector<std::uint8_t> read_back(const GlyphAtlas& atlas, const AtlasRect& r) {
-    std::vector<std::uint8_t> out;
-    const auto px = atlas.pixels();
-    for (int y = r.y; y < r.y + r.height; ++y) {
-        const auto row = px.begin() + (static_cast<std::ptrdiff_t>(y) * atlas.width() + r.x) * 3;
-        out.insert(out.end(), row, row + r.width * 3);
-    }
-    return out;
-}
+using test::read_back;
 
 class GlyphCacheTest : public ::testing::Test {
 protected:

@@ -75,17 +75,14 @@ Status build_scene(Renderer& renderer, GlyphAtlas& atlas, GlyphCache& cache, con
 }
 
 Status render_headless(const Fonts& fonts, const std::string& path) {
-    auto context = HeadlessGlContext::create();
-    if (!context) return context.error();
-    auto renderer = Renderer::create();
-    if (!renderer) return renderer.error();
-    GlyphAtlas atlas(1024, 256, context->capabilities().max_texture_size);
-    GlyphCache cache(atlas);
+    auto session = HeadlessSession::create();
+    if (!session) return session.error();
+    HeadlessSession& h = **session;
     DrawList list;
-    if (auto ok = build_scene(*renderer, atlas, cache, fonts, list); !ok) return ok;
-    auto image = render_offscreen(*renderer, list, atlas, showcase::scene_width, showcase::scene_height, {0, 0, 0, 255});
+    if (auto ok = build_scene(h.renderer, h.glyphs, h.cache, fonts, list); !ok) return ok;
+    auto image = render_offscreen(h.renderer, list, h.glyphs, showcase::scene_width, showcase::scene_height, {0, 0, 0, 255});
     if (!image) return image.error();
-    const FrameStats& s = renderer->last_frame();
+    const FrameStats& s = h.renderer.last_frame();
     std::printf("%zu instances, %u draw call, %zu bytes uploaded\n", s.instances, s.draw_calls, s.bytes_uploaded());
     return write_png(path, *image);
 }

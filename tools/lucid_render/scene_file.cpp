@@ -264,14 +264,12 @@ Result<TextRenderOutput> render_scene_file(const std::string& path) {
     if (*blend_name != "perceptual" && *blend_name != "linear") return bad("scene.blend", "must be perceptual or linear");
     const BlendSpace blend = *blend_name == "linear" ? BlendSpace::linear_light : BlendSpace::perceptual;
 
-    auto context = HeadlessGlContext::create();
-    if (!context) return context.error();
-    auto renderer = Renderer::create();
-    if (!renderer) return renderer.error();
-    const int max_side = context->capabilities().max_texture_size;
-    GlyphAtlas glyphs(1024, 256, max_side);
-    GlyphCache cache(glyphs);
-    ImageAtlas images(512, 512, max_side);
+    auto session = HeadlessSession::create();
+    if (!session) return session.error();
+    Renderer& renderer = (*session)->renderer;
+    GlyphAtlas& glyphs = (*session)->glyphs;
+    GlyphCache& cache = (*session)->cache;
+    ImageAtlas images(512, 512, (*session)->context.capabilities().max_texture_size);
     DrawList list;
     list.set_scale(static_cast<float>(*scale), true);
     SceneBuilder builder{fs::path(path).parent_path(), list, cache, images, {}, {}};
@@ -280,11 +278,11 @@ Result<TextRenderOutput> render_scene_file(const std::string& path) {
     if (auto ok = builder.items(j, ""); !ok) return ok.error();
 
     const int w = static_cast<int>(std::lround(*width * *scale)), h = static_cast<int>(std::lround(*height * *scale));
-    auto image = render_offscreen(*renderer, list, glyphs, w, h, *background, blend, &images);
+    auto image = render_offscreen(renderer, list, glyphs, w, h, *background, blend, &images);
     if (!image) return image.error();
     TextRenderOutput out;
     out.image = std::move(image).value();
-    out.stats = renderer->last_frame();
+    out.stats = renderer.last_frame();
     out.atlas_width = glyphs.width();
     out.atlas_height = glyphs.height();
     out.glyphs_cached = glyphs.entry_count();

@@ -64,22 +64,21 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     if (auto ok = check_side("width", width); !ok) return ok.error();
     if (auto ok = check_side("height", height); !ok) return ok.error();
 
-    auto context = HeadlessGlContext::create();
-    if (!context) return context.error();
-    auto renderer = Renderer::create();
-    if (!renderer) return renderer.error();
-    GlyphAtlas atlas(1024, 256, context->capabilities().max_texture_size);
-    GlyphCache cache(atlas);
+    auto session = HeadlessSession::create();
+    if (!session) return session.error();
+    Renderer& renderer = (*session)->renderer;
+    GlyphAtlas& atlas = (*session)->glyphs;
+    GlyphCache& cache = (*session)->cache;
     DrawList list;
     if (auto ok = list.add_text_layout(cache, *fallback, job.size_px, *layout, job.x, origin_y, style); !ok) {
         return ok.error();
     }
 
-    auto image = render_offscreen(*renderer, list, atlas, width, height, job.background, job.blend);
+    auto image = render_offscreen(renderer, list, atlas, width, height, job.background, job.blend);
     if (!image) return image.error();
     TextRenderOutput out;
     out.image = std::move(image).value();
-    out.stats = renderer->last_frame();
+    out.stats = renderer.last_frame();
     out.atlas_width = atlas.width();
     out.atlas_height = atlas.height();
     out.glyphs_cached = atlas.entry_count();
