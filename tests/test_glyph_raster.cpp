@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include <stb/stb_truetype.h>
 
@@ -124,4 +125,18 @@ TEST(GlyphRaster, RejectsBadSizesAndGlyphs) {
     EXPECT_NE(missing.error().message.find("glyph id"), std::string::npos);
     auto flat = rasterize_glyph(font, 5, 12, {RasterMode::lcd, 0.0});
     EXPECT_FALSE(flat);
+}
+
+TEST(GlyphRaster, CffOutlinesRasterizeLikeTrueType) {
+    // Debian's fonts-urw-base35 (installed by tools/dev.sh) ships CFF fonts.
+    const std::string path = "/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "install fonts-urw-base35 for a CFF font";
+    const Font font = test::load_font(path);
+    auto b = rasterize_glyph(font, font.glyph_for(U'O'), 24);
+    ASSERT_TRUE(b) << b.error().message;
+    ASSERT_FALSE(b->empty());
+    int peak = 0;
+    for (std::uint8_t v : b->rgb) peak = std::max<int>(peak, v);
+    EXPECT_EQ(peak, 255);  // the ring is thick enough to cover whole subpixels
+    for (int y = 0; y < b->height; ++y) EXPECT_EQ(subpixel(*b, 0, y), 0);  // padding holds for CFF too
 }
