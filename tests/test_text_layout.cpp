@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 
+#include "support/generated_text.hpp"
 #include "support/test_fonts.hpp"
 #include "text/utf8.hpp"
 
@@ -663,15 +664,7 @@ TEST(TextLayout, PositionsStayExactFarFromTheOrigin) {
 
 namespace {
 
-// Random text from pieces that exercise every rule, with a fixed seed.
-std::string generated_text(std::uint32_t& seed) {
-    static const char* const pieces[] = {"a", "b", "W", ".", " ", "  ", "-", "\t", "\n", "\r\n", "\xC3\xA9",
-                                         "e\xCC\x81", "\xFF", "\xE2\x82\xAC", "AV", "\xE2\x80\xA8"};
-    auto next = [&seed] { return seed = seed * 1664525u + 1013904223u, seed >> 8; };
-    std::string text;
-    for (std::uint32_t n = next() % 40; n > 0; --n) text += pieces[next() % std::size(pieces)];
-    return text;
-}
+using test::generated_text;
 
 TextLayoutOptions generated_options(std::uint32_t i) {
     TextLayoutOptions o;
