@@ -33,8 +33,23 @@ Status Ui::layout() {
 
 Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     if (auto ok = layout(); !ok) return ok.error();
+    // Clean nodes keep instances that point into the glyph atlas. Once the
+    // cache has evicted glyphs (between frames, or while this paint made
+    // room), their rects may hold other glyphs: everything repaints and looks
+    // its glyphs up again. Glyphs looked up in this frame are never evicted
+    // under it, so one repaint is enough.
+    if (cache.stats().evictions != evictions_seen_) tree_.mark_paint_subtree(0);
+    evictions_seen_ = cache.stats().evictions;
     auto changed = paint_.run(tree_, fonts_, list, cache);
-    stats_.paint_calls = paint_.stats.paint_calls;
+    std::uint32_t paint_calls = paint_.stats.paint_calls;
+    if (changed && cache.stats().evictions != evictions_seen_) {
+        tree_.mark_paint_subtree(0);
+        changed = paint_.run(tree_, fonts_, list, cache);
+        paint_calls += paint_.stats.paint_calls;
+        if (changed) *changed = true;
+    }
+    evictions_seen_ = cache.stats().evictions;
+    stats_.paint_calls = paint_calls;
     stats_.instances_updated = paint_.stats.instances_updated;
     stats_.rebuilt = paint_.stats.rebuilt;
     return changed;

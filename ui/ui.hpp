@@ -38,6 +38,7 @@ private:
     LayoutPass layout_;
     PaintPass paint_;
     FontFallback* fonts_ = nullptr;
+    std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
     float width_ = 0, height_ = 0;
     FrameStats stats_;
 };
