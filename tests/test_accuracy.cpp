@@ -44,18 +44,7 @@ constexpr int margin = 4;
 
 ref::ReferenceColor to_reference(Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0}; }
 
-struct Accumulator {
-    double sum_mean = 0, worst = 0, sum_psnr = 0;
-    int cases = 0;
-    void add(const ref::ErrorStats& s) {
-        sum_mean += s.mean_abs;
-        worst = std::max(worst, s.max_abs);
-        sum_psnr += std::isfinite(s.psnr_db) ? s.psnr_db : 99.0;
-        ++cases;
-    }
-    double mean() const { return cases ? sum_mean / cases : 0; }
-    double psnr() const { return cases ? sum_psnr / cases : 0; }
-};
+using Accumulator = ref::ErrorSummary;
 
 class AccuracyTest : public test::GlTest {
 protected:
@@ -128,7 +117,7 @@ TEST_F(AccuracyTest, LucidIsCloseToTheExactReference) {
             }
         }
     }
-    std::printf("dark on light, %d lines: mean %.3f levels, worst pixel %.1f, mean PSNR %.1f dB\n", all.cases,
+    std::printf("dark on light, %d lines: mean %.3f levels, worst pixel %.1f, mean PSNR %.1f dB\n", all.lines,
                 all.mean(), all.worst, all.psnr());
     EXPECT_LT(all.mean(), 3.0);   // measured 2.11
     EXPECT_GT(all.psnr(), 33.0);  // measured 36.9 dB

@@ -135,6 +135,21 @@ struct ErrorStats {
     std::size_t pixels = 0;
 };
 
+// Many lines' statistics summarised: the mean of their means, the worst
+// pixel, the mean of their PSNRs (a line without error counts as 99 dB).
+struct ErrorSummary {
+    double sum_mean = 0.0, worst = 0.0, sum_psnr = 0.0;
+    int lines = 0;
+    void add(const ErrorStats& s) {
+        sum_mean += s.mean_abs;
+        worst = s.max_abs > worst ? s.max_abs : worst;
+        sum_psnr += s.psnr_db < 99.0 ? s.psnr_db : 99.0;
+        ++lines;
+    }
+    double mean() const { return lines ? sum_mean / lines : 0.0; }
+    double psnr() const { return lines ? sum_psnr / lines : 0.0; }
+};
+
 // `rgba8`: same size as `reference`, top row first, 4 bytes per pixel, encoded
 // like the reference (premultiplied, sRGB). `options` gives the background and
 // blend the reference was rendered with. nullopt when the sizes differ.

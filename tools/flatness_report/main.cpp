@@ -92,21 +92,8 @@ struct Pool {
     }
 };
 
-// Per-line statistics summarised as tests/test_accuracy.cpp does: mean of
-// the lines' means, worst pixel, mean of the lines' PSNR (99 dB for a line
-// without error).
-struct LineSummary {
-    double sum_mean = 0, worst = 0, sum_psnr = 0;
-    int lines = 0;
-    void add(const ref::ErrorStats& s) {
-        sum_mean += s.mean_abs;
-        worst = std::max(worst, s.max_abs);
-        sum_psnr += std::isfinite(s.psnr_db) ? s.psnr_db : 99.0;
-        ++lines;
-    }
-    double mean() const { return lines ? sum_mean / lines : 0; }
-    double psnr() const { return lines ? sum_psnr / lines : 0; }
-};
+// Summarised as tests/test_accuracy.cpp does.
+using LineSummary = ref::ErrorSummary;
 
 // How much two 8-bit images of one size differ: largest difference and the
 // share of colour values that differ at all.
