@@ -34,11 +34,12 @@ endif()
 add_subdirectory(text)
 add_subdirectory(gfx)
 add_subdirectory(ui)
+add_subdirectory(widgets)
 
 # The umbrella target applications link against.
 add_library(lucid INTERFACE)
 add_library(lucid::lucid ALIAS lucid)
-target_link_libraries(lucid INTERFACE lucid_text lucid_gfx lucid_ui)
+target_link_libraries(lucid INTERFACE lucid_text lucid_gfx lucid_ui lucid_widgets)
 
 add_subdirectory(tools)
 add_subdirectory(examples)

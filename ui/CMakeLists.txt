@@ -1,8 +1,12 @@
-# lucid_ui: the retained node tree, layout and painting into a DrawList. No GL.
+# lucid_ui: the retained node tree, layout, painting into a DrawList, hit
+# testing, input routing and themes. No GL.
 add_library(lucid_ui STATIC
   node_tree.cpp
   layout.cpp
   paint.cpp
-  ui.cpp)
+  ui.cpp
+  hit_test.cpp
+  input_router.cpp
+  theme.cpp)
 add_library(lucid::ui ALIAS lucid_ui)
 target_link_libraries(lucid_ui PUBLIC lucid_gfx)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace lucid::ui {
 namespace {
@@ -16,6 +17,9 @@ using Line = LayoutLine;
 
 float clampf(float v, float lo, float hi) { return std::max(lo, std::min(v, hi)); }
 
+// Laid out along the main axis with its siblings (not anchored, not hidden).
+bool in_flow(const Node& n) { return n.layout.anchor == Anchor::none && n.layout.visible; }
+
 // Fixed or percent: known before the children; NaN for fit.
 float definite(Size s, float percent_base) {
     if (s.mode == SizeMode::fixed) return s.value;
@@ -25,7 +29,7 @@ float definite(Size s, float percent_base) {
 
 class Layouter {
 public:
-    Layouter(NodeTree& tree, FontFallback* fonts, LayoutStats& stats, std::vector<Line>& lines)
+    Layouter(NodeTree& tree, std::span<FontFallback* const> fonts, LayoutStats& stats, std::vector<Line>& lines)
         : tree_(tree), fonts_(fonts), stats_(stats), lines_(lines) {}
 
     // Runs perform() unless the node is clean and asked the same as last time.
@@ -75,11 +79,20 @@ private:
         // 2. Text.
         float text_w = 0, text_h = 0;
         if (!node(i).text.empty()) {
-            if (!fonts_) return make_error(ErrorCode::invalid_argument, "layout: a node has text but no fonts were given");
+            FontFallback* fonts = s.text.font < fonts_.size() ? fonts_[s.text.font] : nullptr;
+            if (!fonts) {
+                return make_error(ErrorCode::invalid_argument, "layout: a node has text in font role " +
+                                                                   std::to_string(s.text.font) +
+                                                                   ", for which no fonts were given");
+            }
             TextLayoutOptions options;
             if (std::isfinite(avail_w)) options.max_width = avail_w;
+            options.wrap = s.text.wrap;
+            options.align = s.text.align;
+            options.max_lines = s.text.max_lines;
+            options.ellipsis = s.text.ellipsis;
             Node& n = node(i);
-            if (auto ok = layout_text(n.text_layout, *fonts_, n.text, s.font_size, options); !ok) return ok;
+            if (auto ok = layout_text(n.text_layout, *fonts, n.text, s.font_size, options); !ok) return ok;
             text_w = static_cast<float>(n.text_layout.width);
             text_h = static_cast<float>(n.text_layout.height);
         }
@@ -91,7 +104,7 @@ private:
         loose.percent_height = std::isnan(h) ? unbounded : std::max(0.0f, h - pad_h);
         const std::size_t lines_begin = lines_.size();
         for (std::uint32_t k = node(i).first_child; k != none; k = node(k).next) {
-            if (node(k).layout.anchor != Anchor::none) continue;
+            if (!in_flow(node(k))) continue;
             const Edges m = node(k).layout.margin;
             const float m_main = row ? m.left + m.right : m.top + m.bottom;
             const float m_cross = row ? m.top + m.bottom : m.left + m.right;
@@ -128,7 +141,7 @@ private:
             float grow_sum = 0, shrink_sum = 0;
             for (std::uint32_t k = lines_[l].first;; k = node(k).next) {
                 const Node& ch = node(k);
-                if (ch.layout.anchor == Anchor::none) {
+                if (in_flow(ch)) {
                     grow_sum += ch.layout.grow;
                     shrink_sum += ch.layout.shrink * (row ? ch.rect.width : ch.rect.height);
                 }
@@ -136,7 +149,7 @@ private:
             }
             float cross = 0;
             for (std::uint32_t k = lines_[l].first;; k = node(k).next) {
-                if (node(k).layout.anchor == Anchor::none) {
+                if (in_flow(node(k))) {
                     const LayoutStyle cs = node(k).layout;
                     const float size = row ? node(k).rect.width : node(k).rect.height;
                     float target = size;
@@ -180,7 +193,7 @@ private:
             float used = s.gap * static_cast<float>(line.count - 1);
             for (std::uint32_t k = line.first;; k = node(k).next) {
                 const Node& ch = node(k);
-                if (ch.layout.anchor == Anchor::none) {
+                if (in_flow(ch)) {
                     const Edges m = ch.layout.margin;
                     used += row ? ch.rect.width + m.left + m.right : ch.rect.height + m.top + m.bottom;
                 }
@@ -198,7 +211,7 @@ private:
                     break;
             }
             for (std::uint32_t k = line.first;; k = node(k).next) {
-                if (node(k).layout.anchor == Anchor::none) {
+                if (in_flow(node(k))) {
                     const LayoutStyle cs = node(k).layout;
                     const Edges m = cs.margin;
                     const float m_cross = row ? m.top + m.bottom : m.left + m.right;
@@ -242,8 +255,11 @@ private:
         anchored.percent_height = std::max(0.0f, h - pad_h);
         for (std::uint32_t k = node(i).first_child; k != none; k = node(k).next) {
             const LayoutStyle cs = node(k).layout;
-            if (cs.anchor == Anchor::none) continue;
-            if (auto ok = layout_node(k, anchored); !ok) return ok;
+            if (cs.anchor == Anchor::none || !cs.visible) continue;
+            // A popup (own layer) is not bounded by the box it hangs from.
+            Constraints cc = anchored;
+            if (node(k).box.own_layer) cc.max_width = cc.max_height = unbounded;
+            if (auto ok = layout_node(k, cc); !ok) return ok;
             const float cw = node(k).rect.width, ch = node(k).rect.height;
             float x = cs.anchor_dx, y = cs.anchor_dy;
             switch (cs.anchor) {
@@ -260,11 +276,14 @@ private:
         Node& n = node(i);
         n.rect.width = w;
         n.rect.height = h;
+        const float content_main = max_used, content_cross_extent = content_cross;
+        n.content_width = std::max(text_w, row ? content_main : content_cross_extent) + pad_w;
+        n.content_height = std::max(text_h, row ? content_cross_extent : content_main) + pad_h;
         return Ok{};
     }
 
     NodeTree& tree_;
-    FontFallback* fonts_;
+    std::span<FontFallback* const> fonts_;
     LayoutStats& stats_;
     std::vector<Line>& lines_;  // a stack: each perform() pops what it pushed
 };
@@ -282,7 +301,7 @@ bool attached(std::span<const Node> nodes, std::uint32_t i) {
 
 }  // namespace
 
-Status LayoutPass::run(NodeTree& tree, FontFallback* fonts, float vw, float vh) {
+Status LayoutPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, float vw, float vh) {
     if (!std::isfinite(vw) || !std::isfinite(vh) || vw < 0 || vh < 0) {
         return make_error(ErrorCode::invalid_argument, "layout: the viewport size must be finite and not negative");
     }

@@ -17,9 +17,11 @@
 //  - Main alignment places each line's children (space_between: extra space
 //    evenly between them; one child sits at the start). Cross alignment places
 //    each child in its line; stretch sizes fit-cross children to the line.
+//  - Hidden children (visible = false) take no space and are not laid out.
 //  - Anchored children leave the flow: laid out loose within the parent's
 //    box, placed at a corner (or the centre) of it, offset inward by (dx, dy).
-//    Their margins are ignored.
+//    Their margins are ignored. Anchored children on their own layer
+//    (popups, menus) are not bounded by the parent's box.
 //  - Positions are floats relative to the parent; absolute positions are
 //    summed in double only by whoever needs them (paint, hit testing).
 //  - Only dirty subtrees run, shallowest boundary first; a clean child asked
@@ -28,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "text/font_fallback.hpp"
 #include "ui/node_tree.hpp"
@@ -49,9 +52,15 @@ struct LayoutLine {
 class LayoutPass {
 public:
     // Lays out what is dirty; the root is sized exactly to the viewport.
-    // `fonts` may be null when no node has text. invalid_argument for a NaN,
-    // infinite or negative viewport, or text without fonts.
-    Status run(NodeTree& tree, FontFallback* fonts, float viewport_width, float viewport_height);
+    // `fonts` holds one fallback chain per font role (TextOptions::font); it
+    // may be empty when no node has text. invalid_argument for a NaN,
+    // infinite or negative viewport, or text in a role without fonts.
+    Status run(NodeTree& tree, std::span<FontFallback* const> fonts, float viewport_width, float viewport_height);
+    // One chain for role 0 (null: no fonts).
+    Status run(NodeTree& tree, FontFallback* fonts, float viewport_width, float viewport_height) {
+        FontFallback* const roles[1] = {fonts};
+        return run(tree, std::span<FontFallback* const>(roles, fonts ? 1 : 0), viewport_width, viewport_height);
+    }
 
     LayoutStats stats;  // of the last run
 

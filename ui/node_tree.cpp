@@ -359,4 +359,108 @@ Status NodeTree::set_text_color(NodeId id, Rgba8 c) {
     return Ok{};
 }
 
+Status NodeTree::set_text_options(NodeId id, TextOptions options) {
+    Node* n = find(id);
+    if (!n) return stale("set_text_options");
+    if (n->layout.text == options) return Ok{};
+    n->layout.text = options;
+    mark_layout(id.index);
+    mark_paint(id.index);  // glyphs may change at the same size (another font, ellipsis)
+    return Ok{};
+}
+
+Status NodeTree::set_visible(NodeId id, bool visible) {
+    Node* n = find(id);
+    if (!n) return stale("set_visible");
+    if (n->layout.visible == visible) return Ok{};
+    n->layout.visible = visible;
+    mark_layout_and_parent(id.index);
+    if (visible) {
+        // Laid out while hidden or never: its constraints are unknown.
+        n->has_constraints = false;
+        mark_paint_subtree(id.index);
+    }
+    mark_structure_changed();  // its instances leave or rejoin the list
+    return Ok{};
+}
+
+Status NodeTree::set_coverage_adjust(NodeId id, float adjust) {
+    Node* n = find(id);
+    if (!n) return stale("set_coverage_adjust");
+    if (!std::isfinite(adjust) || std::fabs(adjust) > max_linear_coverage_adjust) {
+        return bad("coverage adjustment must be within [-10, 10]");
+    }
+    if (n->box.coverage_adjust == adjust) return Ok{};
+    n->box.coverage_adjust = adjust;
+    mark_paint(id.index);
+    return Ok{};
+}
+
+Status NodeTree::set_shadow(NodeId id, const ShadowStyle* shadow) {
+    Node* n = find(id);
+    if (!n) return stale("set_shadow");
+    if (shadow) {
+        const ShadowStyle& s = *shadow;
+        for (float v : {s.blur, s.spread, s.offset_x, s.offset_y}) {
+            if (!std::isfinite(v)) return bad("shadow values must be finite");
+        }
+        if (s.blur < 0 || s.blur > max_shadow_blur_px) return bad("shadow blur must be within [0, 256] px");
+    }
+    n->box.has_shadow = shadow != nullptr;
+    if (shadow) n->box.shadow = *shadow;
+    mark_paint(id.index);
+    return Ok{};
+}
+
+Status NodeTree::set_image(NodeId id, const ImageEntry* image, Rgba8 tint) {
+    Node* n = find(id);
+    if (!n) return stale("set_image");
+    n->box.has_image = image != nullptr;
+    if (image) n->box.image = *image;
+    n->box.image_tint = tint;
+    mark_paint(id.index);
+    return Ok{};
+}
+
+Status NodeTree::set_clip_children(NodeId id, bool clip) {
+    Node* n = find(id);
+    if (!n) return stale("set_clip_children");
+    if (n->box.clip_children == clip) return Ok{};
+    n->box.clip_children = clip;
+    mark_paint_subtree(id.index);
+    mark_structure_changed();  // the clip table changes
+    return Ok{};
+}
+
+Status NodeTree::set_scroll(NodeId id, float x, float y) {
+    Node* n = find(id);
+    if (!n) return stale("set_scroll");
+    if (!std::isfinite(x) || !std::isfinite(y)) return bad("scroll offsets must be finite");
+    if (n->box.scroll_x == x && n->box.scroll_y == y) return Ok{};
+    n->box.scroll_x = x;
+    n->box.scroll_y = y;
+    for (std::uint32_t c = n->first_child; c != none; c = nodes_[c].next) mark_paint_subtree(c);
+    return Ok{};
+}
+
+Status NodeTree::set_layer(NodeId id, Layer layer) {
+    Node* n = find(id);
+    if (!n) return stale("set_layer");
+    const bool own = layer != Layer::content;
+    if (n->box.own_layer == own && n->box.layer == layer) return Ok{};
+    n->box.own_layer = own;
+    n->box.layer = layer;
+    mark_layout_and_parent(id.index);  // an anchored popup is laid out unbounded
+    mark_paint_subtree(id.index);      // clips above it no longer apply
+    mark_structure_changed();
+    return Ok{};
+}
+
+Status NodeTree::set_hit_testable(NodeId id, bool hit_testable) {
+    Node* n = find(id);
+    if (!n) return stale("set_hit_testable");
+    n->hit_testable = hit_testable;
+    return Ok{};
+}
+
 }  // namespace lucid::ui

@@ -1,7 +1,8 @@
 // ui/: Lucid's retained core. A NodeTree of styled boxes (this file), a
 // flexbox-like layout over it (ui/layout.hpp), painting of each node into its
 // own cached instances (ui/paint.hpp), and Ui, which runs one frame of both
-// into a DrawList (ui/ui.hpp). No GL, no widgets, no input yet.
+// into a DrawList (ui/ui.hpp), hit testing (ui/hit_test.hpp) and input
+// routing (ui/input_router.hpp). No GL; widgets live in widgets/.
 //
 // NodeTree: nodes live in one vector; a NodeId is (slot, generation), so a
 // handle to a destroyed node is detected (every call taking one answers
@@ -22,6 +23,7 @@
 
 #include "gfx/color.hpp"
 #include "gfx/draw_list.hpp"
+#include "gfx/image_atlas.hpp"
 #include "gfx/instance.hpp"
 #include "text/error.hpp"
 #include "text/text_layout.hpp"
@@ -63,6 +65,16 @@ struct Edges {
 
 inline constexpr float unbounded = std::numeric_limits<float>::infinity();
 
+// How a node's text is laid out (text/text_layout.hpp has the rules).
+struct TextOptions {
+    std::uint8_t font = 0;          // index into Ui::set_font_roles' fallback chains
+    bool wrap = true;               // at the content width
+    TextAlign align = TextAlign::left;
+    std::uint32_t max_lines = 0;    // 0: no limit
+    bool ellipsis = false;
+    friend bool operator==(const TextOptions&, const TextOptions&) = default;
+};
+
 // Everything layout reads. Defaults: a fit-content row, no spacing.
 struct LayoutStyle {
     Size width{}, height{};
@@ -78,6 +90,8 @@ struct LayoutStyle {
     Anchor anchor = Anchor::none;
     float anchor_dx = 0, anchor_dy = 0;     // inward from the anchored corner (center: right/down)
     float font_size = 16;                   // of the text, px
+    TextOptions text{};
+    bool visible = true;                    // hidden: no space, no paint, no hits (the subtree too)
 };
 
 // Everything paint reads.
@@ -87,6 +101,16 @@ struct BoxStyle {
     float border_width = 0;                 // drawn inside the box
     Rgba8 border{0, 0, 0, 0};
     Rgba8 text_color{0, 0, 0, 255};
+    float coverage_adjust = 0;              // TextStyle::coverage_adjust (linear curve)
+    bool has_shadow = false;
+    ShadowStyle shadow{};                   // under the box
+    bool has_image = false;
+    ImageEntry image{};                     // drawn over the fill, stretched to the content box
+    Rgba8 image_tint{255, 255, 255, 255};
+    bool clip_children = false;             // children are clipped to this node's box
+    float scroll_x = 0, scroll_y = 0;       // children are drawn (and hit) this far up/left
+    bool own_layer = false;                 // this subtree draws on `layer`, above and unclipped by
+    Layer layer = Layer::content;           // its ancestors (popups, menus, tooltips)
 };
 
 // The outcome of layout, relative to the parent's top-left.
@@ -119,6 +143,14 @@ struct Node {                               // internal to ui/: read through Nod
     TextLayout text_layout;                 // valid after layout when text is not empty
     Constraints constraints{};
     NodeRect rect{};
+    float content_width = 0, content_height = 0;  // children's extent plus padding (scroll ranges)
+    bool hit_testable = true;               // false: pointer events pass through to what is under it
+    // Written by paint for every node it visits (valid after a frame): the
+    // absolute top-left in logical units and the clip its paint was under.
+    double abs_x = 0, abs_y = 0;
+    double clip_x0 = -unbounded, clip_y0 = -unbounded, clip_x1 = unbounded, clip_y1 = unbounded;
+    Layer effective_layer = Layer::content;
+    std::uint16_t clip_index = 0;           // into the DrawList's clip table, at the last emit
     std::vector<Instance> instances;        // this node's paint, reused frame to frame
     std::size_t first_instance = 0;         // where they sit in the DrawList's content layer
     std::uint64_t layout_count = 0;         // performLayout calls, for tests
@@ -159,11 +191,20 @@ public:
     Status set_anchor(NodeId node, Anchor anchor, float dx = 0, float dy = 0);
     Status set_text(NodeId node, std::string_view utf8);
     Status set_font_size(NodeId node, float px);
+    Status set_text_options(NodeId node, TextOptions options);
+    Status set_visible(NodeId node, bool visible);
     // Paint properties (mark paint dirty only).
     Status set_fill(NodeId node, Rgba8 fill);
     Status set_radii(NodeId node, CornerRadii radii);
     Status set_border(NodeId node, float width, Rgba8 color);
     Status set_text_color(NodeId node, Rgba8 color);
+    Status set_coverage_adjust(NodeId node, float adjust);   // within +-max_linear_coverage_adjust
+    Status set_shadow(NodeId node, const ShadowStyle* shadow);  // null: none
+    Status set_image(NodeId node, const ImageEntry* image, Rgba8 tint = {255, 255, 255, 255});  // null: none
+    Status set_clip_children(NodeId node, bool clip);
+    Status set_scroll(NodeId node, float x, float y);        // finite; children move up/left by it
+    Status set_layer(NodeId node, Layer layer);              // content: back into the parent's layer
+    Status set_hit_testable(NodeId node, bool hit_testable); // no repaint: read by hit testing only
 
     // Reading back; null for a stale handle.
     const Node* get(NodeId node) const;

@@ -2,24 +2,41 @@
 // (scaling, validation, glyph placement) apply unchanged, then keep a copy.
 #include "ui/paint.hpp"
 
+#include <algorithm>
+
 namespace lucid::ui {
 namespace {
 constexpr std::uint32_t none = Node::no_node;
 }
 
-Status PaintPass::paint_node(Node& n, double x, double y, FontFallback* fonts, GlyphCache& cache) {
+Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache) {
     scratch_.clear();
     const BoxStyle& b = n.box;
+    if (b.has_shadow) {
+        ShadowStyle shadow = b.shadow;
+        shadow.radii = b.radii;
+        if (auto ok = scratch_.add_shadow(x, y, n.rect.width, n.rect.height, shadow); !ok) return ok;
+    }
     if (b.fill.a > 0 || (b.border_width > 0 && b.border.a > 0)) {
         const RectStyle style{b.fill, b.radii, b.border_width, b.border};
         if (auto ok = scratch_.add_rect(x, y, n.rect.width, n.rect.height, style); !ok) return ok;
     }
+    const Edges pad = n.layout.padding;
+    if (b.has_image) {
+        const double w = std::max(0.0f, n.rect.width - pad.left - pad.right);
+        const double h = std::max(0.0f, n.rect.height - pad.top - pad.bottom);
+        if (auto ok = scratch_.add_image(x + pad.left, y + pad.top, w, h, b.image, b.image_tint); !ok) return ok;
+    }
     if (!n.text.empty()) {
-        if (!fonts) return make_error(ErrorCode::invalid_argument, "paint: a node has text but no fonts were given");
+        const std::uint8_t role = n.layout.text.font;
+        FontFallback* chain = role < fonts.size() ? fonts[role] : nullptr;
+        if (!chain) return make_error(ErrorCode::invalid_argument, "paint: a node has text in a font role without fonts");
         TextStyle style;
         style.color = b.text_color;
-        const double tx = x + n.layout.padding.left, ty = y + n.layout.padding.top;
-        if (auto ok = scratch_.add_text_layout(cache, *fonts, n.layout.font_size, n.text_layout, tx, ty, style); !ok) {
+        style.coverage_adjust = b.coverage_adjust;
+        if (auto ok = scratch_.add_text_layout(cache, *chain, n.layout.font_size, n.text_layout, x + pad.left,
+                                               y + pad.top, style);
+            !ok) {
             return ok;
         }
     }
@@ -31,64 +48,123 @@ Status PaintPass::paint_node(Node& n, double x, double y, FontFallback* fonts, G
     return Ok{};
 }
 
-Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, double px, double py, FontFallback* fonts,
+Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& parent, std::span<FontFallback* const> fonts,
                              GlyphCache& cache) {
     Node& n = tree.nodes()[i];
-    const double x = px + n.rect.x, y = py + n.rect.y;  // composed in double
+    if (!n.layout.visible) return Ok{};
+    Frame f = parent;
+    if (n.box.own_layer && i != 0) {  // above its ancestors, not clipped by them
+        f.layer = n.box.layer;
+        f.x0 = f.y0 = -unbounded;
+        f.x1 = f.y1 = unbounded;
+    }
+    const double x = parent.x + n.rect.x, y = parent.y + n.rect.y;  // composed in double
+    n.abs_x = x;
+    n.abs_y = y;
+    n.clip_x0 = f.x0; n.clip_y0 = f.y0; n.clip_x1 = f.x1; n.clip_y1 = f.y1;
+    n.effective_layer = f.layer;
     if (n.needs_paint) {
         if (auto ok = paint_node(n, x, y, fonts, cache); !ok) return ok;
         n.needs_paint = false;
         repainted_.push_back(i);
+        if (n.box.clip_children) clip_moved_ = true;  // its clip rect may have moved or resized
     }
+    if (n.box.clip_children) {
+        f.x0 = std::max(f.x0, x);
+        f.y0 = std::max(f.y0, y);
+        f.x1 = std::min(f.x1, x + n.rect.width);
+        f.y1 = std::min(f.y1, y + n.rect.height);
+    }
+    f.x = x - n.box.scroll_x;
+    f.y = y - n.box.scroll_y;
     for (std::uint32_t c = tree.nodes()[i].first_child; c != none; c = tree.nodes()[c].next) {
-        if (auto ok = paint_tree(tree, c, x, y, fonts, cache); !ok) return ok;
+        if (auto ok = paint_tree(tree, c, f, fonts, cache); !ok) return ok;
     }
     return Ok{};
 }
 
-void PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list) {
+Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root) {
     Node& n = tree.nodes()[i];
-    n.first_instance = list.layer_instances(Layer::content).size();
+    if (!n.layout.visible) return Ok{};
+    if (n.box.own_layer && !layer_root && i != 0) {
+        deferred_.push_back(i);  // drawn after everything beneath it, with no clip
+        return Ok{};
+    }
+    const std::uint16_t clip = clip_stack_.empty() ? 0 : clip_stack_.back();
+    n.clip_index = clip;
+    const Layer layer = n.effective_layer;
+    list.set_layer(layer);
+    n.first_instance = list.layer_instances(layer).size();
     // DrawList appends only through its add_* calls: reserve slots with empty
     // rects, then overwrite them with the cached instances.
     for (std::size_t k = 0; k < n.instances.size(); ++k) {
         (void)list.add_rect(0, 0, 0, 0, Rgba8{0, 0, 0, 0});
-        list.set_instance(Layer::content, n.first_instance + k, n.instances[k]);
+        Instance instance = n.instances[k];
+        instance.clip = clip;
+        list.set_instance(layer, n.first_instance + k, instance);
     }
-    for (std::uint32_t c = n.first_child; c != none; c = tree.nodes()[c].next) emit(tree, c, list);
+    if (n.box.clip_children) {
+        if (auto ok = list.push_clip(n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii); !ok) return ok;
+        clip_stack_.push_back(static_cast<std::uint16_t>(list.clips().size() - 1));
+    }
+    for (std::uint32_t c = n.first_child; c != none; c = tree.nodes()[c].next) {
+        if (auto ok = emit(tree, c, list, false); !ok) return ok;
+    }
+    if (n.box.clip_children) {
+        list.pop_clip();
+        clip_stack_.pop_back();
+    }
+    return Ok{};
 }
 
-Result<bool> PaintPass::run(NodeTree& tree, FontFallback* fonts, DrawList& list, GlyphCache& cache) {
+Status PaintPass::rebuild(NodeTree& tree, DrawList& list) {
+    const Layer previous = list.layer();
+    list.clear();  // the UI owns the list's content
+    clip_stack_.clear();
+    deferred_.clear();
+    Status result = emit(tree, 0, list, true);
+    // Layer roots in tree order; a popup inside a popup is deferred again.
+    for (std::size_t k = 0; result && k < deferred_.size(); ++k) {
+        clip_stack_.clear();
+        result = emit(tree, deferred_[k], list, true);
+    }
+    list.set_layer(previous);
+    list_size_ = list.size();
+    return result;
+}
+
+Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, DrawList& list, GlyphCache& cache) {
     stats = {};
-    const bool same_list = list.id() == list_id_ && list.scale() == list_scale_ &&
-                           list.layer_instances(Layer::content).size() == list_size_;
+    const bool same_list = list.id() == list_id_ && list.scale() == list_scale_ && list.size() == list_size_;
     if (same_list && !tree.needs_paint()) return false;
     if (list.scale() != list_scale_) tree.mark_paint_subtree(0);  // glyphs depend on the scale
     scratch_.set_scale(list.scale(), false);
     repainted_.clear();
     counts_changed_ = false;
+    clip_moved_ = false;
     const bool structure_changed = tree.structure_changed();
-    if (auto ok = paint_tree(tree, 0, tree.origin_x(), tree.origin_y(), fonts, cache); !ok) return ok.error();
+    const Frame root{tree.origin_x(), tree.origin_y(), -unbounded, -unbounded, unbounded, unbounded, Layer::content};
+    if (auto ok = paint_tree(tree, 0, root, fonts, cache); !ok) return ok.error();
     tree.clear_paint_flags();
 
-    if (same_list && !structure_changed && !counts_changed_) {
+    if (same_list && !structure_changed && !counts_changed_ && !clip_moved_) {
         for (std::uint32_t i : repainted_) {
             const Node& n = tree.nodes()[i];
             for (std::size_t k = 0; k < n.instances.size(); ++k) {
-                list.set_instance(Layer::content, n.first_instance + k, n.instances[k]);
+                Instance instance = n.instances[k];
+                instance.clip = n.clip_index;
+                list.set_instance(n.effective_layer, n.first_instance + k, instance);
             }
             stats.instances_updated += static_cast<std::uint32_t>(n.instances.size());
         }
         return !repainted_.empty();
     }
-    const Layer previous = list.layer();
-    list.clear();  // the UI owns the list's content
-    list.set_layer(Layer::content);
-    emit(tree, 0, list);
-    list.set_layer(previous);
     list_id_ = list.id();
     list_scale_ = list.scale();
-    list_size_ = list.layer_instances(Layer::content).size();
+    if (auto ok = rebuild(tree, list); !ok) {
+        list_id_ = 0;  // half-built: rebuild on the next run
+        return ok.error();
+    }
     stats.rebuilt = true;
     return true;
 }

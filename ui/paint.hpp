@@ -5,13 +5,18 @@
 //  - every repainted node kept its instance count and the tree's shape did not
 //    change: their instances are replaced in place (DrawList::set_instance),
 //    so the renderer uploads those bytes only;
-//  - otherwise the content layer is rebuilt from the caches, in tree order
-//    (parents under children, siblings in order).
+//  - otherwise the list is rebuilt from the caches, in tree order (parents
+//    under children, siblings in order). Subtrees with their own layer
+//    (popups, menus, tooltips) go to that layer after everything else, with
+//    no clip from their ancestors; clip_children nodes push a clip (their
+//    box and radii) around their children.
+// Hidden subtrees are skipped. Scroll offsets move children, not the node.
 // Absolute positions are the root's double origin plus float offsets summed
 // in double, converted to the DrawList's double API at the end.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "gfx/draw_list.hpp"
@@ -30,24 +35,36 @@ struct PaintStats {
 class PaintPass {
 public:
     // true when `list` changed. The UI owns `list` (a rebuild clears every
-    // layer) and paints into its content layer at the list's own scale
-    // (DrawList::set_scale), without pixel snapping.
-    Result<bool> run(NodeTree& tree, FontFallback* fonts, DrawList& list, GlyphCache& cache);
+    // layer and clip) and paints at the list's own scale
+    // (DrawList::set_scale), without pixel snapping. `fonts`: one fallback
+    // chain per font role.
+    Result<bool> run(NodeTree& tree, std::span<FontFallback* const> fonts, DrawList& list, GlyphCache& cache);
 
     PaintStats stats;  // of the last run
 
 private:
-    Status paint_tree(NodeTree& tree, std::uint32_t i, double parent_x, double parent_y, FontFallback* fonts,
+    // What a parent passes down: where its children's origin is (scroll
+    // applied), the clip in force, and the layer.
+    struct Frame {
+        double x = 0, y = 0;
+        double x0, y0, x1, y1;
+        Layer layer = Layer::content;
+    };
+    Status paint_tree(NodeTree& tree, std::uint32_t i, const Frame& parent, std::span<FontFallback* const> fonts,
                       GlyphCache& cache);
-    Status paint_node(Node& n, double x, double y, FontFallback* fonts, GlyphCache& cache);
-    void emit(NodeTree& tree, std::uint32_t i, DrawList& list);
+    Status paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache);
+    Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
+    Status rebuild(NodeTree& tree, DrawList& list);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
     std::vector<std::uint32_t> repainted_;
+    std::vector<std::uint32_t> deferred_;      // layer roots met while emitting
+    std::vector<std::uint16_t> clip_stack_;    // clip indices while emitting
     bool counts_changed_ = false;
+    bool clip_moved_ = false;
     std::uint64_t list_id_ = 0;          // the list the caches were last emitted into
     float list_scale_ = 0;
-    std::size_t list_size_ = 0;          // how many instances that list should hold
+    std::size_t list_size_ = 0;          // how many instances that list should hold (all layers)
 };
 
 }  // namespace lucid::ui

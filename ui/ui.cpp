@@ -1,12 +1,13 @@
 #include "ui/ui.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace lucid::ui {
 
-void Ui::set_fonts(FontFallback* fonts) {
-    if (fonts == fonts_) return;
-    fonts_ = fonts;
+void Ui::set_font_roles(std::vector<FontFallback*> roles) {
+    if (roles == fonts_) return;
+    fonts_ = std::move(roles);
     // Every text measurement is stale; a full pass is the simple answer.
     for (Node& n : tree_.nodes()) {
         if (n.alive) n.needs_layout = true;

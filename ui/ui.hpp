@@ -2,6 +2,9 @@
 // has the module overview).
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "ui/layout.hpp"
 #include "ui/node_tree.hpp"
 #include "ui/paint.hpp"
@@ -20,9 +23,12 @@ public:
     NodeTree& tree() { return tree_; }
     const NodeTree& tree() const { return tree_; }
 
-    // The fonts every text node uses; they must outlive the Ui. Changing them
-    // relayouts everything on the next frame.
-    void set_fonts(FontFallback* fonts);
+    // The fonts text nodes use: one fallback chain per font role
+    // (TextOptions::font indexes them; role 0 is the default). They must
+    // outlive the Ui. Changing them relayouts everything on the next frame.
+    void set_font_roles(std::vector<FontFallback*> roles);
+    void set_fonts(FontFallback* fonts) { set_font_roles({fonts}); }  // one role for every node
+    std::span<FontFallback* const> font_roles() const { return fonts_; }
     Status set_viewport(float width, float height);
 
     // Layout alone (tests stop the pipeline here).
@@ -37,7 +43,7 @@ private:
     NodeTree tree_;
     LayoutPass layout_;
     PaintPass paint_;
-    FontFallback* fonts_ = nullptr;
+    std::vector<FontFallback*> fonts_;
     std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
     float width_ = 0, height_ = 0;
     FrameStats stats_;

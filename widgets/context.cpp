@@ -1,0 +1,57 @@
+#include "widgets/context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "widgets/widget.hpp"
+
+namespace lucid::widgets {
+
+Context::Context(ContextDesc desc)
+    : theme_(desc.theme), font_chains_(std::move(desc.font_chains)),
+      platform_(desc.platform ? desc.platform : &memory_platform_) {
+    ui_.set_font_roles(font_chains_);
+    input_.set_platform(platform_);
+}
+
+Context::~Context() {
+    // Children before parents: their nodes are still valid when they detach.
+    while (!owned_.empty()) owned_.pop_back();
+}
+
+void Context::set_theme(const ui::Theme& theme) {
+    theme_ = theme;
+    for (Widget* w : widgets_) w->apply_style();
+}
+
+Status Context::set_viewport(float width, float height) { return ui_.set_viewport(width, height); }
+
+void Context::handle(const ui::Event& event) {
+    if (auto* r = std::get_if<ui::Resize>(&event)) {
+        (void)ui_.set_viewport(r->width, r->height);  // a bad size keeps the old one
+    } else if (auto* s = std::get_if<ui::ContentScale>(&event)) {
+        if (std::isfinite(s->scale) && s->scale > 0) scale_ = s->scale;
+    } else {
+        input_.handle(event);
+    }
+}
+
+Result<bool> Context::frame(DrawList& list, GlyphCache& cache) {
+    if (list.scale() != scale_) list.set_scale(scale_, true);
+    return ui_.frame(list, cache);
+}
+
+void Context::destroy(Widget& widget) {
+    const auto it = std::find_if(owned_.begin(), owned_.end(), [&](const auto& w) { return w.get() == &widget; });
+    if (it != owned_.end()) owned_.erase(it);
+}
+
+void Context::register_widget(Widget* widget) { widgets_.push_back(widget); }
+
+void Context::unregister_widget(Widget* widget) { std::erase(widgets_, widget); }
+
+FontFallback* Context::font_chain(std::uint8_t index) const {
+    return index < font_chains_.size() ? font_chains_[index] : nullptr;
+}
+
+}  // namespace lucid::widgets
