@@ -2,6 +2,8 @@
 // nothing, and same-size repaints update their instances in place.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 
 #include "gfx/draw_list.hpp"
@@ -17,6 +19,21 @@ namespace {
 
 bool same_instances(const std::vector<Instance>& a, const std::vector<Instance>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0;
+}
+
+// Slots a label of 5 glyphs reserves in the list (ui/paint.hpp): 1/8 + 2 spare.
+constexpr std::size_t hello_slots = 5 + 5 / 8 + 2;
+
+bool is_empty_slot(const Instance& i) { return i.width == 0 && i.height == 0; }
+
+std::size_t drawn(std::span<const Instance> instances) {
+    return static_cast<std::size_t>(std::count_if(instances.begin(), instances.end(),
+                                                  [](const Instance& i) { return !is_empty_slot(i); }));
+}
+
+std::vector<Instance> without_empty_slots(std::vector<Instance> v) {
+    std::erase_if(v, is_empty_slot);
+    return v;
 }
 
 struct UiPaint : ::testing::Test {
@@ -72,7 +89,7 @@ TEST_F(UiPaint, FirstFrameBuildsTheListInTreeOrder) {
     EXPECT_EQ(first_frame.layout_calls, 6u);  // root, panel, 3 labels, badge
     EXPECT_EQ(first_frame.paint_calls, 6u);
     const auto content = list.layer_instances(Layer::content);
-    ASSERT_EQ(content.size(), 1u + 3 * 5 + 1);  // panel, 3 x "Hello", badge
+    ASSERT_EQ(content.size(), 1u + 3 * hello_slots + 1);  // panel, 3 x "Hello" (+ spare slots), badge
     EXPECT_EQ(content[0].x, 0);
     EXPECT_EQ(content[0].width, 300);
     EXPECT_EQ(content[0].color, pack_rgba8(Rgba8{0, 0, 255, 255}));
@@ -134,11 +151,11 @@ TEST_F(UiPaint, ATextColourChangeRepaintsOnlyThatLabel) {
     frame(true);
     EXPECT_EQ(ui.stats().layout_calls, 0u);
     EXPECT_EQ(ui.stats().paint_calls, 1u);
-    EXPECT_EQ(ui.stats().instances_updated, 5u);
+    EXPECT_EQ(ui.stats().instances_updated, hello_slots);
     const auto dirty = list.dirty_ranges(Layer::content);
     ASSERT_EQ(dirty.size(), 1u);
-    EXPECT_EQ(dirty[0].first, 1u + 2 * 5);
-    EXPECT_EQ(dirty[0].count, 5u);
+    EXPECT_EQ(dirty[0].first, 1u + 2 * hello_slots);
+    EXPECT_EQ(dirty[0].count, hello_slots);
 }
 
 TEST_F(UiPaint, ChangingALabelsTextRelaysOutToItsBoundaryAndRepaintsThatLabel) {
@@ -154,16 +171,24 @@ TEST_F(UiPaint, ChangingALabelsTextRelaysOutToItsBoundaryAndRepaintsThatLabel) {
     EXPECT_EQ(ui.tree().get(labels[0])->paint_count, 1u);
     EXPECT_EQ(ui.tree().get(panel)->paint_count, 1u);
     EXPECT_FALSE(ui.stats().rebuilt);
-    EXPECT_EQ(list.dirty_ranges(Layer::content)[0].first, 1u + 5);
+    EXPECT_EQ(list.dirty_ranges(Layer::content)[0].first, 1u + hello_slots);
 
-    // A different glyph count cannot be patched in place: the list is rebuilt
-    // from the caches, still repainting only that label.
+    // Fewer glyphs fit the label's slots: patched in place, the rest emptied.
     list.mark_uploaded();
     ASSERT_TRUE(ui.tree().set_text(labels[1], "Hi").ok());
     frame(true);
     EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_FALSE(ui.stats().rebuilt);
+    EXPECT_EQ(list.layer_instances(Layer::content).size(), 1u + 3 * hello_slots + 1);
+    EXPECT_EQ(drawn(list.layer_instances(Layer::content)), 1u + 5 + 2 + 5 + 1);
+
+    // More glyphs than its slots: the list is rebuilt from the caches, still
+    // repainting only that label.
+    ASSERT_TRUE(ui.tree().set_text(labels[1], "Hello, wide").ok());
+    frame(true);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
     EXPECT_TRUE(ui.stats().rebuilt);
-    EXPECT_EQ(list.layer_instances(Layer::content).size(), 1u + 5 + 2 + 5 + 1);
+    EXPECT_EQ(drawn(list.layer_instances(Layer::content)), 1u + 5 + 10 + 5 + 1);  // the space has no glyph
     frame(false);
 }
 
@@ -194,7 +219,7 @@ TEST_F(UiPaint, ARebuildEqualsAFreshPaint) {
     ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
     DrawList fresh;
     ASSERT_TRUE(other.frame(fresh, cache).value());
-    EXPECT_TRUE(same_instances(fresh.flattened(), list.flattened()));
+    EXPECT_TRUE(same_instances(without_empty_slots(fresh.flattened()), without_empty_slots(list.flattened())));
 }
 
 TEST_F(UiPaint, StructureChangesRebuildAndMovedSiblingsRepaint) {

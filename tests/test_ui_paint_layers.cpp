@@ -162,7 +162,10 @@ TEST_F(UiPaintLayers, ShadowsAndImagesAreEmittedUnderAndOverTheFill) {
     EXPECT_EQ(content[2].kind, static_cast<std::uint8_t>(InstanceKind::image));
     ASSERT_TRUE(t.set_shadow(n, nullptr).ok());
     frame();
-    EXPECT_EQ(list.layer_instances(Layer::content).size(), 2u);
+    const auto after = list.layer_instances(Layer::content);
+    ASSERT_EQ(after.size(), 3u);  // patched in place: the shadow's slot is now empty
+    EXPECT_EQ(after[0].kind, static_cast<std::uint8_t>(InstanceKind::rect));
+    EXPECT_EQ(after[2].width, 0.0f);
     ShadowStyle bad;
     bad.blur = std::numeric_limits<float>::quiet_NaN();
     EXPECT_EQ(t.set_shadow(n, &bad).error().code, ErrorCode::invalid_argument);

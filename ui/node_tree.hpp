@@ -152,7 +152,8 @@ struct Node {                               // internal to ui/: read through Nod
     Layer effective_layer = Layer::content;
     std::uint16_t clip_index = 0;           // into the DrawList's clip table, at the last emit
     std::vector<Instance> instances;        // this node's paint, reused frame to frame
-    std::size_t first_instance = 0;         // where they sit in the DrawList's content layer
+    std::size_t first_instance = 0;         // where they sit in their layer of the DrawList
+    std::uint32_t slots = 0;                // instances reserved there (>= instances.size())
     std::uint64_t layout_count = 0;         // performLayout calls, for tests
     std::uint64_t paint_count = 0;
 

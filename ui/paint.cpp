@@ -41,7 +41,7 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);
-    if (emitted.size() != n.instances.size()) counts_changed_ = true;
+    if (emitted.size() > n.slots) counts_changed_ = true;  // outgrew its reserved range
     n.instances.assign(emitted.begin(), emitted.end());  // keeps capacity
     ++n.paint_count;
     ++stats.paint_calls;
@@ -83,6 +83,23 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
     return Ok{};
 }
 
+std::uint32_t PaintPass::reserved_slots(const Node& n) {
+    const auto count = static_cast<std::uint32_t>(n.instances.size());
+    // Text changes length as people edit it; a little room lets most edits
+    // update in place instead of rebuilding the list (empty slots are
+    // zero-sized rects, which rasterize nothing).
+    return n.text.empty() ? count : count + count / 8 + 2;
+}
+
+void PaintPass::write_slots(const Node& n, DrawList& list) {
+    const Instance empty{};
+    for (std::uint32_t k = 0; k < n.slots; ++k) {
+        Instance instance = k < n.instances.size() ? n.instances[k] : empty;
+        instance.clip = n.clip_index;
+        list.set_instance(n.effective_layer, n.first_instance + k, instance);
+    }
+}
+
 Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root) {
     Node& n = tree.nodes()[i];
     if (!n.layout.visible) return Ok{};
@@ -95,14 +112,11 @@ Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool lay
     const Layer layer = n.effective_layer;
     list.set_layer(layer);
     n.first_instance = list.layer_instances(layer).size();
+    n.slots = reserved_slots(n);
     // DrawList appends only through its add_* calls: reserve slots with empty
-    // rects, then overwrite them with the cached instances.
-    for (std::size_t k = 0; k < n.instances.size(); ++k) {
-        (void)list.add_rect(0, 0, 0, 0, Rgba8{0, 0, 0, 0});
-        Instance instance = n.instances[k];
-        instance.clip = clip;
-        list.set_instance(layer, n.first_instance + k, instance);
-    }
+    // rects, then overwrite the first ones with the cached instances.
+    for (std::size_t k = 0; k < n.slots; ++k) (void)list.add_rect(0, 0, 0, 0, Rgba8{0, 0, 0, 0});
+    write_slots(n, list);
     if (n.box.clip_children) {
         if (auto ok = list.push_clip(n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii); !ok) return ok;
         clip_stack_.push_back(static_cast<std::uint16_t>(list.clips().size() - 1));
@@ -150,12 +164,8 @@ Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts
     if (same_list && !structure_changed && !counts_changed_ && !clip_moved_) {
         for (std::uint32_t i : repainted_) {
             const Node& n = tree.nodes()[i];
-            for (std::size_t k = 0; k < n.instances.size(); ++k) {
-                Instance instance = n.instances[k];
-                instance.clip = n.clip_index;
-                list.set_instance(n.effective_layer, n.first_instance + k, instance);
-            }
-            stats.instances_updated += static_cast<std::uint32_t>(n.instances.size());
+            write_slots(n, list);
+            stats.instances_updated += n.slots;
         }
         return !repainted_.empty();
     }

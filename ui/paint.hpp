@@ -2,9 +2,11 @@
 // (Node::instances); a pass repaints only paint-dirty nodes, then brings the
 // DrawList up to date the cheapest correct way:
 //  - nothing repainted, same list, same scale: the list is not touched;
-//  - every repainted node kept its instance count and the tree's shape did not
-//    change: their instances are replaced in place (DrawList::set_instance),
-//    so the renderer uploads those bytes only;
+//  - every repainted node still fits the range of slots it was given and the
+//    tree's shape did not change: their slots are rewritten in place
+//    (DrawList::set_instance), so the renderer uploads those bytes only.
+//    Text nodes get 1/8 + 2 spare slots (empty instances), so that typing
+//    or a counter growing by a digit does not rebuild the list;
 //  - otherwise the list is rebuilt from the caches, in tree order (parents
 //    under children, siblings in order). Subtrees with their own layer
 //    (popups, menus, tooltips) go to that layer after everything else, with
@@ -55,6 +57,8 @@ private:
     Status paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache);
     Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
     Status rebuild(NodeTree& tree, DrawList& list);
+    static std::uint32_t reserved_slots(const Node& n);
+    void write_slots(const Node& n, DrawList& list);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
     std::vector<std::uint32_t> repainted_;
