@@ -14,3 +14,6 @@ target_compile_definitions(bench_kerning PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAV
 add_executable(bench_flatness bench_flatness.cpp)
 target_link_libraries(bench_flatness PRIVATE lucid::text benchmark::benchmark)
 target_compile_definitions(bench_flatness PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+add_executable(bench_ui bench_ui.cpp)
+target_link_libraries(bench_ui PRIVATE lucid::lucid benchmark::benchmark)
+target_compile_definitions(bench_ui PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")

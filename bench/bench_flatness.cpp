@@ -1,6 +1,7 @@
 // Curve flatness: the cost of rasterize_glyph (3x raster + LCD filter) per
 // flatness value, for choosing RasterSettings::curve_flatness_px (issue #3).
-// The error of the same values is printed by tools/flatness_report.
+// The error of the same values, next to their cost timed alongside, is
+// lucid-report's flatness section (docs/ACCURACY.md).
 //
 //   bench_flatness --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //
@@ -27,7 +28,7 @@ using namespace lucid;
 
 namespace {
 
-// The issue asks for 0.35 .. 0.01; the error (tools/flatness_report) still
+// The issue asks for 0.35 .. 0.01; the error (docs/ACCURACY.md) still
 // falls at 0.01, so the list goes on to where it stops falling.
 constexpr double flatness_values[] = {stb_default_flatness_px, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001};
 constexpr int sizes_px[] = {12, 16, 24, 48};

@@ -15,3 +15,11 @@ if(LUCID_BUILD_TESTS)
            COMMAND lucid-showcase --headless --out ${CMAKE_CURRENT_BINARY_DIR}/showcase_test.png)
   set_tests_properties(examples.showcase_headless PROPERTIES PASS_REGULAR_EXPRESSION "1 draw call")
 endif()
+
+# lucid-inspector: the tool-UI showcase (every widget), the README's main
+# command. In a GLFW window, or headless with scripted input and screenshots.
+add_executable(lucid-inspector
+  inspector/main.cpp inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
+  inspector/named_targets.cpp inspector/sample_content.cpp inspector/headless_run.cpp inspector/window_run.cpp)
+target_link_libraries(lucid-inspector PRIVATE lucid::lucid lucid::glfw)
+target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")

@@ -44,4 +44,13 @@ double linear_to_srgb(double l) {
     return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
 }
 
+double decode_for_blend(double e, BlendSpace space) {
+    switch (space) {
+        case BlendSpace::linear_light: return srgb_to_linear(e);
+        case BlendSpace::gamma22: return std::pow(e, 2.2);
+        case BlendSpace::perceptual: break;
+    }
+    return e;
+}
+
 }  // namespace lucid

@@ -23,7 +23,15 @@ constexpr std::uint32_t pack_rgba8(Rgba8 c) {
 // Where blending happens. perceptual: on the sRGB-encoded values (the
 // default; balanced weights for dark-on-light and light-on-dark text).
 // linear_light: GL_FRAMEBUFFER_SRGB on an sRGB target, exact transfer curves.
-enum class BlendSpace : std::uint8_t { perceptual, linear_light };
+// gamma22: the same target, but colours decoded with pow(c, 2.2), the common
+// shortcut; the framebuffer still encodes with the exact curve, so dark
+// shades come out darker than asked (kept to measure that: docs/ACCURACY.md,
+// "Colour transfer").
+enum class BlendSpace : std::uint8_t { perceptual, linear_light, gamma22 };
+
+// Whether the space blends in linear light, i.e. needs an sRGB target with
+// GL_FRAMEBUFFER_SRGB.
+constexpr bool blends_in_linear_light(BlendSpace space) { return space != BlendSpace::perceptual; }
 
 // Parses "RRGGBB" or "RRGGBBAA" (an optional leading '#').
 Result<Rgba8> parse_hex_color(std::string_view text);
@@ -31,5 +39,9 @@ Result<Rgba8> parse_hex_color(std::string_view text);
 // The exact IEC 61966-2-1 transfer functions (never pow 2.2), on [0, 1].
 double srgb_to_linear(double encoded);
 double linear_to_srgb(double linear);
+
+// How the shaders turn an encoded colour channel in [0, 1] into the value
+// they blend: unchanged (perceptual), srgb_to_linear, or pow(c, 2.2).
+double decode_for_blend(double encoded, BlendSpace space);
 
 }  // namespace lucid

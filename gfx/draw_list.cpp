@@ -62,6 +62,14 @@ Status check_text_style(const TextStyle& style) {
     if (!std::isfinite(k)) {
         return make_error(ErrorCode::invalid_argument, "coverage adjustment must be finite");
     }
+    if (style.shift_variants < 1 || style.shift_variants > max_shift_variants) {
+        return make_error(ErrorCode::invalid_argument, "shift variants must be 1 to " +
+                                                           std::to_string(max_shift_variants) + ", not " +
+                                                           std::to_string(style.shift_variants));
+    }
+    if (style.shift_spacing != ShiftSpacing::subpixel && style.shift_spacing != ShiftSpacing::pixel) {
+        return make_error(ErrorCode::invalid_argument, "shift spacing must be subpixel or pixel");
+    }
     if (style.curve == CoverageCurve::linear && std::fabs(k) > max_linear_coverage_adjust) {
         return make_error(ErrorCode::invalid_argument,
                           "linear coverage adjustment must be within [-10, 10]");
@@ -275,14 +283,19 @@ std::uint8_t DrawList::glyph_flags(const TextStyle& style) {
 
 Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
                             double baseline, const TextStyle& style, std::uint8_t flags) {
-    auto cached = cache.get_or_insert(font, glyph, target_size, style.raster);
+    // The pen's whole pixel and fraction first: the fraction picks the variant,
+    // whose own box then places the bitmap.
+    const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
+    if (!on_float_grid(at.pixel_x)) return Ok{};  // far off any target (or infinite after scaling)
+    const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+    auto cached = cache.get_or_insert(font, glyph, target_size, style.raster, split.variant);
     if (!cached) return cached.error();
     if (cached->empty()) return Ok{};
-    const GlyphPlacement at = place_glyph(pen_x, cached->left, style.subpixel_positioning);
+    const double pixel_x = at.pixel_x + cached->left;
     const double top = baseline + cached->top;
-    if (!on_float_grid(at.pixel_x) || !on_float_grid(top)) return Ok{};  // far off any target
+    if (!on_float_grid(pixel_x) || !on_float_grid(top)) return Ok{};  // far off any target
     Instance inst{};
-    inst.x = static_cast<float>(at.pixel_x);
+    inst.x = static_cast<float>(pixel_x);
     inst.y = static_cast<float>(top);
     inst.width = cached->rect.width;
     inst.height = cached->rect.height;
@@ -291,7 +304,7 @@ Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_s
     inst.atlas_w = cached->rect.width;
     inst.atlas_h = cached->rect.height;
     inst.color = pack_rgba8(style.color);
-    inst.param0 = at.shift;
+    inst.param0 = split.remainder;
     inst.param1 = style.coverage_adjust;
     inst.kind = static_cast<std::uint8_t>(InstanceKind::glyph);
     inst.flags = flags;

@@ -43,6 +43,14 @@ struct TextStyle {
     CoverageCurve curve = CoverageCurve::linear;
     float coverage_adjust = 0.0f;
     bool subpixel_positioning = true;
+    // Cached shift variants per glyph (1..max_shift_variants, see
+    // text/glyph_raster.hpp): the pen's fraction picks a raster offset and
+    // the shader shifts the rest. Here, not in RasterSettings, because it
+    // decides which raster a glyph at a given pen uses; RasterSettings say
+    // how one bitmap is made. Up to n atlas entries per glyph and size
+    // (docs/ACCURACY.md, "Subpixel positioning").
+    int shift_variants = 1;
+    ShiftSpacing shift_spacing = ShiftSpacing::subpixel;
     RasterSettings raster{};
 };
 
@@ -91,6 +99,7 @@ public:
     // that is not a positive finite number is taken as 1.
     void set_scale(float scale, bool snap_rects);
     float scale() const { return scale_; }
+    bool snaps_rects() const { return snap_rects_; }
 
     void set_layer(Layer layer) { layer_ = layer; }
     Layer layer() const { return layer_; }

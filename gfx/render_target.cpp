@@ -22,7 +22,7 @@ Result<RenderTarget> RenderTarget::create(int width, int height, BlendSpace spac
     t.height_ = height;
     t.space_ = space;
     glCreateTextures(GL_TEXTURE_2D, 1, &t.texture_);
-    glTextureStorage2D(t.texture_, 1, space == BlendSpace::linear_light ? GL_SRGB8_ALPHA8 : GL_RGBA8, width, height);
+    glTextureStorage2D(t.texture_, 1, blends_in_linear_light(space) ? GL_SRGB8_ALPHA8 : GL_RGBA8, width, height);
     glCreateFramebuffers(1, &t.framebuffer_);
     glNamedFramebufferTexture(t.framebuffer_, GL_COLOR_ATTACHMENT0, t.texture_, 0);
     const GLenum status = glCheckNamedFramebufferStatus(t.framebuffer_, GL_DRAW_FRAMEBUFFER);

@@ -11,7 +11,7 @@ namespace lucid {
 
 class RenderTarget {
 public:
-    // RGBA8, or SRGB8_ALPHA8 for BlendSpace::linear_light. Needs a current context.
+    // RGBA8, or SRGB8_ALPHA8 for the linear-light spaces. Needs a current context.
     static Result<RenderTarget> create(int width, int height, BlendSpace space);
 
     RenderTarget(RenderTarget&& other) noexcept;

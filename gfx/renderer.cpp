@@ -73,7 +73,7 @@ struct Renderer::Impl {
     RendererDesc desc;
     GLuint program = 0, vao = 0, clip_buffer = 0;
     std::size_t clip_capacity = 0;
-    GLint u_target_size = -1, u_linear_light_vs = -1;
+    GLint u_target_size = -1, u_decode = -1;
     InstanceBuffer instances;
     AtlasTexture glyph_texture{3, false};
     AtlasTexture image_texture{4, true};
@@ -100,7 +100,7 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
     Impl& r = *impl;
     r.program = *program;
     r.u_target_size = glGetUniformLocation(r.program, "u_target_size");
-    r.u_linear_light_vs = glGetUniformLocation(r.program, "u_linear_light");
+    r.u_decode = glGetUniformLocation(r.program, "u_decode");
     glCreateVertexArrays(1, &r.vao);
     describe_instance_layout(r.vao, 0);  // the buffer is attached per frame
     glCreateBuffers(1, &r.clip_buffer);
@@ -130,7 +130,23 @@ Status check_frame(const FrameDesc& frame) {
     if (frame.width < 1 || frame.height < 1) {
         return make_error(ErrorCode::invalid_argument, "frame size must be at least 1x1 px");
     }
+    if (frame.blend != BlendSpace::perceptual && frame.blend != BlendSpace::linear_light &&
+        frame.blend != BlendSpace::gamma22) {
+        return make_error(ErrorCode::invalid_argument, "frame blend space " +
+                                                           std::to_string(static_cast<int>(frame.blend)) +
+                                                           " is not perceptual, linear_light or gamma22");
+    }
     return Ok{};
+}
+
+// ui.vert's and ui.frag's u_decode.
+GLint decode_uniform(BlendSpace space) {
+    switch (space) {
+        case BlendSpace::linear_light: return 1;
+        case BlendSpace::gamma22: return 2;
+        case BlendSpace::perceptual: break;
+    }
+    return 0;
 }
 
 }  // namespace
@@ -172,12 +188,12 @@ public:
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR);
-        if (frame.blend == BlendSpace::linear_light) glEnable(GL_FRAMEBUFFER_SRGB);
+        if (blends_in_linear_light(frame.blend)) glEnable(GL_FRAMEBUFFER_SRGB);
         else glDisable(GL_FRAMEBUFFER_SRGB);
 
         glUseProgram(r_.program);
         glProgramUniform2f(r_.program, r_.u_target_size, static_cast<float>(frame.width), static_cast<float>(frame.height));
-        glProgramUniform1i(r_.program, r_.u_linear_light_vs, frame.blend == BlendSpace::linear_light ? 1 : 0);
+        glProgramUniform1i(r_.program, r_.u_decode, decode_uniform(frame.blend));
         glBindTextureUnit(0, r_.glyph_texture.id());
         glBindTextureUnit(1, image_texture_);
         glBindSampler(0, 0);

@@ -59,8 +59,9 @@ public:
     ~Renderer();
 
     // Draws the list into the currently bound draw framebuffer, uploading
-    // only its dirty ranges, then marks it uploaded. linear_light expects an
-    // sRGB framebuffer and enables GL_FRAMEBUFFER_SRGB for the draw.
+    // only its dirty ranges, then marks it uploaded. linear_light and
+    // gamma22 expect an sRGB framebuffer and enable GL_FRAMEBUFFER_SRGB for
+    // the draw. A blend space outside the enum is invalid_argument.
     Status render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& frame, ImageAtlas* images = nullptr);
 
     // Draws raw instances (uploaded whole) with their clip table.

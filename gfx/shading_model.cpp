@@ -31,9 +31,7 @@ Vec4 premultiplied_color(std::uint32_t packed, BlendSpace space) {
     for (int i = 0; i < 4; ++i) straight[i] = static_cast<float>((packed >> (8 * i)) & 0xFF) / 255.0f;
     Vec4 p{};
     for (int i = 0; i < 3; ++i) {
-        const float c = space == BlendSpace::linear_light
-                            ? static_cast<float>(srgb_to_linear(straight[i])) : straight[i];
-        p[i] = c * straight[3];
+        p[i] = static_cast<float>(decode_for_blend(straight[i], space)) * straight[3];
     }
     p[3] = straight[3];
     return p;
@@ -145,7 +143,8 @@ void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {
     Vec4 dst{};
     for (int i = 0; i < 4; ++i) {
         dst[i] = px[i] / 255.0f;
-        if (i < 3 && space_ == BlendSpace::linear_light) dst[i] = static_cast<float>(srgb_to_linear(dst[i]));
+        // The sRGB target decodes exactly, whatever the colours were decoded with.
+        if (i < 3 && blends_in_linear_light(space_)) dst[i] = static_cast<float>(srgb_to_linear(dst[i]));
     }
     // Blenders for unorm8 targets work in 8-bit fixed point (llvmpipe's does;
     // many GPUs too): both sources are rounded to the target's precision
@@ -159,7 +158,7 @@ void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {
     }
     const Vec4 out = blend(q, dst);
     for (int i = 0; i < 4; ++i) {
-        const float v = (i < 3 && space_ == BlendSpace::linear_light)
+        const float v = (i < 3 && blends_in_linear_light(space_))
                             ? static_cast<float>(linear_to_srgb(clamp01(out[i]))) : out[i];
         px[i] = to_unorm8(v);
     }
@@ -194,8 +193,7 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
                 for (int i = 0; i < 4; ++i) texel[i] = px[at + i] / 255.0f;
             }
             for (int i = 0; i < 3; ++i) {
-                const float c = space_ == BlendSpace::linear_light ? static_cast<float>(srgb_to_linear(texel[i])) : texel[i];
-                texel[i] = c * texel[3];
+                texel[i] = static_cast<float>(decode_for_blend(texel[i], space_)) * texel[3];
             }
             const float k = box_coverage(p, lo, hi, {0, 0, 0, 0}) * clip;
             const Vec4 color{P[0] * texel[0] * k, P[1] * texel[1] * k, P[2] * texel[2] * k, P[3] * texel[3] * k};

@@ -44,8 +44,9 @@ BlendSources glyph_sources(const Vec4& premultiplied, const Vec3& coverage, std:
 // glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR) on one pixel in [0, 1].
 Vec4 blend(const BlendSources& s, const Vec4& destination);
 
-// A software framebuffer that stores 8-bit RGBA (sRGB-encoded when
-// linear_light, like GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB) and draws
+// A software framebuffer that stores 8-bit RGBA (sRGB-encoded for the
+// linear-light spaces, like GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB; gamma22
+// decodes colours with pow 2.2 but the target's curve stays exact) and draws
 // instances exactly as the GL path does. Rows are top first. For RGBA8
 // targets the blend sources are rounded to 8 bits before blending, as
 // fixed-point blenders (llvmpipe's) do.

@@ -24,7 +24,7 @@ layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 
 layout(binding = 0) uniform sampler2D u_glyph_atlas;
 layout(binding = 1) uniform sampler2D u_image_atlas;
-uniform bool u_linear_light;
+uniform int u_decode;  // as ui.vert: 0 none, 1 exact sRGB, 2 pow 2.2
 
 layout(location = 0, index = 0) out vec4 o_color;   // src0
 layout(location = 0, index = 1) out vec4 o_weight;  // src1
@@ -170,9 +170,12 @@ void main() {
         vec2 t = (v_pixel - lo) / max(v_rect.zw, vec2(1e-6)) * vec2(v_atlas.zw);
         t = clamp(t, vec2(0.5), vec2(v_atlas.zw) - 0.5) + vec2(v_atlas.xy);
         vec4 texel = texture(u_image_atlas, t / size);
-        vec3 rgb = u_linear_light
-            ? mix(texel.rgb / 12.92, pow((texel.rgb + 0.055) / 1.055, vec3(2.4)), greaterThan(texel.rgb, vec3(0.04045)))
-            : texel.rgb;
+        vec3 rgb = texel.rgb;
+        if (u_decode == 1) {
+            rgb = mix(rgb / 12.92, pow((rgb + 0.055) / 1.055, vec3(2.4)), greaterThan(rgb, vec3(0.04045)));
+        } else if (u_decode == 2) {
+            rgb = pow(rgb, vec3(2.2));
+        }
         float k = box_coverage(v_pixel, lo, hi, vec4(0.0)) * clip;
         o_color = P * vec4(rgb * texel.a, texel.a) * k;  // the tint multiplies the premultiplied texel
         o_weight = vec4(o_color.a);

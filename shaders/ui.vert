@@ -19,7 +19,8 @@ struct Clip {
 layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 
 uniform vec2 u_target_size;  // framebuffer size in pixels
-uniform bool u_linear_light; // blend in linear light (GL_FRAMEBUFFER_SRGB is on)
+uniform int u_decode;        // colour decode before blending: 0 none (perceptual),
+                             // 1 exact sRGB, 2 pow 2.2 (both: GL_FRAMEBUFFER_SRGB is on)
 
 noperspective out vec2 v_pixel;     // target pixel coordinate (y down)
 flat out vec4 v_color;              // premultiplied, in the blend space
@@ -34,12 +35,20 @@ const uint KIND_GLYPH = 1u;
 const uint KIND_SHADOW = 3u;
 
 vec3 srgb_to_linear(vec3 c) {
-    // IEC 61966-2-1, matching GL's own sRGB decode; never pow(c, 2.2).
+    // IEC 61966-2-1, matching GL's own sRGB decode.
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
 }
 
+// BlendSpace::gamma22 is the shortcut that does not match the framebuffer's
+// exact encode; it exists to be measured against it.
+vec3 decode(vec3 c) {
+    if (u_decode == 1) return srgb_to_linear(c);
+    if (u_decode == 2) return pow(c, vec3(2.2));
+    return c;
+}
+
 vec4 premultiply(vec4 straight) {
-    vec3 rgb = u_linear_light ? srgb_to_linear(straight.rgb) : straight.rgb;
+    vec3 rgb = decode(straight.rgb);
     return vec4(rgb * straight.a, straight.a);  // in float, never in 8 bits
 }
 

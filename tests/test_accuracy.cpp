@@ -5,92 +5,80 @@
 //
 // Also shows that the article demo's two flaws are gone: curve flatness
 // (stb's 0.35 px, a whole subpixel at 3x) and placement (lsb * scale instead
-// of the 3x bitmap's own box). Run the binary to see the table; the figures
-// in docs/ACCURACY.md come from it.
+// of the 3x bitmap's own box). The measurement is lucid-report's
+// (tools/lucid_report/line_error.hpp), which makes docs/ACCURACY.md over a
+// larger corpus; run the binary to see this corpus's table.
 #include <gtest/gtest.h>
 
-#include <stb/stb_truetype.h>
-
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <optional>
+#include <map>
+#include <memory>
+#include <string>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/render_target.hpp"
-#include "reference/exact_text_reference.hpp"
-#include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
 #include "text/utf8.hpp"
+#include "tools/lucid_report/line_error.hpp"
 
 using namespace lucid;
+using namespace lucid::report;
 namespace ref = lucid::reference;
 
 namespace {
 
 enum class Flaw { none, stb_flatness, demo_placement };
 
-struct ColourCase {
-    const char* name;
-    Rgba8 fg, bg;
-};
-constexpr ColourCase dark_on_light{"dark on light", {0, 0, 0, 255}, {255, 255, 255, 255}};
-constexpr ColourCase light_on_dark{"light on dark", {240, 240, 232, 255}, {24, 26, 32, 255}};
-constexpr ColourCase colour_on_colour{"colour on colour", {30, 140, 255, 255}, {120, 40, 30, 255}};
-constexpr ColourCase translucent{"translucent", {200, 30, 60, 128}, {230, 240, 200, 255}};
-
 constexpr const char* sample = "Hamburgefonstiv AVA 0.1";
-constexpr int margin = 4;
-
-ref::ReferenceColor to_reference(Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0}; }
 
 using Accumulator = ref::ErrorSummary;
 
-class AccuracyTest : public test::GlTest {
+class AccuracyTest : public ::testing::Test {
 protected:
-    // Lucid's pixels for one line, and the exact reference's error statistics.
+    static void SetUpTestSuite() {
+        auto created = HeadlessSession::create();
+        ASSERT_TRUE(created) << created.error().message;
+        session_ = std::move(created).value();
+    }
+    static void TearDownTestSuite() {
+        fonts_.clear();
+        session_.reset();
+    }
+    void SetUp() override { ASSERT_NE(session_, nullptr); }
+
+    static const CorpusFont& font(const std::string& path) {
+        auto it = fonts_.find(path);
+        if (it == fonts_.end()) {
+            auto opened = CorpusFont::open(path, path);
+            EXPECT_TRUE(opened) << opened.error().message;
+            if (!opened) std::abort();
+            it = fonts_.emplace(path, std::move(opened).value()).first;
+        }
+        return it->second;
+    }
+
+    // The exact reference's error statistics for one line of Lucid's GL output
+    // (the measurement docs/ACCURACY.md is made of: tools/lucid_report/line_error).
     ref::ErrorStats measure(const std::string& font_path, double size, double pen, const ColourCase& colours,
                             Flaw flaw = Flaw::none) {
-        const Font font = test::load_font(font_path);
-        auto line = layout_line(font, size, decode_utf8(sample));
-        EXPECT_TRUE(line);
-        const int width = static_cast<int>(std::ceil(pen + line->advance)) + 2 * margin;
-        const double baseline = margin + std::ceil(line->ascent);
-        const int height = static_cast<int>(std::ceil(baseline + line->descent)) + margin;
-
+        LineCase c;
+        c.font = &font(font_path);
+        c.size_px = size;
+        c.pen_x = pen;
+        c.text = decode_utf8(sample);
+        c.foreground = colours.foreground;
+        c.background = colours.background;
+        auto prepared = prepare_line_reference(c);
+        EXPECT_TRUE(prepared) << prepared.error().message;
+        if (!prepared) return {};
         TextStyle style;
-        style.color = colours.fg;
         if (flaw == Flaw::stb_flatness) style.raster.curve_flatness_px = stb_default_flatness_px;
-        if (flaw == Flaw::demo_placement) {
-            // The demo put each bitmap at pen + lsb * scale, although its
-            // 3x raster starts at floor(lsb * 3 * scale) / 3: off by up to 1/3 px.
-            const double s = font.scale_for_size(size);
-            for (PositionedGlyph& g : line->glyphs) {
-                int advance = 0, lsb = 0;
-                stbtt_GetGlyphHMetrics(&font.stb_info(), static_cast<int>(g.glyph), &advance, &lsb);
-                g.x += lsb * s - std::floor(lsb * s * 3) / 3;
-            }
-        }
-        GlyphAtlas atlas;
-        GlyphCache cache(atlas);
-        DrawList list;
-        EXPECT_TRUE(list.add_text(cache, font, size, *line, pen, baseline, style));
-        const auto pixels = render(list, atlas, width, height, colours.bg);
-
-        ref::ReferenceTextOptions options;
-        options.size_px = size;
-        options.pen_x = pen;
-        options.baseline_y = baseline;
-        options.foreground = to_reference(colours.fg);
-        options.background = to_reference(colours.bg);
-        const std::vector<std::uint8_t> bytes(font.bytes().begin(), font.bytes().end());
-        std::string error;
-        const ref::ReferenceImage exact = ref::render_reference_text(bytes, 0, decode_utf8(sample), options, width, height, &error);
-        EXPECT_TRUE(error.empty()) << error;
-        auto stats = ref::compare_with_reference(exact, pixels, options);
-        EXPECT_TRUE(stats);
-        return stats.value_or(ref::ErrorStats{});
+        const LineLayout misplaced = with_demo_placement(c.font->font(), size, prepared->layout);
+        auto m = measure_line(*session_, c, *prepared, style, flaw == Flaw::demo_placement ? &misplaced : nullptr);
+        EXPECT_TRUE(m) << m.error().message;
+        return m ? m->stats : ref::ErrorStats{};
     }
+
+    static inline std::unique_ptr<HeadlessSession> session_;
+    static inline std::map<std::string, CorpusFont> fonts_;  // by path, opened once
 };
 
 const std::string fonts[] = {"DejaVuSans.ttf", "DejaVuSerif.ttf", "LiberationSans-Regular.ttf"};
@@ -111,16 +99,15 @@ TEST_F(AccuracyTest, LucidIsCloseToTheExactReference) {
                 const ref::ErrorStats s = measure(font_path(f), size, pen, dark_on_light);
                 std::printf("%-28s %6.1f %5.2f %9.3f %8.1f %8.1f\n", f.c_str(), size, pen, s.mean_abs, s.max_abs, s.psnr_db);
                 all.add(s);
-                // Stated bounds (measured on llvmpipe: worst line 3.5, see
-                // docs/ACCURACY.md), in 8-bit levels over the touched pixels.
-                EXPECT_LT(s.mean_abs, 4.5) << f << " " << size << " " << pen;
+                // Stated bounds (docs/ACCURACY.md states them with the measured figures).
+                EXPECT_LT(s.mean_abs, max_line_mean_error) << f << " " << size << " " << pen;
             }
         }
     }
     std::printf("dark on light, %d lines: mean %.3f levels, worst pixel %.1f, mean PSNR %.1f dB\n", all.lines,
                 all.mean(), all.worst, all.psnr());
-    EXPECT_LT(all.mean(), 3.0);   // measured 2.11
-    EXPECT_GT(all.psnr(), 33.0);  // measured 36.9 dB
+    EXPECT_LT(all.mean(), max_corpus_mean_error);  // measured 2.11
+    EXPECT_GT(all.psnr(), min_corpus_psnr_db);     // measured 36.9 dB
 }
 
 TEST_F(AccuracyTest, EveryColourCaseIsClose) {
@@ -133,18 +120,18 @@ TEST_F(AccuracyTest, EveryColourCaseIsClose) {
 }
 
 TEST_F(AccuracyTest, TheDemosFlawsCostAccuracyAndLucidAvoidsThem) {
-    Accumulator fixed, coarse, misplaced;
+    Accumulator lucid_default, coarse, misplaced;
     for (const std::string& f : fonts) {
         for (double size : {12.0, 16.0, 24.5}) {
-            fixed.add(measure(font_path(f), size, 4.37, dark_on_light));
+            lucid_default.add(measure(font_path(f), size, 4.37, dark_on_light));
             coarse.add(measure(font_path(f), size, 4.37, dark_on_light, Flaw::stb_flatness));
             misplaced.add(measure(font_path(f), size, 4.37, dark_on_light, Flaw::demo_placement));
         }
     }
-    std::printf("Lucid:                    mean %.3f levels, worst %.1f, PSNR %.1f dB\n", fixed.mean(), fixed.worst, fixed.psnr());
+    std::printf("Lucid:                    mean %.3f levels, worst %.1f, PSNR %.1f dB\n", lucid_default.mean(), lucid_default.worst, lucid_default.psnr());
     std::printf("stb flatness 0.35 px:     mean %.3f levels, worst %.1f, PSNR %.1f dB\n", coarse.mean(), coarse.worst, coarse.psnr());
     std::printf("demo placement (lsb*s):   mean %.3f levels, worst %.1f, PSNR %.1f dB\n", misplaced.mean(), misplaced.worst, misplaced.psnr());
     // Measured: 1.85 vs 6.4 (stb flatness) vs 14.9 (demo placement).
-    EXPECT_LT(fixed.mean() * 2, coarse.mean());
-    EXPECT_LT(fixed.mean() * 4, misplaced.mean());
+    EXPECT_LT(lucid_default.mean() * min_stb_flatness_error_ratio, coarse.mean());
+    EXPECT_LT(lucid_default.mean() * min_demo_placement_error_ratio, misplaced.mean());
 }

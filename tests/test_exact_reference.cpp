@@ -744,8 +744,8 @@ TEST(ReferenceRender, ThirdPixelShiftMovesOneSubpixel) {
     o.size_px = 13;
     o.pen_x = 2.1;
     o.baseline_y = 11.7;
-    for (bool filter : {false, true}) {
-        o.lcd_filter = filter;
+    for (ReferenceFilter filter : {ReferenceFilter::none, ReferenceFilter::default_weights}) {
+        o.filter = filter;
         ReferenceTextOptions shifted = o;
         shifted.pen_x += 1.0 / 3.0;
         const ReferenceImage a = render_reference_text(font, U"ae", o, 20, 15);

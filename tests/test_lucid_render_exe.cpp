@@ -11,36 +11,16 @@
 #include <unistd.h>
 
 #include "gfx/png_io.hpp"
+#include "support/run_process.hpp"
 #include "support/test_fonts.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct ProcessResult {
-    int exit_code;
-    std::string output;
-};
+using lucid::test::ProcessResult;
 
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-ProcessResult run(const std::vector<std::string>& args) {
-    std::string cmd = quote(LUCID_RENDER_EXE);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2>&1";
-    ProcessResult r{-1, {}};
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+ProcessResult run(const std::vector<std::string>& args) { return lucid::test::run_process(LUCID_RENDER_EXE, args); }
 
 class LucidRenderExe : public ::testing::Test {
 protected:

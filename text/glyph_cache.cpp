@@ -8,7 +8,8 @@ namespace lucid {
 std::size_t GlyphCache::KeyHash::operator()(const Key& k) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
     for (std::uint64_t v : {std::uint64_t{k.font_id}, std::uint64_t{k.size_steps},
-                            std::uint64_t{k.glyph}, std::uint64_t{k.mode_and_flatness}}) {
+                            std::uint64_t{k.glyph}, std::uint64_t{k.mode_and_flatness},
+                            std::uint64_t{k.offset_units}}) {
         h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     }
     return static_cast<std::size_t>(h);
@@ -31,13 +32,24 @@ void GlyphCache::unlink(Entry& e) {
 }
 
 Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, double size_px,
-                                              const RasterSettings& settings) {
+                                              const RasterSettings& settings, ShiftVariant variant) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
+    if (variant.count < 1 || variant.count > max_shift_variants || variant.index < 0 ||
+        variant.index >= variant.count ||
+        (variant.spacing != ShiftSpacing::subpixel && variant.spacing != ShiftSpacing::pixel)) {
+        return make_error(ErrorCode::invalid_argument,
+                          "shift variant " + std::to_string(variant.index) + " of " + std::to_string(variant.count) +
+                              " does not exist (1 to " + std::to_string(max_shift_variants) +
+                              " variants, numbered from 0)");
+    }
     const auto size_steps = static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px));
     const auto flatness = static_cast<std::uint32_t>(std::lround(
         std::fmin(std::fmax(settings.curve_flatness_px, 0.0), 10.0) * 1024.0));
-    const Key key{font.id(), size_steps, glyph,
-                  static_cast<std::uint32_t>(settings.mode) | (flatness << 8)};
+    const int units_per_step = shift_offset_units_per_px / variant.count /
+                               (variant.spacing == ShiftSpacing::subpixel ? 3 : 1);
+    const auto offset_units = static_cast<std::uint32_t>(variant.index * units_per_step);
+    const Key key{font.id(), size_steps, glyph, static_cast<std::uint32_t>(settings.mode) | (flatness << 8),
+                  offset_units};
     if (auto it = entries_.find(key); it != entries_.end()) {
         ++stats_.hits;
         Entry& e = it->second;
@@ -52,7 +64,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     }
     ++stats_.misses;
     const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
-    auto bitmap = rasterize_glyph(font, glyph, quantized_size, settings);
+    auto bitmap = rasterize_glyph(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
     if (!bitmap) return bitmap.error();
     Entry entry;
     entry.key = key;
@@ -70,9 +82,10 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     return stored.glyph;
 }
 
-// Evicts from the oldest end until the bitmap fits. The list is ordered by
-// last use, so the first entry used in this frame ends the search: it and
-// every newer one stay, and so do their rects in this frame's instances.
+// The list is ordered by last use, so the first entry used in this frame
+// ends every search from the oldest end: it and every newer one stay, and so
+// do their rects in this frame's instances. lru evicts from that end until
+// the bitmap fits; flush_stale evicts the whole stale end, then tries once more.
 Result<AtlasAllocation> GlyphCache::insert_evicting(const GlyphBitmap& bitmap) {
     for (;;) {
         auto placed = atlas_.insert(bitmap.width, bitmap.height, bitmap.rgb);
@@ -84,13 +97,22 @@ Result<AtlasAllocation> GlyphCache::insert_evicting(const GlyphBitmap& bitmap) {
                                   ", so none can be evicted (draw fewer distinct glyphs per frame, call "
                                   "begin_frame() every frame, or allow a larger atlas)");
         }
-        Entry& victim = *oldest_;
-        unlink(victim);
-        atlas_.remove(victim.atlas_id);
-        ++stats_.evictions;
-        const Key key = victim.key;  // not a reference into the node being erased
-        entries_.erase(key);
+        if (eviction_ == EvictionPolicy::flush_stale) {
+            ++stats_.flushes;
+            while (oldest_ && oldest_->last_frame != frame_) evict_oldest();
+        } else {
+            evict_oldest();
+        }
     }
+}
+
+void GlyphCache::evict_oldest() {
+    Entry& victim = *oldest_;
+    unlink(victim);
+    atlas_.remove(victim.atlas_id);
+    ++stats_.evictions;
+    const Key key = victim.key;  // not a reference into the node being erased
+    entries_.erase(key);
 }
 
 }  // namespace lucid

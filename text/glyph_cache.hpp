@@ -1,6 +1,6 @@
-// The glyph cache: (font, size, glyph, raster mode) -> atlas entry and
+// The glyph cache: (font, size, glyph, raster settings, shift variant) -> atlas entry and
 // placement box. A hit is one hash lookup and allocates nothing. When the
-// atlas is at its maximum size, the least recently used glyphs are evicted,
+// atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
 // but never one used in the current frame (see begin_frame()).
 #pragma once
 
@@ -16,6 +16,9 @@ namespace lucid {
 // sizes closer than that share one entry; the glyph is rasterized at the
 // quantized size. Flatness is quantized to 1/1024 px, clamped to [0, 10].
 inline constexpr int glyph_size_steps_per_px = 64;
+// Every variant offset, index / count or index / (3 count) px with count <= 4,
+// is a whole number of these: variants at one offset share an entry.
+inline constexpr int shift_offset_units_per_px = 36;
 
 struct CachedGlyph {
     AtlasRect rect;   // where the RGB bitmap lives; width 0 for empty glyphs
@@ -27,11 +30,21 @@ struct CachedGlyph {
 struct GlyphCacheStats {
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t evictions = 0;  // entries dropped to make room: their atlas rects are reused
+    std::uint64_t flushes = 0;    // EvictionPolicy::flush_stale: times the atlas was emptied of stale glyphs
 };
+
+// What a full atlas gives up. Measured on a scrolling workload in
+// docs/PERFORMANCE.md ("Atlas page size and eviction policy").
+enum class EvictionPolicy : std::uint8_t {
+    lru,          // the least recently used glyphs, one by one, until the new one fits (the default)
+    flush_stale,  // every glyph not used this frame at once, as simple renderers flush a full atlas
+};
+inline constexpr EvictionPolicy default_eviction_policy = EvictionPolicy::lru;
 
 class GlyphCache {
 public:
-    explicit GlyphCache(GlyphAtlas& atlas) : atlas_(atlas) {}
+    explicit GlyphCache(GlyphAtlas& atlas, EvictionPolicy eviction = default_eviction_policy)
+        : atlas_(atlas), eviction_(eviction) {}
     GlyphCache(const GlyphCache&) = delete;
     GlyphCache& operator=(const GlyphCache&) = delete;
 
@@ -45,9 +58,16 @@ public:
     std::uint64_t frame() const { return frame_; }
 
     // Errors: those of rasterize_glyph and GlyphAtlas::insert; atlas_full
-    // only once every glyph unused this frame has been evicted.
+    // only once every glyph unused this frame has been evicted;
+    // invalid_argument for a variant outside its count or a count outside
+    // 1..max_shift_variants. Variants at the same offset share an entry
+    // (index 1 of 2 is index 2 of 4, at either spacing).
     Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
-                                      const RasterSettings& settings = {});
+                                      const RasterSettings& settings = {}, ShiftVariant variant = {});
+
+    // Takes effect at the next eviction; cached glyphs stay.
+    void set_eviction(EvictionPolicy eviction) { eviction_ = eviction; }
+    EvictionPolicy eviction() const { return eviction_; }
 
     std::size_t size() const { return entries_.size(); }  // cached glyphs, empty ones included
     GlyphAtlas& atlas() { return atlas_; }
@@ -59,6 +79,7 @@ private:
         std::uint32_t size_steps;
         GlyphId glyph;
         std::uint32_t mode_and_flatness;  // RasterMode in the low byte, flatness in 1/1024 px above
+        std::uint32_t offset_units;       // the variant's raster offset in 1/shift_offset_units_per_px px
         bool operator==(const Key&) const = default;
     };
     struct KeyHash {
@@ -77,8 +98,10 @@ private:
     Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
     void link_newest(Entry& entry);
     void unlink(Entry& entry);
+    void evict_oldest();
 
     GlyphAtlas& atlas_;
+    EvictionPolicy eviction_;
     std::unordered_map<Key, Entry, KeyHash> entries_;
     Entry* newest_ = nullptr;
     Entry* oldest_ = nullptr;

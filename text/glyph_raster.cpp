@@ -41,13 +41,33 @@ int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 }  // namespace
 
+double shift_variant_offset_px(ShiftVariant v) {
+    const int per_px = v.spacing == ShiftSpacing::subpixel ? 3 : 1;
+    return static_cast<double>(v.index) / (per_px * v.count);
+}
+
+SplitShift split_shift(float shift, int variants, ShiftSpacing spacing) {
+    const int n = std::clamp(variants, 1, max_shift_variants);
+    const double s = std::isfinite(shift) ? std::clamp(static_cast<double>(shift), 0.0, 1.0) : 0.0;
+    // The part of the shift that the variants divide: its phase within a
+    // subpixel, or the shift itself. s * 3 is exact in double (a float has
+    // 24 bits), so the chosen offset never exceeds the shift.
+    const double divided = spacing == ShiftSpacing::subpixel ? s * 3 - std::floor(s * 3) : s;
+    const int index = std::min(static_cast<int>(std::floor(divided * n)), n - 1);
+    const ShiftVariant v{index, n, spacing};
+    return {v, static_cast<float>(std::max(s - shift_variant_offset_px(v), 0.0))};
+}
+
 Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
-                                    const RasterSettings& settings) {
+                                    const RasterSettings& settings, double offset_px) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
     if (!std::isfinite(settings.curve_flatness_px) || settings.curve_flatness_px <= 0.0 ||
         settings.curve_flatness_px > 10.0) {
         return make_error(ErrorCode::invalid_argument,
                           "curve flatness must be a finite number in (0, 10] px");
+    }
+    if (!std::isfinite(offset_px) || offset_px < 0.0 || offset_px >= 1.0) {
+        return make_error(ErrorCode::invalid_argument, "raster offset must be a finite number in [0, 1) px");
     }
     if (glyph >= font.glyph_count()) {
         return make_error(ErrorCode::invalid_argument,
@@ -67,10 +87,12 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     const double scale = font.scale_for_size(size_px);
     const double scale_x = scale * samples_per_px;
     const Bounds b = shape_bounds(raw, count);
+    // In raster samples, and as the float stb adds to every vertex.
+    const float shift_x = static_cast<float>(offset_px * samples_per_px);
 
     // Box in raster samples, then widened to whole pixels so each atlas pixel
     // holds exactly one screen pixel's R, G and B subpixels.
-    const double sx0 = std::floor(b.x0 * scale_x), sx1 = std::ceil(b.x1 * scale_x);
+    const double sx0 = std::floor(b.x0 * scale_x + shift_x), sx1 = std::ceil(b.x1 * scale_x + shift_x);
     const double ty = std::floor(-b.y1 * scale), by = std::ceil(-b.y0 * scale);
     if (sx1 - sx0 > max_glyph_bitmap_px * samples_per_px || by - ty > max_glyph_bitmap_px) {
         return make_error(ErrorCode::glyph_too_large, "glyph bitmap exceeds 4096 px");
@@ -88,7 +110,7 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     // stb divides the flatness by its smaller scale (the vertical one), so
     // passing it in pixels of that scale gives the same distance in pixels.
     stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), raw, count,
-                    static_cast<float>(scale_x), static_cast<float>(scale), 0.0f, 0.0f,
+                    static_cast<float>(scale_x), static_cast<float>(scale), shift_x, 0.0f,
                     out.left * samples_per_px, out.top, 1, info.userdata);
 
     out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);

@@ -1,7 +1,7 @@
 // Glyph rasterization: stb_truetype at 3x horizontal resolution into a
 // padded bitmap, then the LCD filter into a second buffer. The result is one
-// RGB bitmap per (font, size, glyph, mode); subpixel shifts happen later, in
-// the fragment shader.
+// RGB bitmap per (font, size, glyph, mode, shift variant); the rest of the
+// subpixel shift happens later, in the fragment shader.
 #pragma once
 
 #include <cstdint>
@@ -52,7 +52,44 @@ struct GlyphBitmap {
     bool empty() const { return width == 0 || height == 0; }
 };
 
+// Cached shift variants: a glyph may be rasterized at `count` evenly spaced
+// horizontal offsets; a shift is served by the variant at or below it, and
+// the shader shifts only the remainder. The shader's shift is exact at whole
+// subpixels (1/3 px) and interpolates in between, so variants spread across
+// one subpixel remove interpolation error, while variants spread across a
+// pixel (the classic 1/2, 1/4 px grids) only move it (measured in
+// docs/ACCURACY.md, "Subpixel positioning").
+inline constexpr int max_shift_variants = 4;
+
+enum class ShiftSpacing : std::uint8_t {
+    subpixel,  // offsets index / (3 count) px: a shift's phase within its subpixel picks the variant
+    pixel,     // offsets index / count px: the shift itself picks it (for comparison)
+};
+
+struct ShiftVariant {
+    int index = 0;  // 0 .. count - 1
+    int count = 1;  // 1 .. max_shift_variants; 1: one raster, the shader shifts everything
+    ShiftSpacing spacing = ShiftSpacing::subpixel;
+    bool operator==(const ShiftVariant&) const = default;
+};
+
+// The variant's raster offset in px: index / (3 count) or index / count.
+double shift_variant_offset_px(ShiftVariant variant);
+
+struct SplitShift {
+    ShiftVariant variant;
+    float remainder;  // what the shader still shifts: [0, 1) px, and below 1 / count px with pixel spacing
+};
+// shift in [0, 1) px (a GlyphPlacement's); variants in 1..max_shift_variants
+// (values outside are clamped; a shift that is not finite counts as 0). offset + remainder == shift up to float
+// rounding, so the glyph lands where its pen says.
+SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = ShiftSpacing::subpixel);
+
+// offset_px: draws the outline that much to the right of its origin, in
+// [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
+// box follows the shifted outline; `left` stays relative to the unshifted
+// origin. Cached shift variants (below) are such offsets.
 Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
-                                    const RasterSettings& settings = {});
+                                    const RasterSettings& settings = {}, double offset_px = 0.0);
 
 }  // namespace lucid

@@ -139,6 +139,8 @@ bool word_at(const TextLayout& layout, std::string_view text, std::size_t index)
 
 }  // namespace
 
+bool is_word_code_point(char32_t c) { return !is_separator(c); }
+
 Result<Caret> hit_test(const TextLayout& layout, double x, double y) {
     if (!std::isfinite(x) || !std::isfinite(y)) {
         return make_error(ErrorCode::invalid_argument, "a hit-test point must have finite coordinates");

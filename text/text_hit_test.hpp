@@ -74,6 +74,9 @@ Caret caret_right(const TextLayout& layout, Caret caret);
 // (a different one gives wrong stops, never an out-of-bounds read).
 Caret caret_word_left(const TextLayout& layout, std::string_view text, Caret caret);
 Caret caret_word_right(const TextLayout& layout, std::string_view text, Caret caret);
+// Whether a cluster whose first code point is `c` belongs to a word, by the
+// rule above (for editing text that has no layout yet).
+bool is_word_code_point(char32_t c);
 
 // `lines` lines down (> 0) or up (< 0), to the caret nearest `goal_x` there.
 // Keep goal_x from caret_rect() when a vertical move starts and pass it

@@ -57,6 +57,42 @@ std::size_t line_break_length(std::string_view text, std::size_t pos, const Utf8
     }
 }
 
+// Whether the code point `step` at `pos` belongs to the cluster before it
+// (`after_zwj`: the previous code point was a ZWJ). Layout and the public
+// cluster-boundary functions share this one rule.
+bool joins_cluster(std::string_view text, std::size_t pos, const Utf8Step& step, bool after_zwj) {
+    return is_extending(step.code_point) ||
+           (after_zwj && !is_space(step.code_point) && line_break_length(text, pos, step) == 0);
+}
+
+// End of the cluster (or line break) starting at `pos` < text.size().
+std::size_t cluster_end(std::string_view text, std::size_t pos) {
+    Utf8Step step = step_at(text, pos);
+    if (const std::size_t length = line_break_length(text, pos, step); length != 0) return pos + length;
+    bool joined = step.code_point == zero_width_joiner;
+    pos += step.length;
+    while (pos < text.size()) {
+        step = step_at(text, pos);
+        if (!joins_cluster(text, pos, step, joined)) break;
+        joined = step.code_point == zero_width_joiner;
+        pos += step.length;
+    }
+    return pos;
+}
+
+// A cluster start at or before `pos`: spaces, tabs and line breaks never
+// join a cluster, and an ASCII byte always starts a code point, so the last
+// of them is one; scanning forward from there finds the boundaries near
+// `pos` without decoding the whole text.
+std::size_t cluster_restart(std::string_view text, std::size_t pos) {
+    for (std::size_t i = std::min(pos, text.size() - 1) + 1; i-- > 0;) {
+        const char c = text[i];
+        if (c == ' ' || c == '\t' || c == '\r') return i;
+        if (c == '\n') return i > 0 && text[i - 1] == '\r' ? i - 1 : i;
+    }
+    return 0;
+}
+
 Error bad_number(const char* what, double value, const char* rule) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s must be %s (got %g)", what, rule, value);
@@ -324,10 +360,7 @@ private:
             bool joined = base == zero_width_joiner;
             while (pos < stop_at) {
                 step = step_at(text_, pos);
-                const bool joins = is_extending(step.code_point) ||
-                                   (joined && !is_space(step.code_point) &&
-                                    line_break_length(text_, pos, step) == 0);
-                if (!joins) break;
+                if (!joins_cluster(text_, pos, step, joined)) break;
                 place(step.code_point, true, cluster32, pen, prev, last_advance, baseline);
                 joined = step.code_point == zero_width_joiner;
                 pos += step.length;
@@ -449,6 +482,31 @@ Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, 
         }
     }
     return Ok{};
+}
+
+std::size_t line_break_at(std::string_view text, std::size_t pos) {
+    if (pos >= text.size()) return 0;
+    return line_break_length(text, pos, step_at(text, pos));
+}
+
+std::size_t next_cluster_boundary(std::string_view text, std::size_t pos) {
+    if (pos >= text.size()) return text.size();
+    std::size_t at = cluster_restart(text, pos);
+    while (at <= pos) at = cluster_end(text, at);
+    return at;
+}
+
+std::size_t previous_cluster_boundary(std::string_view text, std::size_t pos) {
+    pos = std::min(pos, text.size());
+    if (pos == 0) return 0;
+    std::size_t at = cluster_restart(text, pos - 1);
+    for (std::size_t next = cluster_end(text, at); next < pos; next = cluster_end(text, at)) at = next;
+    return at;
+}
+
+bool is_cluster_boundary(std::string_view text, std::size_t pos) {
+    if (pos == 0 || pos >= text.size()) return pos <= text.size();
+    return previous_cluster_boundary(text, pos + 1) == pos;
 }
 
 Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, double size_px,

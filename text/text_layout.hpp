@@ -147,6 +147,17 @@ inline constexpr double max_layout_step = 1 << 24;
 // line height or tab width above max_layout_step.
 Status check_text_layout_options(const TextLayoutOptions& options);
 
+// Cluster boundaries of raw text by the rules above, for editing text that
+// has no layout yet; a line break (\r\n included) is one unit. Offsets past
+// the text clamp to its end. next: the first boundary after `pos`;
+// previous: the last one before it; is: whether `pos` is one (0 and the
+// end are; past the end is not).
+std::size_t next_cluster_boundary(std::string_view text, std::size_t pos);
+std::size_t previous_cluster_boundary(std::string_view text, std::size_t pos);
+bool is_cluster_boundary(std::string_view text, std::size_t pos);
+// Bytes of the line break (\n, \r\n, \r, U+2028, U+2029) at `pos`; 0 for none.
+std::size_t line_break_at(std::string_view text, std::size_t pos);
+
 // Lays out `text` into `out`, reusing its vectors' storage (no allocation
 // once they are large enough). On error `out` is cleared (it has no lines).
 Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,

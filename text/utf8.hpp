@@ -27,4 +27,12 @@ std::u32string decode_utf8(std::string_view text);
 // Byte offset of the first invalid sequence, or nullopt for valid UTF-8.
 std::optional<std::size_t> find_invalid_utf8(std::string_view text);
 
+// Appends the UTF-8 encoding of `code_point`; a surrogate or a value above
+// U+10FFFF, which UTF-8 cannot carry, appends U+FFFD instead.
+void append_utf8(std::string& out, char32_t code_point);
+
+// `text` with each maximal invalid subpart replaced by U+FFFD, as decoding
+// reads it (valid text comes back unchanged).
+std::string repair_utf8(std::string_view text);
+
 }  // namespace lucid

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Lucid's one entry point on a fresh Debian 12 machine:
-#   bash tools/dev.sh showcase   install what is missing, build, run the showcase
+#   bash tools/dev.sh showcase   install what is missing, build, run the showcase (lucid-inspector)
 #   bash tools/dev.sh test       install what is missing, build, run the whole suite
 #   bash tools/dev.sh sanitize   the suite again under AddressSanitizer + UBSan
 #   bash tools/dev.sh deps       only install what is missing
@@ -46,7 +46,9 @@ case "${1:-}" in
     install_deps
     build build -DCMAKE_BUILD_TYPE=RelWithDebInfo
     shift
-    ./build/examples/lucid-showcase "$@" ;;
+    # In a window when a display exists; otherwise headless, to a PNG whose
+    # path it prints. The text-rendering comparison is build/examples/lucid-showcase.
+    ./build/examples/lucid-inspector "$@" ;;
   test)
     install_deps
     build build -DCMAKE_BUILD_TYPE=RelWithDebInfo

@@ -39,6 +39,10 @@ struct PointerButtonEvent {
     PointerButton button = PointerButton::left;
     bool pressed = true;  // false: released
     Modifiers mods = mod_none;
+    // Presses in quick succession at one place: 1, then 2 for a double
+    // click, 3 for a triple. The platform adapter counts them (it knows the
+    // system's double-click time); widgets never read a clock.
+    std::uint8_t clicks = 1;
 };
 struct Scroll {
     float x = 0, y = 0;    // where the pointer is

@@ -27,14 +27,25 @@ float definite(Size s, float percent_base) {
     return nan;
 }
 
+// The constraints as a node reads them: a percent base matters only to a
+// node sized in percent, so a parent whose content box became known (a
+// grow child laid out loose, then at its share) does not relayout children
+// that never look at it.
+Constraints read_by(const LayoutStyle& s, Constraints c) {
+    if (s.width.mode != SizeMode::percent) c.percent_width = unbounded;
+    if (s.height.mode != SizeMode::percent) c.percent_height = unbounded;
+    return c;
+}
+
 class Layouter {
 public:
     Layouter(NodeTree& tree, std::span<FontFallback* const> fonts, LayoutStats& stats, std::vector<Line>& lines)
         : tree_(tree), fonts_(fonts), stats_(stats), lines_(lines) {}
 
     // Runs perform() unless the node is clean and asked the same as last time.
-    Status layout_node(std::uint32_t i, const Constraints& c) {
+    Status layout_node(std::uint32_t i, const Constraints& asked) {
         Node& n = node(i);
+        const Constraints c = read_by(n.layout, asked);
         if (!n.needs_layout && n.has_constraints && n.constraints == c) return Ok{};
         n.constraints = c;
         n.has_constraints = true;
@@ -309,7 +320,7 @@ Status LayoutPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, flo
     const Constraints root_c{vw, vw, vh, vh, vw, vh};
     std::span<Node> nodes = tree.nodes();
     std::vector<std::uint32_t>& roots = tree.layout_roots();
-    if (!nodes[0].has_constraints || nodes[0].constraints != root_c) {
+    if (!nodes[0].has_constraints || nodes[0].constraints != read_by(nodes[0].layout, root_c)) {
         nodes[0].needs_layout = true;
         roots.push_back(0);
     }

@@ -213,7 +213,13 @@ void NodeTree::mark_layout_and_parent(std::uint32_t i) {
 
 void NodeTree::mark_paint(std::uint32_t i) {
     nodes_[i].needs_paint = true;
+    nodes_[i].subtree_needs_paint = true;
     paint_pending_ = true;
+    // Ancestors learn that something below them repaints; the climb ends at
+    // the first that knows already (its ancestors know too).
+    for (std::uint32_t a = nodes_[i].parent; a != none && !nodes_[a].subtree_needs_paint; a = nodes_[a].parent) {
+        nodes_[a].subtree_needs_paint = true;
+    }
 }
 
 void NodeTree::mark_paint_subtree(std::uint32_t i) {
@@ -415,6 +421,11 @@ Status NodeTree::set_shadow(NodeId id, const ShadowStyle* shadow) {
 Status NodeTree::set_image(NodeId id, const ImageEntry* image, Rgba8 tint) {
     Node* n = find(id);
     if (!n) return stale("set_image");
+    const AtlasRect& had = n->box.image.rect;
+    const bool same_image = image ? n->box.has_image && had.x == image->rect.x && had.y == image->rect.y &&
+                                        had.width == image->rect.width && had.height == image->rect.height
+                                  : !n->box.has_image;
+    if (same_image && n->box.image_tint == tint) return Ok{};  // the same image marks nothing
     n->box.has_image = image != nullptr;
     if (image) n->box.image = *image;
     n->box.image_tint = tint;

@@ -132,6 +132,7 @@ struct Node {                               // internal to ui/: read through Nod
     bool alive = false;
     bool needs_layout = true;
     bool needs_paint = true;
+    bool subtree_needs_paint = true;        // this node or one below it needs paint (paint skips the rest)
     bool has_constraints = false;           // `constraints` holds the last ones laid out with
     std::uint32_t parent = no_node;
     std::uint32_t first_child = no_node, last_child = no_node;

@@ -52,6 +52,9 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
                              GlyphCache& cache) {
     Node& n = tree.nodes()[i];
     if (!n.layout.visible) return Ok{};
+    // Nothing here or below repaints: positions and clips recorded last
+    // time still hold (anything that moves a node marks its subtree).
+    if (!n.subtree_needs_paint && !parent.revisit) return Ok{};
     Frame f = parent;
     if (n.box.own_layer && i != 0) {  // above its ancestors, not clipped by them
         f.layer = n.box.layer;
@@ -67,7 +70,10 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
         if (auto ok = paint_node(n, x, y, fonts, cache); !ok) return ok;
         n.needs_paint = false;
         repainted_.push_back(i);
-        if (n.box.clip_children) clip_moved_ = true;  // its clip rect may have moved or resized
+        if (n.box.clip_children) {
+            clip_moved_ = true;  // its clip rect may have moved or resized
+            f.revisit = true;    // and with it the clip its descendants are hit under
+        }
     }
     if (n.box.clip_children) {
         f.x0 = std::max(f.x0, x);
@@ -80,6 +86,7 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
     for (std::uint32_t c = tree.nodes()[i].first_child; c != none; c = tree.nodes()[c].next) {
         if (auto ok = paint_tree(tree, c, f, fonts, cache); !ok) return ok;
     }
+    tree.nodes()[i].subtree_needs_paint = false;  // only once all of it painted: a failure is tried again
     return Ok{};
 }
 
@@ -149,10 +156,11 @@ Status PaintPass::rebuild(NodeTree& tree, DrawList& list) {
 
 Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, DrawList& list, GlyphCache& cache) {
     stats = {};
-    const bool same_list = list.id() == list_id_ && list.scale() == list_scale_ && list.size() == list_size_;
+    const bool same_scale = list.scale() == list_scale_ && list.snaps_rects() == list_snap_;
+    const bool same_list = list.id() == list_id_ && same_scale && list.size() == list_size_;
     if (same_list && !tree.needs_paint()) return false;
-    if (list.scale() != list_scale_) tree.mark_paint_subtree(0);  // glyphs depend on the scale
-    scratch_.set_scale(list.scale(), false);
+    if (!same_scale) tree.mark_paint_subtree(0);  // glyphs and snapped edges depend on the scale
+    scratch_.set_scale(list.scale(), list.snaps_rects());
     repainted_.clear();
     counts_changed_ = false;
     clip_moved_ = false;
@@ -171,6 +179,7 @@ Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts
     }
     list_id_ = list.id();
     list_scale_ = list.scale();
+    list_snap_ = list.snaps_rects();
     if (auto ok = rebuild(tree, list); !ok) {
         list_id_ = 0;  // half-built: rebuild on the next run
         return ok.error();

@@ -37,8 +37,8 @@ struct PaintStats {
 class PaintPass {
 public:
     // true when `list` changed. The UI owns `list` (a rebuild clears every
-    // layer and clip) and paints at the list's own scale
-    // (DrawList::set_scale), without pixel snapping. `fonts`: one fallback
+    // layer and clip) and paints at the list's own scale and pixel snapping
+    // (DrawList::set_scale; widgets::Context snaps rect edges). `fonts`: one fallback
     // chain per font role.
     Result<bool> run(NodeTree& tree, std::span<FontFallback* const> fonts, DrawList& list, GlyphCache& cache);
 
@@ -51,6 +51,7 @@ private:
         double x = 0, y = 0;
         double x0, y0, x1, y1;
         Layer layer = Layer::content;
+        bool revisit = false;  // an ancestor's clip changed: record every node's clip again
     };
     Status paint_tree(NodeTree& tree, std::uint32_t i, const Frame& parent, std::span<FontFallback* const> fonts,
                       GlyphCache& cache);
@@ -68,6 +69,7 @@ private:
     bool clip_moved_ = false;
     std::uint64_t list_id_ = 0;          // the list the caches were last emitted into
     float list_scale_ = 0;
+    bool list_snap_ = false;
     std::size_t list_size_ = 0;          // how many instances that list should hold (all layers)
 };
 

@@ -34,6 +34,14 @@ Status Ui::layout() {
 
 Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     if (auto ok = layout(); !ok) return ok.error();
+    std::uint32_t layout_calls = stats_.layout_calls;
+    for (int round = 0; after_layout_ && stats_.layout_calls > 0 && round < max_after_layout_rounds; ++round) {
+        after_layout_();
+        if (!tree_.needs_layout()) break;
+        if (auto ok = layout(); !ok) return ok.error();
+        layout_calls += stats_.layout_calls;
+    }
+    stats_.layout_calls = layout_calls;
     // Clean nodes keep instances that point into the glyph atlas. Once the
     // cache has evicted glyphs (between frames, or while this paint made
     // room), their rects may hold other glyphs: everything repaints and looks

@@ -2,6 +2,7 @@
 // has the module overview).
 #pragma once
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,13 @@ public:
     std::span<FontFallback* const> font_roles() const { return fonts_; }
     Status set_viewport(float width, float height);
 
+    // Called by frame() after a layout that did work, before paint: widgets
+    // that derive nodes from layout results (scroll ranges, how many rows
+    // fit) update them here, and what they change is laid out again in the
+    // same frame (up to max_after_layout_rounds times; stats add up).
+    void set_after_layout(std::function<void()> hook) { after_layout_ = std::move(hook); }
+    static constexpr int max_after_layout_rounds = 4;
+
     // Layout alone (tests stop the pipeline here).
     Status layout();
     // Layout, then paint into `list`. false: nothing changed and `list` was
@@ -44,6 +52,7 @@ private:
     LayoutPass layout_;
     PaintPass paint_;
     std::vector<FontFallback*> fonts_;
+    std::function<void()> after_layout_;
     std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
     float width_ = 0, height_ = 0;
     FrameStats stats_;

@@ -12,6 +12,10 @@ Context::Context(ContextDesc desc)
       platform_(desc.platform ? desc.platform : &memory_platform_) {
     ui_.set_font_roles(font_chains_);
     input_.set_platform(platform_);
+    // By index: an observer may create widgets that observe too.
+    ui_.set_after_layout([this] {
+        for (std::size_t k = 0; k < layout_observers_.size(); ++k) layout_observers_[k]->after_layout();
+    });
 }
 
 Context::~Context() {
@@ -48,7 +52,16 @@ void Context::destroy(Widget& widget) {
 
 void Context::register_widget(Widget* widget) { widgets_.push_back(widget); }
 
-void Context::unregister_widget(Widget* widget) { std::erase(widgets_, widget); }
+void Context::unregister_widget(Widget* widget) {
+    std::erase(widgets_, widget);
+    std::erase(layout_observers_, widget);
+}
+
+void Context::observe_layout(Widget* widget) {
+    if (std::find(layout_observers_.begin(), layout_observers_.end(), widget) == layout_observers_.end()) {
+        layout_observers_.push_back(widget);
+    }
+}
 
 FontFallback* Context::font_chain(std::uint8_t index) const {
     return index < font_chains_.size() ? font_chains_[index] : nullptr;

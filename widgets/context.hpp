@@ -66,6 +66,12 @@ public:
     }
     void destroy(Widget& widget);
 
+    // Widgets whose nodes depend on layout results (scroll ranges, how many
+    // rows fit) get Widget::after_layout() in every frame whose layout did
+    // work, before paint (ui::Ui::set_after_layout), in the order they asked.
+    // A widget stops being called when it is destroyed.
+    void observe_layout(Widget* widget);
+
     // For widgets/widget.cpp.
     void register_widget(Widget* widget);
     void unregister_widget(Widget* widget);
@@ -79,6 +85,7 @@ private:
     ui::MemoryPlatform memory_platform_;
     ui::Platform* platform_;
     std::vector<Widget*> widgets_;                 // every live widget, for restyling
+    std::vector<Widget*> layout_observers_;
     std::vector<std::unique_ptr<Widget>> owned_;
     float scale_ = 1;
 };

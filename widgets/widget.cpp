@@ -72,13 +72,13 @@ void Widget::set_font_role(ui::NodeId text_node, ui::FontRoleName role) {
     (void)tree().set_coverage_adjust(text_node, f.coverage_adjust);
 }
 
-void Widget::style_control_box(ui::NodeId box, bool accent) {
+void Widget::style_control_box(ui::NodeId box, bool accent, std::optional<float> radius) {
     using R = ui::ColorRole;
     Rgba8 fill = color(accent ? R::accent : R::control);
     if (enabled_ && pressed_) fill = color(accent ? R::accent : R::control_pressed);
     else if (enabled_ && hovered_) fill = color(accent ? R::accent_hover : R::control_hover);
     (void)tree().set_fill(box, fill);
-    (void)tree().set_radii(box, CornerRadii::all(theme().control_radius));
+    (void)tree().set_radii(box, CornerRadii::all(radius ? *radius : theme().control_radius));
     const bool ring = focused_ && enabled_;
     (void)tree().set_border(box, ring ? theme().focus_ring_width : theme().border_width,
                             ring ? color(R::focus_ring) : color(R::control_border));

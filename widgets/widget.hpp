@@ -41,6 +41,9 @@ public:
     // Re-reads theme and state into the nodes. Called by the base whenever
     // any of them changes; widgets override it to restyle their nodes.
     virtual void apply_style() {}
+    // After a layout, before paint, for widgets that called
+    // Context::observe_layout: rects are current, absolute positions are not.
+    virtual void after_layout() {}
 
     // EventHandler: state tracking (subclasses that override these call the base).
     void on_hover(bool hovered) override;
@@ -54,8 +57,9 @@ protected:
     ui::NodeId add_node(ui::NodeId parent);
     // Sets a text node's font chain, size and coverage adjustment from a theme role.
     void set_font_role(ui::NodeId text_node, ui::FontRoleName role);
-    // The box style most controls share: fill by state, border, radius.
-    void style_control_box(ui::NodeId box, bool accent = false);
+    // The box style most controls share: fill by state, border, radius (the
+    // theme's control radius unless given: pills and circles pass their own).
+    void style_control_box(ui::NodeId box, bool accent = false, std::optional<float> radius = std::nullopt);
 
 private:
     Context& ctx_;

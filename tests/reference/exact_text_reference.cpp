@@ -129,8 +129,16 @@ ReferenceImage render_reference_text(const ReferenceFont& font, std::u32string_v
         set_error(error, "rasterizer rejected the geometry");
         return {};
     }
-    const std::vector<double> coverage =
-        options.lcd_filter ? lcd_filter_rows(grid.coverage, columns) : std::move(grid.coverage);
+    std::vector<double> coverage;
+    switch (options.filter) {
+        case ReferenceFilter::default_weights: coverage = lcd_filter_rows(grid.coverage, columns); break;
+        case ReferenceFilter::light: coverage = lcd_filter_rows(grid.coverage, columns, lcd_filter_light_weights); break;
+        case ReferenceFilter::none: coverage = std::move(grid.coverage); break;
+    }
+    if (coverage.empty()) {
+        set_error(error, "unknown filter");
+        return {};
+    }
 
     ReferenceImage image;
     image.width = width;
@@ -146,7 +154,8 @@ ReferenceImage render_reference_text(const ReferenceFont& font, std::u32string_v
     return image;
 }
 
-std::vector<double> lcd_filter_rows(std::span<const double> samples, int row_width) {
+std::vector<double> lcd_filter_rows(std::span<const double> samples, int row_width,
+                                    const ReferenceFilterWeights& weights) {
     if (row_width <= 0 || samples.size() % static_cast<std::size_t>(row_width) != 0) return {};
     const auto w = static_cast<std::ptrdiff_t>(row_width);
     std::vector<double> out(samples.size(), 0.0);
@@ -156,7 +165,7 @@ std::vector<double> lcd_filter_rows(std::span<const double> samples, int row_wid
             double sum = 0.0;
             for (std::ptrdiff_t k = -2; k <= 2; ++k)
                 if (i + k >= 0 && i + k < w)
-                    sum += lcd_filter_weights[static_cast<std::size_t>(k + 2)] * in[i + k];
+                    sum += weights[static_cast<std::size_t>(k + 2)] * in[i + k];
             out[row + static_cast<std::size_t>(i)] = sum;
         }
     }
@@ -173,10 +182,12 @@ double linear_to_srgb(double linear) {
 
 std::array<double, 4> blend_pixel(const ReferenceColor& foreground, const ReferenceColor& background,
                                   ReferenceBlend blend, std::array<double, 3> coverage) {
-    const bool linear = blend == ReferenceBlend::linear_light;
+    const bool linear = blend != ReferenceBlend::perceptual;
     const auto decode = [linear](double v) { return linear ? srgb_to_linear(v) : v; };
     const auto encode = [linear](double v) { return linear ? linear_to_srgb(v) : v; };
-    const std::array<double, 3> fg{decode(foreground.r), decode(foreground.g), decode(foreground.b)};
+    // gamma22's shortcut applies to the colours the shader decodes, not to the target.
+    const auto decode_fg = [&](double v) { return blend == ReferenceBlend::gamma22 ? std::pow(v, 2.2) : decode(v); };
+    const std::array<double, 3> fg{decode_fg(foreground.r), decode_fg(foreground.g), decode_fg(foreground.b)};
     const std::array<double, 3> bg{decode(background.r), decode(background.g), decode(background.b)};
     std::array<double, 4> out{};
     for (std::size_t k = 0; k < 3; ++k) {

@@ -42,6 +42,16 @@ struct ReferenceColor {
 enum class ReferenceBlend {
     perceptual,    // blend the sRGB-encoded values directly
     linear_light,  // decode to linear light, blend, encode (an sRGB framebuffer)
+    gamma22,       // as linear_light, but the foreground decoded with pow(c, 2.2): the
+                   // common shortcut (Lucid's BlendSpace::gamma22), for checking that mode
+};
+
+// Which LCD filter the reference applies, in double, to its exact subpixel
+// coverage: each of Lucid's RasterModes measured against its own exact counterpart.
+enum class ReferenceFilter {
+    default_weights,  // FreeType's default, {8, 77, 86, 77, 8} / 256 (RasterMode::lcd)
+    light,            // FreeType's light, {0, 85, 86, 85, 0} / 256 (RasterMode::lcd_light)
+    none,             // the coverage itself (RasterMode::lcd_unfiltered)
 };
 
 struct ReferenceTextOptions {
@@ -52,7 +62,7 @@ struct ReferenceTextOptions {
     ReferenceColor foreground{0, 0, 0, 1};
     ReferenceColor background{1, 1, 1, 1};
     ReferenceBlend blend = ReferenceBlend::perceptual;
-    bool lcd_filter = true;  // FreeType's default filter, in double
+    ReferenceFilter filter = ReferenceFilter::default_weights;
     bool subpixel = true;    // false: one coverage per pixel, the mean of its three subpixels
 };
 
@@ -100,12 +110,15 @@ CoverageGrid reference_glyph_coverage(const ReferenceFont& font, int glyph, doub
 
 // ---- The pixel pipeline, public for tests -----------------------------------
 
-// FreeType's default LCD filter, {8, 77, 86, 77, 8} / 256, centred on each
-// sample of each row of `row_width` samples; samples beyond a row's ends count
-// as zero. Returns a new buffer; empty if the sizes don't fit.
-inline constexpr std::array<double, 5> lcd_filter_weights{8 / 256.0, 77 / 256.0, 86 / 256.0, 77 / 256.0,
-                                                          8 / 256.0};
-std::vector<double> lcd_filter_rows(std::span<const double> samples, int row_width);
+// An LCD filter, by default FreeType's {8, 77, 86, 77, 8} / 256, centred on
+// each sample of each row of `row_width` samples; samples beyond a row's ends
+// count as zero. Returns a new buffer; empty if the sizes don't fit.
+using ReferenceFilterWeights = std::array<double, 5>;
+inline constexpr ReferenceFilterWeights lcd_filter_weights{8 / 256.0, 77 / 256.0, 86 / 256.0, 77 / 256.0,
+                                                           8 / 256.0};
+inline constexpr ReferenceFilterWeights lcd_filter_light_weights{0.0, 85 / 256.0, 86 / 256.0, 85 / 256.0, 0.0};
+std::vector<double> lcd_filter_rows(std::span<const double> samples, int row_width,
+                                    const ReferenceFilterWeights& weights = lcd_filter_weights);
 
 // IEC 61966-2-1 transfer functions, exact piecewise forms, for values in [0, 1].
 double srgb_to_linear(double encoded);
@@ -114,7 +127,8 @@ double linear_to_srgb(double linear);
 // One pixel: premultiplied "over" per channel. For channel k with coverage
 // c_k and foreground alpha a: out_k = F_k*a*c_k + B_k*B_a*(1 - a*c_k), with
 // F and B decoded to linear light first (and out_k encoded after) when
-// blend == linear_light; for a non-opaque result that stores the encoded
+// blend == linear_light (gamma22: F decoded with pow 2.2, B and out_k with
+// the exact curves, as an sRGB target does); for a non-opaque result that stores the encoded
 // premultiplied value, as an sRGB framebuffer would. Alpha (never encoded):
 // with m = mean(c), out_a = a*m + B_a*(1 - a*m).
 std::array<double, 4> blend_pixel(const ReferenceColor& foreground, const ReferenceColor& background,

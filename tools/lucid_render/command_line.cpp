@@ -13,7 +13,8 @@ const char* const lucid_render_usage =
     "                    [--fg RRGGBB[AA]] [--bg RRGGBB[AA]]\n"
     "                    [--kerning on|off] [--mode subpixel|grayscale]\n"
     "                    [--coverage-adjust K] [--coverage-curve linear|pow]\n"
-    "                    [--blend perceptual|linear] [--no-subpixel-positioning]\n"
+    "                    [--blend perceptual|linear|gamma22] [--no-subpixel-positioning]\n"
+    "                    [--shift-variants 1..4] [--shift-spacing subpixel|pixel]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
     "                    [--wrap WIDTH] [--align left|center|right]\n"
     "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
@@ -131,7 +132,20 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
             } else if (a == "--blend") {
                 if (s == "perceptual") job.blend = BlendSpace::perceptual;
                 else if (s == "linear") job.blend = BlendSpace::linear_light;
-                else return bad("--blend must be 'perceptual' or 'linear', not '" + s + "'");
+                else if (s == "gamma22") job.blend = BlendSpace::gamma22;
+                else return bad("--blend must be 'perceptual', 'linear' or 'gamma22', not '" + s + "'");
+            } else if (a == "--shift-variants") {
+                auto n = parse_number(a, s);
+                if (!n) return n.error();
+                if (*n != std::floor(*n) || *n < 1 || *n > max_shift_variants) {
+                    return bad("--shift-variants must be a whole number in 1.." + std::to_string(max_shift_variants) +
+                               ", not '" + s + "'");
+                }
+                job.style.shift_variants = static_cast<int>(*n);
+            } else if (a == "--shift-spacing") {
+                if (s == "subpixel") job.style.shift_spacing = ShiftSpacing::subpixel;
+                else if (s == "pixel") job.style.shift_spacing = ShiftSpacing::pixel;
+                else return bad("--shift-spacing must be 'subpixel' or 'pixel', not '" + s + "'");
             } else if (a == "--flatness") {
                 auto n = parse_number(a, s);
                 if (!n) return n.error();

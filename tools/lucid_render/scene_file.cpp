@@ -202,6 +202,14 @@ struct SceneBuilder {
         else if (curve != "linear") return bad(f.at("curve"), "must be linear or pow");
         LUCID_TRY_ASSIGN(adjust, f.number("coverage_adjust", style.curve == CoverageCurve::pow ? 1.0 : 0.0));
         style.coverage_adjust = static_cast<float>(adjust);
+        LUCID_TRY_ASSIGN(variants, f.number("shift_variants", 1.0));
+        if (variants != std::floor(variants) || variants < 1 || variants > max_shift_variants) {
+            return bad(f.at("shift_variants"), "must be a whole number in 1.." + std::to_string(max_shift_variants));
+        }
+        style.shift_variants = static_cast<int>(variants);
+        LUCID_TRY_ASSIGN(spacing, f.text("shift_spacing", "subpixel"));
+        if (spacing == "pixel") style.shift_spacing = ShiftSpacing::pixel;
+        else if (spacing != "subpixel") return bad(f.at("shift_spacing"), "must be subpixel or pixel");
         auto line = layout_line(*it->second, size, decode_utf8(utf8), {kerning});
         if (!line) return bad(f.where(), line.error().message);
         if (auto ok = list.add_text(cache, *it->second, size, *line, x, y, style); !ok) return bad(f.where(), ok.error().message);
@@ -261,8 +269,10 @@ Result<TextRenderOutput> render_scene_file(const std::string& path) {
     if (*scale < 0.25 || *scale > 8) return bad("scene.scale", "must be within [0.25, 8]");
     auto blend_name = top.text("blend", "perceptual");
     if (!blend_name) return blend_name.error();
-    if (*blend_name != "perceptual" && *blend_name != "linear") return bad("scene.blend", "must be perceptual or linear");
-    const BlendSpace blend = *blend_name == "linear" ? BlendSpace::linear_light : BlendSpace::perceptual;
+    BlendSpace blend = BlendSpace::perceptual;
+    if (*blend_name == "linear") blend = BlendSpace::linear_light;
+    else if (*blend_name == "gamma22") blend = BlendSpace::gamma22;
+    else if (*blend_name != "perceptual") return bad("scene.blend", "must be perceptual, linear or gamma22");
 
     auto session = HeadlessSession::create();
     if (!session) return session.error();

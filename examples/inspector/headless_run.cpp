@@ -1,0 +1,96 @@
+#include "examples/inspector/headless_run.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+#include "examples/inspector/inspector_app.hpp"
+#include "gfx/offscreen_render.hpp"
+#include "widgets/event_script.hpp"
+
+namespace lucid::inspector {
+
+namespace {
+
+// Opaque, so subpixel text has a destination to blend against; the UI's
+// root paints the theme's window colour (or the backdrop) over it.
+constexpr Rgba8 clear_color{0, 0, 0, 255};
+
+int pixels(float logical, float scale) { return std::max(1, static_cast<int>(std::lround(logical * scale))); }
+
+}  // namespace
+
+Result<RunSummary> run_headless(const InspectorOptions& options) {
+    widgets::EventScript script;
+    if (!options.script.empty()) {
+        auto loaded = widgets::load_event_script(options.script);
+        if (!loaded) return loaded.error();
+        script = std::move(loaded).value();
+    }
+    auto session = HeadlessSession::create();
+    if (!session) return session.error();
+    HeadlessSession& gl = **session;
+    auto app = InspectorApp::create(options, nullptr);
+    if (!app) return app.error();
+    widgets::Context& ctx = (*app)->context();
+    InspectorUi& ui = (*app)->ui();
+
+    float width = options.width, height = options.height, scale = options.scale;
+    widgets::ScriptPlayer player(script, [&](std::string_view name) { return ui.targets().on_screen(name); });
+    const widgets::EventSink sink = [&](const ui::Event& e) {
+        if (auto* r = std::get_if<ui::Resize>(&e)) width = r->width, height = r->height;
+        if (auto* s = std::get_if<ui::ContentScale>(&e)) scale = s->scale;
+        ctx.handle(e);
+    };
+
+    RunSummary summary;
+    std::optional<RenderTarget> target;
+    DrawList list;
+    std::vector<std::string> shots;
+    const std::uint64_t frames = std::max<std::uint64_t>(options.frames ? options.frames : 1, script.last_frame() + 1);
+    for (std::uint64_t f = 0; f < frames; ++f) {
+        shots.clear();
+        if (auto ok = player.play(f, sink, shots); !ok) return ok.error();
+        gl.cache.begin_frame();
+        auto changed = ctx.frame(list, gl.cache);
+        if (!changed) return changed.error();
+        const int w = pixels(width, scale), h = pixels(height, scale);
+        const bool resized = !target || target->width() != w || target->height() != h;
+        if (resized) {
+            target.reset();
+            auto t = RenderTarget::create(w, h, BlendSpace::perceptual);
+            if (!t) return t.error();
+            target.emplace(std::move(t).value());
+        }
+        if (*changed || resized) {
+            target->bind();
+            target->clear(clear_color);
+            if (auto ok = gl.renderer.render(list, gl.glyphs, {w, h}, &(*app)->images()); !ok) return ok.error();
+            ++summary.frames_drawn;
+            summary.last_drawn = gl.renderer.last_frame();
+        }
+        ++summary.frames;
+        for (const std::string& path : shots) {
+            if (auto ok = write_png(path, {w, h, target->read_rgba()}); !ok) return ok.error();
+            std::printf("screenshot: %s (frame %llu)\n", path.c_str(), static_cast<unsigned long long>(f));
+        }
+        summary.width_px = w;
+        summary.height_px = h;
+    }
+    if (!options.screenshot.empty()) {
+        if (auto ok = write_png(options.screenshot, {target->width(), target->height(), target->read_rgba()}); !ok) {
+            return ok.error();
+        }
+        std::printf("screenshot: %s\n", options.screenshot.c_str());
+    }
+    if (!options.dump_layout.empty()) {
+        std::ofstream out(options.dump_layout);
+        out << "viewport " << width << ' ' << height << " scale " << scale << '\n';
+        ui.targets().dump(out, ctx.input().focused());
+        out.close();
+        if (!out) return make_error(ErrorCode::file_unwritable, "cannot write the layout to '" + options.dump_layout + "'");
+    }
+    return summary;
+}
+
+}  // namespace lucid::inspector

@@ -1,0 +1,43 @@
+// One running inspector, whatever it draws into: its fonts, the widget
+// Context over them, the image atlas of its icons, and the UI. The window
+// and headless runners (window_run.hpp, headless_run.hpp) own one each.
+#pragma once
+
+#include <memory>
+
+#include "examples/inspector/inspector_options.hpp"
+#include "examples/inspector/inspector_ui.hpp"
+#include "gfx/image_atlas.hpp"
+#include "text/font_fallback.hpp"
+#include "ui/platform.hpp"
+#include "widgets/context.hpp"
+
+namespace lucid::inspector {
+
+struct InspectorFonts {
+    std::unique_ptr<Font> sans, mono;  // on the heap: the chains point at them
+    FontFallback ui, code;             // the theme's ui_font_chain and code_font_chain
+    static Result<std::unique_ptr<InspectorFonts>> load();  // DejaVu Sans and Sans Mono
+};
+
+class InspectorApp {
+public:
+    // `platform`: the window's (clipboard, cursors); null: in memory.
+    static Result<std::unique_ptr<InspectorApp>> create(const InspectorOptions& options, ui::Platform* platform);
+
+    widgets::Context& context() { return ctx_; }
+    InspectorUi& ui() { return *ui_; }
+    ImageAtlas& images() { return images_; }
+
+private:
+    InspectorApp(std::unique_ptr<InspectorFonts> fonts, const InspectorOptions& options, ui::Platform* platform);
+
+    std::unique_ptr<InspectorFonts> fonts_;
+    ImageAtlas images_;
+    widgets::Context ctx_;
+    std::unique_ptr<InspectorUi> ui_;
+};
+
+ui::Theme theme_for(ThemeName name);
+
+}  // namespace lucid::inspector

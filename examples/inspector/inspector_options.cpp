@@ -1,0 +1,99 @@
+#include "examples/inspector/inspector_options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+namespace lucid::inspector {
+
+const char* const inspector_usage =
+    "usage: lucid-inspector [--headless] [--frames N] [--screenshot FILE.png] [--script FILE]\n"
+    "                       [--theme light|dark|overlay] [--size WxH] [--scale S] [--dump-layout FILE]\n"
+    "  In a window when a display exists (it sleeps until input arrives and prints the\n"
+    "  frames it drew on exit); --headless renders offscreen, frame by frame, and writes\n"
+    "  --screenshot at the end. --script feeds scripted input (docs/SCRIPT_FORMAT.md);\n"
+    "  --dump-layout writes 'name x y width height' for every named box on screen.\n"
+    "  --size is in logical units; --scale is the headless content scale (a window\n"
+    "  takes its monitor's).\n";
+
+namespace {
+
+constexpr float max_side = 8192;
+constexpr std::uint64_t max_frames = 1'000'000;
+
+Error bad(const std::string& message) { return make_error(ErrorCode::invalid_argument, message); }
+
+std::optional<float> to_float(std::string_view s) {
+    float v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec != std::errc{} || r.ptr != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+}  // namespace
+
+const char* theme_name(ThemeName theme) {
+    switch (theme) {
+        case ThemeName::light: return "light";
+        case ThemeName::dark: return "dark";
+        case ThemeName::overlay: return "overlay";
+    }
+    return "dark";
+}
+
+Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>& args) {
+    InspectorOptions o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--headless") {
+            o.headless = true;
+            continue;
+        }
+        if (a == "--help" || a == "-h") {
+            o.help = true;
+            continue;
+        }
+        const bool takes_value = a == "--frames" || a == "--screenshot" || a == "--script" || a == "--theme" ||
+                                 a == "--size" || a == "--scale" || a == "--dump-layout";
+        if (!takes_value) return bad("unknown option '" + a + "' (--help lists them)");
+        if (i + 1 >= args.size()) return bad(a + " needs a value");
+        const std::string& v = args[++i];
+        if (a == "--frames") {
+            std::uint64_t n = 0;
+            const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
+            if (r.ec != std::errc{} || r.ptr != v.data() + v.size() || n == 0 || n > max_frames) {
+                return bad("--frames needs a whole number from 1 to 1000000, not '" + v + "'");
+            }
+            o.frames = n;
+        } else if (a == "--screenshot" || a == "--script" || a == "--dump-layout") {
+            if (v.empty()) return bad(a + " needs a file name");
+            (a == "--screenshot" ? o.screenshot : a == "--script" ? o.script : o.dump_layout) = v;
+        } else if (a == "--theme") {
+            if (v == "light") o.theme = ThemeName::light;
+            else if (v == "dark") o.theme = ThemeName::dark;
+            else if (v == "overlay") o.theme = ThemeName::overlay;
+            else return bad("--theme is light, dark or overlay, not '" + v + "'");
+        } else if (a == "--size") {
+            const std::size_t x = v.find('x');
+            const auto w = x == std::string::npos ? std::optional<float>{} : to_float(std::string_view(v).substr(0, x));
+            const auto h = x == std::string::npos ? std::optional<float>{} : to_float(std::string_view(v).substr(x + 1));
+            if (!w || !h || *w < 1 || *h < 1 || *w > max_side || *h > max_side) {
+                return bad("--size is WIDTHxHEIGHT in logical units, each from 1 to 8192, not '" + v + "'");
+            }
+            o.width = *w;
+            o.height = *h;
+        } else {  // --scale
+            const auto s = to_float(v);
+            if (!s || *s <= 0 || *s > 8) return bad("--scale is a content scale above 0 and at most 8, not '" + v + "'");
+            o.scale = *s;
+            o.scale_given = true;
+        }
+    }
+    if (o.width * o.scale > max_side || o.height * o.scale > max_side) {
+        return bad("--size times --scale is more than 8192 pixels on a side");
+    }
+    return o;
+}
+
+}  // namespace lucid::inspector

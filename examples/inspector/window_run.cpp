@@ -1,0 +1,124 @@
+#include "examples/inspector/window_run.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "examples/inspector/inspector_app.hpp"
+#include "gfx/offscreen_render.hpp"
+#include "widgets/event_script.hpp"
+#include "widgets/glfw_adapter.hpp"
+
+namespace lucid::inspector {
+
+namespace {
+
+// A connected pad has no callbacks: poll it this often while waiting.
+constexpr double gamepad_poll_seconds = 1.0 / 30;
+
+struct GlfwSession {
+    GLFWwindow* window = nullptr;
+    ~GlfwSession() {
+        if (window) glfwDestroyWindow(window);
+        glfwTerminate();
+    }
+};
+
+Result<RunSummary> run_loop(GLFWwindow* window, const InspectorOptions& options) {
+    widgets::EventScript script;
+    if (!options.script.empty()) {
+        auto loaded = widgets::load_event_script(options.script);
+        if (!loaded) return loaded.error();
+        script = std::move(loaded).value();
+    }
+    auto renderer = Renderer::create();
+    if (!renderer) return renderer.error();
+    GlyphAtlas glyphs(1024, 256, renderer->capabilities().max_texture_size);
+    GlyphCache cache(glyphs);
+
+    widgets::GlfwAdapter adapter(window);
+    auto app = InspectorApp::create(options, &adapter);
+    if (!app) return app.error();
+    widgets::Context& ctx = (*app)->context();
+    InspectorUi& ui = (*app)->ui();
+    adapter.install(ctx);
+
+    widgets::ScriptPlayer player(script, [&](std::string_view name) { return ui.targets().on_screen(name); });
+    const widgets::EventSink sink = [&](const ui::Event& e) { ctx.handle(e); };
+    // Where to stop without being closed: after --frames, or with
+    // --screenshot once the script is done. 0: run until closed (a script
+    // alone plays, then the window stays interactive).
+    std::uint64_t last_frame = 0;
+    if (options.frames) last_frame = std::max(options.frames, script.last_frame() + 1);
+    else if (!options.screenshot.empty()) last_frame = script.last_frame() + 1;
+
+    RunSummary summary;
+    DrawList list;
+    std::vector<std::string> shots;
+    while (!glfwWindowShouldClose(window)) {
+        shots.clear();
+        if (auto ok = player.play(summary.frames, sink, shots); !ok) return ok.error();
+        adapter.poll_gamepad();
+        cache.begin_frame();
+        auto changed = ctx.frame(list, cache);
+        if (!changed) return changed.error();
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        const bool redraw = adapter.take_redraw_request();
+        if ((*changed || redraw) && w > 0 && h > 0) {
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, w, h);
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            if (auto ok = renderer->render(list, glyphs, {w, h}, &(*app)->images()); !ok) return ok.error();
+            glfwSwapBuffers(window);
+            ++summary.frames_drawn;
+            summary.last_drawn = renderer->last_frame();
+            summary.width_px = w;
+            summary.height_px = h;
+        }
+        ++summary.frames;
+        const bool finished = last_frame && summary.frames >= last_frame;
+        if (finished && !options.screenshot.empty()) shots.push_back(options.screenshot);
+        for (const std::string& path : shots) {
+            // The same list drawn again offscreen: the window's own pixels
+            // may be covered by other windows.
+            auto image = render_offscreen(*renderer, list, glyphs, w, h, {0, 0, 0, 255}, BlendSpace::perceptual,
+                                          &(*app)->images());
+            if (!image) return image.error();
+            if (auto ok = write_png(path, *image); !ok) return ok.error();
+            std::printf("screenshot: %s\n", path.c_str());
+        }
+        if (finished || ui.quit_requested()) break;
+        // Scripted input is due, or a frame count is to be reached: keep
+        // going. Otherwise sleep until the next event.
+        if (!player.done() || last_frame) glfwPollEvents();
+        else if (adapter.gamepad_connected()) glfwWaitEventsTimeout(gamepad_poll_seconds);
+        else glfwWaitEvents();
+    }
+    return summary;
+}
+
+}  // namespace
+
+std::optional<Result<RunSummary>> run_window(const InspectorOptions& options) {
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return std::nullopt;
+    if (!glfwInit()) return std::nullopt;
+    GlfwSession session;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // the logical size, at the monitor's content scale
+    session.window = glfwCreateWindow(static_cast<int>(options.width), static_cast<int>(options.height),
+                                      "Lucid inspector", nullptr, nullptr);
+    if (!session.window) return std::nullopt;
+    glfwMakeContextCurrent(session.window);
+    glfwSwapInterval(1);
+    return run_loop(session.window, options);
+}
+
+}  // namespace lucid::inspector

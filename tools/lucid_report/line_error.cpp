@@ -1,0 +1,119 @@
+#include "tools/lucid_report/line_error.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include <stb/stb_truetype.h>
+
+namespace lucid::report {
+
+namespace ref = lucid::reference;
+
+CorpusFont::CorpusFont(std::string name, Font font, std::shared_ptr<const std::vector<std::uint8_t>> bytes,
+                       std::shared_ptr<const ref::ReferenceFont> reference)
+    : name_(std::move(name)), font_(std::move(font)), bytes_(std::move(bytes)), reference_(std::move(reference)) {}
+
+Result<CorpusFont> CorpusFont::open(const std::string& path, std::string name) {
+    auto font = Font::load_file(path);
+    if (!font) return font.error();
+    auto bytes = std::make_shared<const std::vector<std::uint8_t>>(font->bytes().begin(), font->bytes().end());
+    std::string error;
+    auto reference = ref::ReferenceFont::open(*bytes, 0, &error);
+    if (!reference)
+        return make_error(ErrorCode::corrupt_font, "the exact reference cannot open " + path + ": " + error);
+    return CorpusFont(std::move(name), std::move(font).value(), std::move(bytes),
+                      std::make_shared<const ref::ReferenceFont>(std::move(*reference)));
+}
+
+Result<CorpusFont> open_corpus_font(const CorpusFontSpec& spec, const std::string& dejavu_dir,
+                                    const std::string& liberation_dir) {
+    return CorpusFont::open((spec.liberation ? liberation_dir : dejavu_dir) + "/" + spec.file, spec.name);
+}
+
+ref::ReferenceColor to_reference_color(Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0}; }
+
+ref::ReferenceBlend to_reference_blend(BlendSpace space) {
+    switch (space) {
+        case BlendSpace::linear_light: return ref::ReferenceBlend::linear_light;
+        case BlendSpace::gamma22: return ref::ReferenceBlend::gamma22;
+        case BlendSpace::perceptual: break;
+    }
+    return ref::ReferenceBlend::perceptual;
+}
+
+Result<LineReference> prepare_line_reference(const LineCase& c) {
+    if (!c.font) return make_error(ErrorCode::invalid_argument, "a line case needs a font");
+    if (c.text.empty()) return make_error(ErrorCode::invalid_argument, "a line case needs a non-empty text");
+    if (!std::isfinite(c.pen_x) || c.pen_x < 0)
+        return make_error(ErrorCode::invalid_argument, "a line case's pen must be finite and inside the frame");
+    auto layout = layout_line(c.font->font(), c.size_px, c.text, c.layout);
+    if (!layout) return layout.error();
+
+    LineReference out;
+    out.layout = std::move(layout).value();
+    // add_text rounds the baseline to a whole pixel; keep it whole so both
+    // renderers put it in the same place.
+    out.baseline = line_margin_px + std::ceil(out.layout.ascent);
+    const double right = std::ceil(c.pen_x + out.layout.advance) + 2 * line_margin_px;
+    const double bottom = std::ceil(out.baseline + out.layout.descent) + line_margin_px;
+    if (!(right <= ref::max_reference_side && bottom <= ref::max_reference_side))
+        return make_error(ErrorCode::invalid_argument, "the line of \"" + c.font->name() +
+                                                           "\" is too large for the reference frame");
+    out.width = static_cast<int>(right);
+    out.height = static_cast<int>(bottom);
+
+    out.options = c.reference;
+    out.options.size_px = c.size_px;
+    out.options.pen_x = c.pen_x;
+    out.options.baseline_y = out.baseline;
+    out.options.kerning = c.layout.kerning;
+    out.options.foreground = to_reference_color(c.foreground);
+    out.options.background = to_reference_color(c.background);
+    out.options.blend = to_reference_blend(c.blend);
+    std::string error;
+    out.exact = ref::render_reference_text(c.font->reference(), c.text, out.options, out.width, out.height, &error);
+    if (!error.empty()) return make_error(ErrorCode::invalid_argument, "the exact reference rejected the line: " + error);
+    return out;
+}
+
+Result<LineMeasurement> measure_line(HeadlessSession& gl, const LineCase& c, const LineReference& prepared,
+                                     const TextStyle& style, const LineLayout* layout) {
+    if (!c.font) return make_error(ErrorCode::invalid_argument, "a line case needs a font");
+    TextStyle coloured = style;
+    coloured.color = c.foreground;
+    gl.cache.begin_frame();
+    DrawList list;
+    if (auto ok = list.add_text(gl.cache, c.font->font(), c.size_px, layout ? *layout : prepared.layout, c.pen_x,
+                                prepared.baseline, coloured);
+        !ok)
+        return ok.error();
+    auto image = render_offscreen(gl.renderer, list, gl.glyphs, prepared.width, prepared.height, c.background, c.blend);
+    if (!image) return image.error();
+    auto stats = ref::compare_with_reference(prepared.exact, image->pixels, prepared.options);
+    if (!stats) return make_error(ErrorCode::invalid_argument, "the GL image and the reference differ in size");
+    return LineMeasurement{*stats, std::move(image).value()};
+}
+
+Result<LineMeasurement> measure_line(HeadlessSession& gl, const LineCase& c, const TextStyle& style) {
+    auto prepared = prepare_line_reference(c);
+    if (!prepared) return prepared.error();
+    return measure_line(gl, c, *prepared, style);
+}
+
+LineLayout with_demo_placement(const Font& font, double size_px, LineLayout line) {
+    const double scale = font.scale_for_size(size_px);
+    for (PositionedGlyph& g : line.glyphs) {
+        int advance = 0, lsb = 0;
+        stbtt_GetGlyphHMetrics(&font.stb_info(), static_cast<int>(g.glyph), &advance, &lsb);
+        g.x += lsb * scale - std::floor(lsb * scale * 3) / 3;
+    }
+    return line;
+}
+
+ref::ErrorStats quantization_floor(const LineReference& prepared) {
+    // Same size by construction, so the comparison cannot fail.
+    return ref::compare_with_reference(prepared.exact, ref::quantize_rgba8(prepared.exact), prepared.options)
+        .value_or(ref::ErrorStats{});
+}
+
+}  // namespace lucid::report

@@ -1,0 +1,194 @@
+// Section 10: Lucid's GL output against the exact reference over the fixed
+// corpus of issue #6: five fonts (sans, serif, mono, bold, condensed), sizes
+// 6 to 96 px with fractional ones, pen offsets across the pixel, and four
+// colour cases (dark on light, light on dark, colour on colour, translucent).
+#include <map>
+#include <string>
+
+#include "text/utf8.hpp"
+#include "tools/lucid_report/line_error.hpp"
+#include "tools/lucid_report/report.hpp"
+
+namespace lucid::report {
+namespace {
+
+namespace ref = lucid::reference;
+
+constexpr double corpus_sizes[] = {6, 7.5, 9, 12, 16, 24.5, 48, 96};
+constexpr double pen_fractions[] = {0, 0.25, 0.5, 0.77};
+constexpr const char* sample_text = "Hamburgefonstiv AVA 0.1";  // round, straight, diagonal, kerned, digits
+
+struct Corpus {
+    std::vector<const CorpusFontSpec*> fonts;
+    std::vector<double> sizes, pens;
+};
+
+Corpus corpus_for(bool quick) {
+    Corpus c;
+    if (quick) {
+        c.fonts = {&corpus_fonts[0], &corpus_fonts[4]};
+        c.sizes = {9, 24.5};
+        c.pens = {0.25, 0.77};
+        return c;
+    }
+    for (const CorpusFontSpec& f : corpus_fonts) c.fonts.push_back(&f);
+    c.sizes.assign(std::begin(corpus_sizes), std::end(corpus_sizes));
+    c.pens.assign(std::begin(pen_fractions), std::end(pen_fractions));
+    return c;
+}
+
+std::string size_name(double size) { return fixed(size, size == static_cast<int>(size) ? 0 : 1) + " px"; }
+
+// One row per font plus "all fonts", one column per size.
+Table font_by_size(const Corpus& corpus, const std::map<std::string, std::map<double, ref::ErrorSummary>>& by_font,
+                   const std::map<double, ref::ErrorSummary>& by_size, const std::string& caption,
+                   std::string (*cell)(const ref::ErrorSummary&)) {
+    Table t;
+    t.caption = caption;
+    t.header = {"font"};
+    for (double s : corpus.sizes) t.header.push_back(size_name(s));
+    for (const CorpusFontSpec* f : corpus.fonts) {
+        std::vector<std::string> row{f->name};
+        for (double s : corpus.sizes) row.push_back(cell(by_font.at(f->name).at(s)));
+        t.rows.push_back(std::move(row));
+    }
+    std::vector<std::string> all{"**all fonts**"};
+    for (double s : corpus.sizes) all.push_back(cell(by_size.at(s)));
+    t.rows.push_back(std::move(all));
+    return t;
+}
+
+std::string hex(Rgba8 c) {
+    char text[16];
+    std::snprintf(text, sizeof text, c.a == 255 ? "#%02x%02x%02x" : "#%02x%02x%02x%02x", c.r, c.g, c.b, c.a);
+    return text;
+}
+
+std::vector<std::string> summary_cells(const ref::ErrorSummary& s) {
+    return {std::to_string(s.lines), fixed(s.mean(), 2), fixed(s.worst, 1), fixed(s.psnr(), 1) + " dB"};
+}
+
+Result<std::vector<Section>> accuracy_section(Context& ctx) {
+    const Corpus corpus = corpus_for(ctx.quick);
+    std::map<std::string, std::map<double, ref::ErrorSummary>> by_font_size;
+    std::map<double, ref::ErrorSummary> by_size, by_pen;
+    std::map<std::string, ref::ErrorSummary> by_colour;
+    ref::ErrorSummary all, floor;
+    double worst_line = 0;
+    std::string worst_line_name;
+
+    for (const CorpusFontSpec* spec : corpus.fonts) {
+        auto font = open_corpus_font(*spec, ctx.dejavu_dir, ctx.liberation_dir);
+        if (!font) return font.error();
+        for (double size : corpus.sizes) {
+            const std::u32string text = decode_utf8(sample_text);
+            for (double pen : corpus.pens) {
+                for (const ColourCase& colours : colour_cases) {
+                    LineCase c;
+                    c.font = &*font;
+                    c.size_px = size;
+                    c.pen_x = line_margin_px + pen;
+                    c.text = text;
+                    c.foreground = colours.foreground;
+                    c.background = colours.background;
+                    auto prepared = prepare_line_reference(c);
+                    if (!prepared) return prepared.error();
+                    auto m = measure_line(ctx.gl, c, *prepared, TextStyle{});
+                    if (!m) return m.error();
+                    by_font_size[spec->name][size].add(m->stats);
+                    by_size[size].add(m->stats);
+                    by_pen[pen].add(m->stats);
+                    by_colour[colours.name].add(m->stats);
+                    all.add(m->stats);
+                    floor.add(quantization_floor(*prepared));
+                    if (m->stats.mean_abs > worst_line) {
+                        worst_line = m->stats.mean_abs;
+                        worst_line_name = std::string(spec->name) + ", " + size_name(size) + ", pen +" +
+                                          fixed(pen, 2) + ", " + colours.name;
+                    }
+                }
+            }
+        }
+    }
+
+    Section s;
+    s.document = Document::accuracy;
+    s.title = "Lucid against the exact reference";
+    s.body =
+        "`tests/reference/` is an exact reference renderer that shares nothing with Lucid's text path: TrueType "
+        "outlines are read exactly (its own bounds-checked `glyf` reader, in double), placed at their exact "
+        "fractional positions, flattened to within 1e-4 subpixel, covered exactly per subpixel cell under the "
+        "nonzero rule (true union coverage, overlapping contours included), filtered with FreeType's default LCD "
+        "filter in double and blended per subpixel in double. Each line below goes through Lucid's real GL path "
+        "(`layout_line`, `DrawList::add_text`, the glyph cache and atlas, the shader's shift and the dual-source "
+        "blend on " +
+        ctx.gl.context.capabilities().renderer +
+        ") with the default settings, and is compared with the reference "
+        "(`tools/lucid_report/line_error.cpp`, which `tests/test_accuracy.cpp` uses too): mean and maximum "
+        "absolute error in 8-bit levels (0..255) over the colour channels of the pixels the text touches, and "
+        "PSNR over those pixels. Tables pool lines: the mean of their means, the worst pixel of any, the mean of "
+        "their PSNRs.\n\n"
+        "Corpus: " +
+        std::to_string(all.lines) + " lines = " + std::to_string(corpus.fonts.size()) + " fonts x " +
+        std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +
+        " pen offsets (fraction of a pixel after a whole-pixel margin) x " + std::to_string(std::size(colour_cases)) +
+        " colour cases, text `" + sample_text + "`.";
+
+    s.tables.push_back(font_by_size(corpus, by_font_size, by_size,
+                                    "Mean error (levels) by font and size, over pens and colour cases:",
+                                    [](const ref::ErrorSummary& e) { return fixed(e.mean(), 2); }));
+    s.tables.push_back(font_by_size(corpus, by_font_size, by_size, "Worst pixel (levels):",
+                                    [](const ref::ErrorSummary& e) { return fixed(e.worst, 1); }));
+    s.tables.push_back(font_by_size(corpus, by_font_size, by_size, "Mean PSNR (dB):",
+                                    [](const ref::ErrorSummary& e) { return fixed(e.psnr(), 1); }));
+
+    Table colours;
+    colours.caption = "By colour case, over every font, size and pen:";
+    colours.header = {"case", "text", "background", "lines", "mean error", "worst pixel", "mean PSNR"};
+    for (const ColourCase& c : colour_cases) {
+        std::vector<std::string> row{c.name, "`" + hex(c.foreground) + "`", "`" + hex(c.background) + "`"};
+        for (std::string& cell : summary_cells(by_colour.at(c.name))) row.push_back(std::move(cell));
+        colours.rows.push_back(std::move(row));
+    }
+    s.tables.push_back(std::move(colours));
+
+    Table pens;
+    pens.caption = "By pen offset (the shader's subpixel shift), over everything else:";
+    pens.header = {"pen offset px", "lines", "mean error", "worst pixel", "mean PSNR"};
+    for (double p : corpus.pens) {
+        std::vector<std::string> row{fixed(p, 2)};
+        for (std::string& cell : summary_cells(by_pen.at(p))) row.push_back(std::move(cell));
+        pens.rows.push_back(std::move(row));
+    }
+    s.tables.push_back(std::move(pens));
+
+    Table overall;
+    overall.caption = "Overall:";
+    overall.header = {"", "lines", "mean error", "worst pixel", "mean PSNR"};
+    std::vector<std::string> lucid_row{"**Lucid**"}, floor_row{"the exact reference rounded to 8 bits (the floor)"};
+    for (std::string& cell : summary_cells(all)) lucid_row.push_back(std::move(cell));
+    for (std::string& cell : summary_cells(floor)) floor_row.push_back(std::move(cell));
+    overall.rows = {lucid_row, floor_row};
+    s.tables.push_back(std::move(overall));
+
+    const ref::ErrorSummary &small = by_size.at(corpus.sizes.front()), &large = by_size.at(corpus.sizes.back());
+    s.conclusion = "Over the whole corpus Lucid is " + fixed(all.mean(), 2) + " levels from exact on average (" +
+                   fixed(all.psnr(), 1) + " dB); the error falls with size, from " + fixed(small.mean(), 2) +
+                   " at " + size_name(corpus.sizes.front()) + " to " + fixed(large.mean(), 2) + " at " +
+                   size_name(corpus.sizes.back()) + ". The worst line (" + worst_line_name + ") has a mean of " +
+                   fixed(worst_line, 2) + " levels. `tests/test_accuracy.cpp` holds stated bounds on the same "
+                   "measurement (llvmpipe): every line's mean below " + fixed(max_line_mean_error, 1) +
+                   " levels, its corpus's mean below " + fixed(max_corpus_mean_error, 1) + " and mean PSNR above " +
+                   fixed(min_corpus_psnr_db, 0) + " dB; this corpus " +
+                   (worst_line < max_line_mean_error && all.mean() < max_corpus_mean_error &&
+                            all.psnr() > min_corpus_psnr_db
+                        ? "keeps all three."
+                        : "**breaks at least one of them**.");
+    return std::vector<Section>{std::move(s)};
+}
+
+}  // namespace
+
+LUCID_REPORT_SECTION(10, accuracy, accuracy_section);
+
+}  // namespace lucid::report

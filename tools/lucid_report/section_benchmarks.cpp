@@ -1,0 +1,567 @@
+// Section 90: docs/PERFORMANCE.md's benchmark tables, from the Google
+// Benchmark JSON files that tools/make_docs.sh writes (--bench-json DIR,
+// one bench_<name>.json per program, run with --benchmark_repetitions and
+// --benchmark_report_aggregates_only=true). Every figure is a "median"
+// aggregate; every ratio is between two entries of the same run.
+//
+// A program whose file is missing gets a sentence saying so; an entry
+// missing from a file that is there is an error (the bench and this section
+// disagree, and the document would be silently stale).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "gfx/instance.hpp"
+#include "text/glyph_raster.hpp"
+#include "tools/lucid_report/report.hpp"
+
+namespace lucid::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// [SECTION] Reading the files
+
+
+// Google Benchmark writes a NaN or infinite statistic (the "cv" of a
+// counter whose mean is 0) as a bare NaN / Infinity, which is not JSON:
+// outside strings, those become null (no median is ever one of them).
+std::string without_bare_non_numbers(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    bool in_string = false;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const char c = text[i];
+        if (in_string) {
+            out += c;
+            if (c == '\\' && i + 1 < text.size()) out += text[++i];
+            else if (c == '"') in_string = false;
+            ++i;
+            continue;
+        }
+        in_string = c == '"';
+        bool replaced = false;
+        for (const std::string_view word : {"-Infinity", "Infinity", "-NaN", "NaN", "-nan", "nan", "-inf", "inf"}) {
+            if (text.compare(i, word.size(), word) == 0) {
+                out += "null";
+                i += word.size();
+                replaced = true;
+                break;
+            }
+        }
+        if (!replaced) out += text[i++];
+    }
+    return out;
+}
+
+class BenchFile {
+public:
+    static Result<BenchFile> load(const fs::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return make_error(ErrorCode::file_unreadable, "cannot read " + path.string());
+        std::stringstream text;
+        text << in.rdbuf();
+        BenchFile f;
+        f.name_ = path.filename().string();
+        try {
+            const json doc = json::parse(without_bare_non_numbers(text.str()));
+            f.context_ = doc.at("context");
+            for (const json& b : doc.at("benchmarks")) {
+                if (b.value("run_type", "") != "aggregate" || b.value("aggregate_name", "") != "median") continue;
+                f.medians_[b.at("run_name").get<std::string>()] = b;
+            }
+        } catch (const json::exception& e) {
+            return make_error(ErrorCode::invalid_argument, path.string() + " is not Google Benchmark JSON: " + e.what());
+        }
+        if (f.medians_.empty())
+            return make_error(ErrorCode::invalid_argument,
+                              path.string() + " has no median aggregates: run the benchmark with "
+                                              "--benchmark_repetitions=5 (or more)");
+        return f;
+    }
+
+    const std::string& name() const { return name_; }
+    const std::map<std::string, json>& medians() const { return medians_; }
+
+    // A field of one run's median: "real_time" / "cpu_time" in nanoseconds,
+    // anything else a counter as stored.
+    Result<double> value(const std::string& run, const std::string& field) const {
+        const auto it = medians_.find(run);
+        if (it == medians_.end())
+            return make_error(ErrorCode::invalid_argument, name_ + " has no median of " + run);
+        const json& b = it->second;
+        if (!b.contains(field) || !b.at(field).is_number())
+            return make_error(ErrorCode::invalid_argument, name_ + ": " + run + " has no number \"" + field + "\"");
+        double v = b.at(field).get<double>();
+        if (field == "real_time" || field == "cpu_time") v *= ns_per_unit(b.value("time_unit", "ns"));
+        return v;
+    }
+
+    int repetitions() const { return medians_.begin()->second.value("repetitions", 0); }
+
+    // --benchmark_min_time as tools/make_docs.sh records it (a context entry); empty when absent.
+    std::string min_time() const {
+        return context_.contains("min_time") && context_.at("min_time").is_string()
+                   ? context_.at("min_time").get<std::string>()
+                   : "";
+    }
+
+    // "load average 3.1, 2.9, 2.5 (2 CPUs at 2096 MHz)", as the file recorded it.
+    std::string conditions() const {
+        std::string out;
+        if (context_.contains("load_avg") && context_.at("load_avg").is_array()) {
+            out = "load average when it ran ";
+            bool first = true;
+            for (const json& l : context_.at("load_avg")) {
+                if (!l.is_number()) continue;
+                out += (first ? "" : ", ") + fixed(l.get<double>(), 1);
+                first = false;
+            }
+        }
+        if (context_.contains("date") && context_.at("date").is_string())
+            out += (out.empty() ? "" : "; ") + std::string("at ") + context_.at("date").get<std::string>();
+        return out;
+    }
+
+    static double ns_per_unit(const std::string& unit) {
+        if (unit == "us") return 1e3;
+        if (unit == "ms") return 1e6;
+        if (unit == "s") return 1e9;
+        return 1;
+    }
+
+private:
+    std::string name_;
+    json context_;
+    std::map<std::string, json> medians_;  // run_name -> its median aggregate
+};
+
+// The files of one run; absent programs are remembered, not errors.
+struct BenchSet {
+    std::map<std::string, BenchFile> files;  // by program name ("bench_renderer")
+    int repetitions = 0;                     // what this run asked for
+    const BenchFile* find(const std::string& program) const {
+        const auto it = files.find(program);
+        return it == files.end() ? nullptr : &it->second;
+    }
+};
+
+Result<BenchSet> load_all(const std::string& dir, int repetitions) {
+    BenchSet set;
+    set.repetitions = repetitions;
+    std::error_code error;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
+        if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+        auto f = BenchFile::load(e.path());
+        if (!f) return f.error();
+        set.files.emplace(e.path().stem().string(), std::move(f).value());
+    }
+    if (error) return make_error(ErrorCode::file_unreadable, "cannot list " + dir + ": " + error.message());
+    return set;
+}
+
+// [SECTION] Formatting
+
+// Nanoseconds as the unit that reads best.
+std::string duration(double ns) {
+    if (ns >= 1e9) return fixed(ns / 1e9, 2) + " s";
+    if (ns >= 1e6) return fixed(ns / 1e6, ns >= 1e8 ? 0 : 1) + " ms";
+    if (ns >= 1e3) return fixed(ns / 1e3, ns >= 1e5 ? 0 : 1) + " us";
+    return fixed(ns, ns >= 100 ? 0 : 1) + " ns";
+}
+
+std::string bytes(double b) {
+    if (b >= 1e6) return fixed(b / 1e6, 1) + " MB";
+    if (b >= 1e4) return fixed(b / 1e3, 1) + " KB";
+    return fixed(b, 0) + " B";
+}
+
+// How tools/make_docs.sh ran the program, with the repetitions of its file
+// (or of this run, when there is none).
+std::string command_line(const std::string& program, const BenchSet& set) {
+    const BenchFile* f = set.find(program);
+    const std::string min_time = f && !f->min_time().empty() ? " --benchmark_min_time=" + f->min_time() : "";
+    return "    build/bench/" + program + " --benchmark_repetitions=" +
+           std::to_string(f ? f->repetitions() : set.repetitions) + min_time +
+           " --benchmark_report_aggregates_only=true --benchmark_out_format=json --benchmark_out=" + program +
+           ".json\n";
+}
+
+std::string missing(const std::string& program) {
+    return "*No results*: the benchmark directory of this run has no `" + program + ".json` (`" + program +
+           "` was not built or not run). `tools/make_docs.sh` runs every bench program the build defines.";
+}
+
+std::string run_note(const BenchFile& f) {
+    return "medians of " + std::to_string(f.repetitions()) + " repetitions; " + f.conditions() + ".";
+}
+
+// Every figure a section needs comes through here, so the first one
+// missing ends the section with its name.
+class Figures {
+public:
+    explicit Figures(const BenchFile& f) : file_(f) {}
+    double operator()(const std::string& run, const std::string& field) {
+        if (!error_.empty()) return 0;
+        auto v = file_.value(run, field);
+        if (!v) {
+            error_ = v.error().message;
+            return 0;
+        }
+        return *v;
+    }
+    Status status() const {
+        if (error_.empty()) return Ok{};
+        return make_error(ErrorCode::invalid_argument, error_ + " (a stale JSON file? rerun tools/make_docs.sh)");
+    }
+
+private:
+    const BenchFile& file_;
+    std::string error_;
+};
+
+// [SECTION] The sections
+
+Result<Section> renderer_section(const BenchSet& set) {
+    Section s;
+    s.document = Document::performance;
+    s.title = "Instances and frames";
+    const BenchFile* f = set.find("bench_renderer");
+    s.body = command_line("bench_renderer", set) + "\n";
+    if (!f) {
+        s.body += missing("bench_renderer");
+        return s;
+    }
+    Figures v(*f);
+    // An inverted rate counter: seconds per instance.
+    const double build_10k = 1e9 * v("BM_BuildDrawList/10000", "ns_per_instance");
+    const double build_100k = 1e9 * v("BM_BuildDrawList/100000", "ns_per_instance");
+    const double build_1m = 1e9 * v("BM_BuildDrawList/1000000", "ns_per_instance");
+    const double one_changed = v("BM_FrameOneChanged_SubData/100000/real_time", "bytes_uploaded");
+    const double rebuilt = v("BM_FrameRebuilt_SubData/100000/real_time", "bytes_uploaded");
+    s.body += "Measured: " + run_note(*f) + "\n\n- **" + std::to_string(sizeof(Instance)) +
+              " bytes per instance** (glyph, rect, image or shadow); " + std::to_string(sizeof(ClipRect)) +
+              " bytes per clip.\n- Building a DrawList (rounded/bordered and plain rects): " + fixed(build_10k, 0) +
+              " / " + fixed(build_100k, 0) + " / " + fixed(build_1m, 0) +
+              " ns per instance at 10k / 100k / 1M (CPU time).\n- Bytes uploaded when **one instance in 100,000 "
+              "changes: " +
+              fixed(one_changed, 0) + "** (the dirty range alone), against " + bytes(rebuilt) + " for a rebuilt frame.";
+
+    Table t;
+    t.caption = "Frames into a 1920x1080 target (wall time includes waiting in `glFinish`; on llvmpipe the GPU "
+                "time is software rasterization):";
+    t.header = {"frame", "upload", "wall time", "llvmpipe GPU time", "persistent / sub-data"};
+    struct Row {
+        const char* what;
+        const char* run;  // without the strategy
+        const char* arg;
+    };
+    const Row rows[] = {{"10k instances rebuilt", "BM_FrameRebuilt", "10000"},
+                        {"100k instances rebuilt", "BM_FrameRebuilt", "100000"},
+                        {"1M instances rebuilt", "BM_FrameRebuilt", "1000000"},
+                        {"100k, one instance changed", "BM_FrameOneChanged", "100000"}};
+    double worst_ratio = 1;
+    for (const Row& r : rows) {
+        const std::string sub = std::string(r.run) + "_SubData/" + r.arg + "/real_time";
+        const std::string per = std::string(r.run) + "_Persistent/" + r.arg + "/real_time";
+        const double sub_ns = v(sub, "real_time"), per_ns = v(per, "real_time");
+        const double ratio = sub_ns > 0 ? per_ns / sub_ns : 0;
+        worst_ratio = std::max(worst_ratio, std::max(ratio, ratio > 0 ? 1 / ratio : 1));
+        t.rows.push_back({r.what, "sub-data", duration(sub_ns), duration(v(sub, "gpu_ms") * 1e6), ""});
+        t.rows.push_back({r.what, "persistent map", duration(per_ns), duration(v(per, "gpu_ms") * 1e6),
+                          fixed(ratio, 2)});
+    }
+    if (auto ok = v.status(); !ok) return ok.error();
+    s.tables.push_back(std::move(t));
+    s.conclusion =
+        "**Upload strategy: sub-data (the default).** Wall time per frame differs between the two strategies by "
+        "at most " +
+        fixed((worst_ratio - 1) * 100, 0) +
+        " % in any row of this run. Sub-data needs no synchronisation of Lucid's own: with dirty ranges, a single "
+        "persistently mapped buffer must wait on the previous frame's fence before writing (the CPU then waits for "
+        "the GPU every frame), and triple buffering would have to replay each frame's dirty ranges into every "
+        "copy. The driver already does that copy-on-write for `glNamedBufferSubData`. The persistent path stays "
+        "available (`RendererDesc::upload`) and is tested to draw identical pixels.";
+    return s;
+}
+
+Result<Section> glyph_cache_section(const BenchSet& set) {
+    Section s;
+    s.document = Document::performance;
+    s.title = "Glyph atlas and cache";
+    const BenchFile* f = set.find("bench_glyph_cache");
+    s.body = command_line("bench_glyph_cache", set) + "\n";
+    if (!f) {
+        s.body += missing("bench_glyph_cache");
+        return s;
+    }
+    Figures v(*f);
+    s.body += "Measured: " + run_note(*f);
+    constexpr double occupancy_target_pct = 80;  // issue #2's target for one page
+    const std::string one_page = "BM_OccupancyFillOnePage/iterations:1";
+    const std::string growing = "BM_OccupancyWholeMixGrowing/iterations:1";
+    const std::string churn = "BM_OccupancyAfterEvictionChurn/iterations:1";
+    const double page_pct = v(one_page, "occupancy_pct");
+    Table t;
+    t.header = {"figure", "median"};
+    t.rows.push_back({"occupancy, one 1024x1024 page filled with a realistic mix (5 fonts, 8-48 px, Latin + Greek "
+                      "+ Cyrillic) until the first failure",
+                      "**" + fixed(page_pct, 1) + " %** (target " + fixed(occupancy_target_pct, 0) + " %: " +
+                          (page_pct >= occupancy_target_pct ? "met" : "**missed**") + ")"});
+    t.rows.push_back({"the whole mix (" + fixed(v(growing, "glyphs"), 0) + " glyphs) into a growing atlas",
+                      fixed(v(growing, "occupancy_pct"), 1) + " % of 1024x" + fixed(v(growing, "height"), 0)});
+    t.rows.push_back({"eviction churn (" + fixed(v(churn, "evictions"), 0) + " evictions)",
+                      fixed(v(churn, "hit_pct"), 1) + " % hits, " + fixed(v(churn, "mean_evicting_occupancy_pct"), 1) +
+                          " % mean occupancy while evicting"});
+    t.rows.push_back({"cache hit", duration(v("BM_CacheHit", "cpu_time")) + ", no allocation (tested)"});
+    std::string miss, raster;
+    for (const char* size : {"12", "16", "24", "48"}) {
+        miss += (miss.empty() ? "" : " / ") + duration(v(std::string("BM_CacheMiss/") + size, "cpu_time"));
+        raster += (raster.empty() ? "" : " / ") + duration(v(std::string("BM_Rasterize/") + size, "cpu_time"));
+    }
+    t.rows.push_back({"cache miss (raster + filter + insert), 12 / 16 / 24 / 48 px, CPU", miss});
+    t.rows.push_back({"raster + filter alone, same sizes", raster});
+    s.tables.push_back(std::move(t));
+
+    Table d;
+    d.caption = "Atlas upload bytes per frame on a growing workload, by how many dirty rectangles are kept apart "
+                "(1: one union; the default keeps 16, `default_max_dirty_rects` in text/glyph_atlas.cpp):";
+    d.header = {"dirty rectangles", "uploaded per frame", "new entries per frame", "uploaded / new"};
+    for (const char* n : {"1", "4", "16", "64"}) {
+        const std::string run = std::string("BM_DirtyUploadBytes/") + n + "/iterations:1";
+        const double up = v(run, "upload_bytes_per_frame"), entries = v(run, "entry_bytes_per_frame");
+        d.rows.push_back({n, bytes(up), bytes(entries), fixed(entries > 0 ? up / entries : 0, 2)});
+    }
+    if (auto ok = v.status(); !ok) return ok.error();
+    s.tables.push_back(std::move(d));
+    return s;
+}
+
+Result<Section> layout_section(const BenchSet& set) {
+    Section s;
+    s.document = Document::performance;
+    s.title = "Text layout and kerning";
+    s.body = command_line("bench_text_layout", set) + command_line("bench_kerning", set) + "\n";
+    const BenchFile* layout = set.find("bench_text_layout");
+    const BenchFile* kerning = set.find("bench_kerning");
+    if (!layout) s.body += missing("bench_text_layout") + "\n\n";
+    if (!kerning) s.body += missing("bench_kerning") + "\n\n";
+    Table t;
+    t.header = {"figure", "median"};
+    if (layout) {
+        Figures v(*layout);
+        constexpr double target_ns = 50;  // issue #2's target per glyph
+        // time_per_glyph is an inverted rate counter: seconds per glyph.
+        const double wrapped = v("BM_LayoutParagraphWrapped", "time_per_glyph") * 1e9;
+        t.rows.push_back({"multi-line layout, " + fixed(v("BM_LayoutParagraphWrapped", "glyphs"), 0) +
+                              "-glyph paragraph wrapped into " + fixed(v("BM_LayoutParagraphWrapped", "lines"), 0) +
+                              " lines, kerning on, cached glyphs",
+                          "**" + fixed(wrapped, 1) + " ns per glyph** (target " + fixed(target_ns, 0) + " ns: " +
+                              (wrapped <= target_ns ? "met" : "**missed**") + ")"});
+        t.rows.push_back({"the same paragraph on one line",
+                          fixed(v("BM_LayoutParagraphOneLine", "time_per_glyph") * 1e9, 1) + " ns per glyph"});
+        t.rows.push_back({"measuring only (no glyph output)",
+                          fixed(v("BM_MeasureParagraphWrapped", "time_per_glyph") * 1e9, 1) + " ns per glyph"});
+        if (auto ok = v.status(); !ok) return ok.error();
+        s.body += "Layout: " + run_note(*layout) + " ";
+    }
+    if (kerning) {
+        Figures v(*kerning);
+        const double pairs_per_s = v("BM_LookupAsciiPairs", "items_per_second");
+        t.rows.push_back({"single-line layout (`layout_line`), kerning off / on",
+                          duration(v("BM_LayoutLine/0", "cpu_time")) + " / " +
+                              duration(v("BM_LayoutLine/1", "cpu_time"))});
+        t.rows.push_back({"kerning lookup, all ASCII pairs of DejaVu Sans",
+                          fixed(pairs_per_s > 0 ? 1e9 / pairs_per_s : 0, 1) + " ns per pair (" +
+                              fixed(pairs_per_s / 1e6, 0) + " M/s)"});
+        t.rows.push_back({"building DejaVu Sans's kerning table (" + fixed(v("BM_KerningTableBuild", "pairs"), 0) +
+                              " pairs, " + fixed(v("BM_KerningTableBuild", "bytes") / 1024, 0) + " KiB)",
+                          duration(v("BM_KerningTableBuild", "cpu_time"))});
+        t.rows.push_back({"loading DejaVu Sans (validation + kerning)", duration(v("BM_FontLoad", "cpu_time"))});
+        if (auto ok = v.status(); !ok) return ok.error();
+        s.body += "Kerning: " + run_note(*kerning);
+    }
+    if (!t.rows.empty()) s.tables.push_back(std::move(t));
+    return s;
+}
+
+// bench_flatness times the same trade as the accuracy document's flatness
+// section, in its own process: a second opinion on the cost side.
+Result<Section> flatness_bench_section(const BenchSet& set) {
+    Section s;
+    s.document = Document::performance;
+    s.title = "Curve flatness: raster cost (bench_flatness)";
+    const BenchFile* f = set.find("bench_flatness");
+    s.body = command_line("bench_flatness", set) + "\n";
+    if (!f) {
+        s.body += missing("bench_flatness");
+        return s;
+    }
+    // Runs are named BM_RasterizeMix/size:S/flatness:F.
+    std::set<int> sizes;
+    std::map<double, std::map<int, double>> ns;  // flatness -> size -> CPU ns per glyph
+    for (const auto& [run, b] : f->medians()) {
+        int size = 0;
+        double flatness = 0;
+        if (std::sscanf(run.c_str(), "BM_RasterizeMix/size:%d/flatness:%lf", &size, &flatness) != 2) continue;
+        auto cpu = f->value(run, "cpu_time");
+        auto glyphs_per_s = f->value(run, "items_per_second");
+        if (!cpu || !glyphs_per_s) return (cpu ? glyphs_per_s : cpu).error();
+        sizes.insert(size);
+        ns[flatness][size] = 1e9 / *glyphs_per_s;
+    }
+    if (ns.empty()) return make_error(ErrorCode::invalid_argument, f->name() + " has no BM_RasterizeMix runs");
+    const double stb = stb_default_flatness_px;
+    if (!ns.count(stb))
+        return make_error(ErrorCode::invalid_argument, f->name() + " has no run at stb's " + fixed(stb, 2) + " px");
+    s.body += "Measured: " + run_note(*f) +
+              " Raster + LCD filter per glyph (CPU time), printable ASCII of DejaVu Sans and Serif; ratio against "
+              "stb's 0.35 px in the same run. The accuracy document's flatness section measures the same in its "
+              "own run, next to the error.";
+    Table t;
+    t.header = {"flatness px"};
+    for (int size : sizes) {
+        t.header.push_back(std::to_string(size) + " px");
+        t.header.push_back("ratio");
+    }
+    for (auto it = ns.rbegin(); it != ns.rend(); ++it) {  // coarsest first
+        std::vector<std::string> row{fixed(it->first, 3)};
+        for (int size : sizes) {
+            const auto v = it->second.find(size);
+            const auto base = ns.at(stb).find(size);
+            const bool have = v != it->second.end() && base != ns.at(stb).end();
+            row.push_back(have ? duration(v->second) : "-");
+            row.push_back(have ? fixed(v->second / base->second, 2) : "-");
+        }
+        t.rows.push_back(std::move(row));
+    }
+    s.tables.push_back(std::move(t));
+    return s;
+}
+
+Section generic_section(const std::string& program, const BenchFile* f, const BenchSet& set,
+                        const std::string& title);
+
+// bench_ui: the retained UI's frame (widgets::Context::frame) on a
+// tool-sized UI, against issue #5's targets. The program is young: when its
+// entries are not the expected ones, the generic table says what it has.
+Section ui_section(const BenchSet& set) {
+    const std::string title = "UI frames (bench_ui)";
+    const BenchFile* f = set.find("bench_ui");
+    if (!f) return generic_section("bench_ui", f, set, title);
+    Figures v(*f);
+    // Wall time throughout: the manual-time runs time Context::frame alone
+    // with a steady clock, as the bench sets it.
+    const std::string full = "BM_UiFullBuild/manual_time", idle = "BM_UiNothingChanged",
+                      one = "BM_UiOneLabelChanged/manual_time", resize = "BM_UiResize/manual_time";
+    const double full_ns = v(full, "real_time"), idle_ns = v(idle, "real_time"), one_ns = v(one, "real_time");
+    const double resize_ns = v(resize, "real_time");
+    const double widgets = v(full, "widgets"), glyphs = v(full, "glyphs");
+    const double idle_bytes = v(idle, "bytes_uploaded"), one_bytes = v(one, "bytes_uploaded");
+    const double full_bytes = v(full, "bytes_uploaded"), resize_bytes = v(resize, "bytes_uploaded");
+    if (!v.status()) {
+        Section s = generic_section("bench_ui", f, set, title);
+        s.body += "\n\n(" + v.status().error().message + ": shown as the file has it.)";
+        return s;
+    }
+    constexpr double idle_target_ns = 1000;   // issue #5: nothing changed < 1 us ...
+    constexpr double one_label_target = 0.02;  // ... and one changed label < 2 % of a full build
+    Section s;
+    s.document = Document::performance;
+    s.title = title;
+    s.body = command_line("bench_ui", set) + "\nMeasured: " + run_note(*f) + " A UI of " + fixed(widgets, 0) +
+             " widgets with " + fixed(glyphs, 0) +
+             " glyphs; time is `widgets::Context::frame` (layout + paint into the DrawList) with a warm glyph "
+             "cache; bytes are what the renderer then uploads.";
+    Table t;
+    t.header = {"frame", "wall time", "bytes uploaded", "target"};
+    const auto met = [](bool ok) { return ok ? std::string("met") : std::string("**missed**"); };
+    t.rows.push_back({"full build (first frame)", duration(full_ns), bytes(full_bytes), ""});
+    t.rows.push_back({"nothing changed", duration(idle_ns), bytes(idle_bytes),
+                      "< " + duration(idle_target_ns) + " and 0 B: " + met(idle_ns < idle_target_ns && idle_bytes == 0)});
+    t.rows.push_back({"one label changed", duration(one_ns) + " (" + fixed(100 * one_ns / full_ns, 2) + " % of a full build)",
+                      bytes(one_bytes),
+                      "< " + fixed(100 * one_label_target, 0) + " %: " + met(one_ns < one_label_target * full_ns)});
+    t.rows.push_back({"window resized (everything relaid out)", duration(resize_ns), bytes(resize_bytes), ""});
+    s.tables.push_back(std::move(t));
+    return s;
+}
+
+// Programs this section has no dedicated table for (bench_ui, bench_trades,
+// any later one): every median, as the file has it.
+Section generic_section(const std::string& program, const BenchFile* f, const BenchSet& set,
+                        const std::string& title) {
+    Section s;
+    s.document = Document::performance;
+    s.title = title;
+    s.body = command_line(program, set) + "\n";
+    if (!f) {
+        s.body += missing(program);
+        return s;
+    }
+    static const std::set<std::string> not_counters = {
+        "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
+        "repetition_index", "threads", "aggregate_name", "aggregate_unit", "iterations", "real_time",
+        "cpu_time", "time_unit", "label", "error_occurred", "error_message"};
+    s.body += "Measured: " + run_note(*f);
+    Table t;
+    t.header = {"benchmark", "wall time", "CPU time", "counters"};
+    for (const auto& [run, b] : f->medians()) {
+        std::string counters;
+        for (const auto& [key, value] : b.items()) {
+            if (not_counters.count(key) || !value.is_number()) continue;
+            const double x = value.get<double>();
+            counters += (counters.empty() ? "" : ", ") + key + " " +
+                        fixed(x, std::abs(x) >= 100 || x == std::floor(x) ? 0 : 3);
+        }
+        t.rows.push_back({"`" + run + "`", duration(*f->value(run, "real_time")), duration(*f->value(run, "cpu_time")),
+                          counters});
+    }
+    s.tables.push_back(std::move(t));
+    return s;
+}
+
+Result<std::vector<Section>> benchmarks_section(Context& ctx) {
+    std::vector<Section> out;
+    if (ctx.bench_json_dir.empty()) {
+        Section s;
+        s.document = Document::performance;
+        s.title = "Benchmarks";
+        s.body = "*Not measured in this run*: lucid-report was run without `--bench-json`. `tools/make_docs.sh` runs "
+                 "the bench programs and passes their JSON files.";
+        out.push_back(std::move(s));
+        return out;
+    }
+    auto set = load_all(ctx.bench_json_dir, ctx.repetitions);
+    if (!set) return set.error();
+    for (auto make : {renderer_section, glyph_cache_section, layout_section, flatness_bench_section}) {
+        auto s = make(*set);
+        if (!s) return s.error();
+        out.push_back(std::move(s).value());
+    }
+    out.push_back(ui_section(*set));
+    out.push_back(generic_section("bench_trades", set->find("bench_trades"), *set, "Trades (bench_trades)"));
+    static const std::set<std::string> shown = {"bench_renderer", "bench_glyph_cache", "bench_text_layout",
+                                                "bench_kerning",  "bench_flatness",    "bench_ui",
+                                                "bench_trades"};
+    for (const auto& [program, file] : set->files) {
+        if (!shown.count(program)) out.push_back(generic_section(program, &file, *set, "Other: " + program));
+    }
+    return out;
+}
+
+}  // namespace
+
+LUCID_REPORT_SECTION(90, benchmarks, benchmarks_section);
+
+}  // namespace lucid::report

@@ -1,0 +1,42 @@
+// Checkbox: a box with a check mark and a label beside it. The mark is a
+// row of round dots along two strokes (plain rounded rects, so it needs no
+// glyph and stays crisp at any scale). A click or Enter/Space flips it.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string_view>
+
+#include "widgets/clickable.hpp"
+
+namespace lucid::widgets {
+
+class Checkbox : public Clickable {
+public:
+    Checkbox(Context& ctx, ui::NodeId parent, std::string_view text, bool checked = false);
+
+    bool checked() const { return checked_; }
+    // Programmatic: does not call on_change.
+    void set_checked(bool checked);
+    void set_text(std::string_view text);  // invalid UTF-8 shows as U+FFFD
+
+    ui::NodeId box_node() const { return box_; }
+    ui::NodeId label_node() const { return label_; }
+
+    // The user flipped it (click, Enter, Space).
+    std::function<void(bool checked)> on_change;
+
+    void apply_style() override;
+
+    static constexpr std::size_t mark_dots = 12;
+
+protected:
+    void activate() override;
+
+private:
+    ui::NodeId box_, label_;
+    std::array<ui::NodeId, mark_dots> mark_{};
+    bool checked_;
+};
+
+}  // namespace lucid::widgets

@@ -1,0 +1,363 @@
+// [SECTION] Construction and style
+// [SECTION] The view: own layout, caret, selection, scroll
+// [SECTION] Keys and text
+// [SECTION] Pointer
+#include "widgets/editable_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lucid::widgets {
+
+// [SECTION] Construction and style
+
+EditableText::EditableText(Context& ctx, ui::NodeId parent, bool multiline)
+    : Widget(ctx, parent), edit_(multiline), viewport_(add_node(node())), highlight_(ctx.tree(), viewport_) {
+    ui::NodeTree& t = tree();
+    (void)t.set_clip_children(viewport_, true);
+    (void)t.set_grow(viewport_, 1);
+    // A column bounds the text node by the viewport's width, where a
+    // TextArea wraps; a row leaves a TextField's line its natural width.
+    (void)t.set_direction(viewport_, multiline ? ui::Direction::column : ui::Direction::row);
+    placeholder_ = add_node(viewport_);
+    text_node_ = add_node(viewport_);
+    caret_ = add_node(viewport_);
+    ui::TextOptions text_options;
+    text_options.wrap = multiline;
+    (void)t.set_text_options(text_node_, text_options);
+    ui::TextOptions placeholder_options = text_options;
+    placeholder_options.ellipsis = !multiline;  // a long hint is cut, not scrolled
+    (void)t.set_text_options(placeholder_, placeholder_options);
+    (void)t.set_anchor(placeholder_, ui::Anchor::top_left);
+    if (!multiline) (void)t.set_shrink(text_node_, 0);  // wider than the viewport: it scrolls
+    (void)t.set_anchor(caret_, ui::Anchor::top_left);
+    (void)t.set_visible(caret_, false);
+    for (ui::NodeId n : {viewport_, placeholder_, text_node_, caret_}) (void)t.set_hit_testable(n, false);
+    ctx.observe_layout(this);
+}
+
+void EditableText::apply_style() {
+    using R = ui::ColorRole;
+    const ui::Theme& th = theme();
+    ui::NodeTree& t = tree();
+    const bool active = focused() && enabled();
+    (void)t.set_fill(node(), color(R::field));
+    (void)t.set_radii(node(), CornerRadii::all(th.control_radius));
+    const float border = rejection_ || active ? th.focus_ring_width : th.border_width;
+    (void)t.set_border(node(), border, color(rejection_ ? R::error : active ? R::focus_ring : R::control_border));
+    set_font_role(text_node_, font_);
+    set_font_role(placeholder_, font_);
+    (void)t.set_text_color(text_node_, color(enabled() ? R::text : R::text_disabled));
+    (void)t.set_text_color(placeholder_, color(enabled() ? R::text_muted : R::text_disabled));
+    (void)t.set_fill(caret_, color(R::caret));
+    (void)t.set_width(caret_, ui::Size::px(caret_width()));
+
+    // A new font or size: new line height, new layout.
+    const ui::FontRole& role = th.font(font_);
+    if (role.font != chain_ || role.size_px != size_px_) {
+        chain_ = role.font;
+        size_px_ = role.size_px;
+        line_height_ = role.size_px;  // without fonts; nothing is drawn then anyway
+        if (FontFallback* chain = context().font_chain(role.font)) {
+            if (auto empty_line = measure_text(*chain, {}, role.size_px)) {
+                line_height_ = static_cast<float>(empty_line->height);
+            }
+        }
+        laid_out_revision_ = ~std::uint64_t{0};
+        (void)t.set_height(caret_, ui::Size::px(line_height_));
+        if (!edit_.multiline()) (void)t.set_height(viewport_, ui::Size::px(line_height_));
+    }
+    refresh(false);
+}
+
+float EditableText::caret_width() const {
+    // As thick as a border: 1 px in the built-in themes, never thinner.
+    return std::max(1.0f, theme().border_width);
+}
+
+Status EditableText::set_text(std::string_view utf8) {
+    if (utf8 == edit_.text()) return Ok{};  // keeps caret, selection and undo history
+    if (auto ok = edit_.set_text(utf8); !ok) return ok;
+    affinity_ = CaretAffinity::downstream;
+    goal_x_.reset();
+    if (rejection_) {
+        rejection_.reset();
+        apply_style();
+    }
+    refresh(false);
+    return Ok{};
+}
+
+void EditableText::set_placeholder(std::string_view utf8) { (void)tree().set_text(placeholder_, utf8); }
+
+void EditableText::set_font(ui::FontRoleName font) {
+    font_ = font;
+    apply_style();
+}
+
+void EditableText::set_validator(std::function<Status(std::string_view)> validate) {
+    edit_.validate = std::move(validate);
+}
+
+Status EditableText::select(std::size_t anchor, std::size_t caret) {
+    if (auto ok = edit_.select(anchor, caret); !ok) return ok;
+    finish_move();
+    return Ok{};
+}
+
+void EditableText::select_all() {
+    edit_.select_all();
+    finish_move();
+}
+
+// [SECTION] The view: own layout, caret, selection, scroll
+
+void EditableText::layout_text_now() {
+    laid_out_revision_ = edit_.revision();
+    const ui::FontRole& role = theme().font(font_);
+    FontFallback* chain = context().font_chain(role.font);
+    if (!chain) {
+        layout_ = {};
+        return;
+    }
+    // Exactly what ui/layout.cpp asks for this node: no width bound on a
+    // TextField's line, the viewport's width for a TextArea.
+    TextLayoutOptions options;
+    options.wrap = edit_.multiline();
+    if (edit_.multiline()) options.max_width = view_w_;
+    if (!layout_text(layout_, *chain, edit_.text(), role.size_px, options)) layout_ = {};
+}
+
+void EditableText::refresh(bool reveal) {
+    ui::NodeTree& t = tree();
+    if (edit_.revision() != laid_out_revision_) {
+        (void)t.set_text(text_node_, edit_.text());
+        (void)t.set_visible(placeholder_, edit_.text().empty());
+        layout_text_now();
+    }
+    const CaretRect at = caret_rect(layout_, Caret{edit_.caret(), affinity_});
+    if (reveal && laid_out_) {
+        const auto [x, y] = revealing(at);
+        apply_scroll(x, y);
+    } else {
+        apply_scroll(scroll_x_, scroll_y_);  // the text may have become shorter
+    }
+    const bool active = focused() && enabled();
+    (void)t.set_anchor(caret_, ui::Anchor::top_left, static_cast<float>(at.x), static_cast<float>(at.top));
+    (void)t.set_visible(caret_, active);
+    if (active && edit_.has_selection()) {
+        selection_rects(layout_, edit_.anchor(), edit_.caret(), rects_);
+        const double bottom = laid_out_ ? scroll_y_ + view_h_ : ui::unbounded;
+        highlight_.show(rects_, 0, 0, color(ui::ColorRole::selection), scroll_y_, bottom);
+    } else {
+        highlight_.hide();
+    }
+}
+
+std::pair<float, float> EditableText::revealing(const CaretRect& at) const {
+    float x = scroll_x_, y = scroll_y_;
+    if (edit_.multiline()) {
+        const float top = static_cast<float>(at.top), bottom = static_cast<float>(at.top + at.height);
+        if (top < y) y = top;
+        else if (bottom > y + view_h_) y = bottom - view_h_;
+    } else {
+        const float left = static_cast<float>(at.x), right = left + caret_width();
+        if (left < x) x = left;
+        else if (right > x + view_w_) x = right - view_w_;
+    }
+    return {x, y};
+}
+
+void EditableText::apply_scroll(float x, float y) {
+    float max_x = 0, max_y = 0;
+    if (laid_out_ && !layout_.lines.empty()) {
+        if (edit_.multiline()) {
+            max_y = std::max(0.0f, static_cast<float>(layout_.height) - view_h_);
+        } else {
+            const double end = caret_rect(layout_, Caret{edit_.text().size()}).x;
+            max_x = std::max(0.0f, static_cast<float>(end) + caret_width() - view_w_);
+        }
+    }
+    scroll_x_ = std::clamp(x, 0.0f, max_x);
+    scroll_y_ = std::clamp(y, 0.0f, max_y);
+    (void)tree().set_scroll(viewport_, scroll_x_, scroll_y_);
+    on_scrolled();
+}
+
+void EditableText::scroll_to(float x, float y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    apply_scroll(x, y);
+    refresh(false);  // the highlight covers the lines in view
+}
+
+void EditableText::after_layout() {
+    const ui::Node* v = tree().get(viewport_);
+    if (!v || (laid_out_ && v->rect.width == view_w_ && v->rect.height == view_h_)) return;
+    // The text node wraps at the viewport's width: this copy must too.
+    if (edit_.multiline() && v->rect.width != view_w_) laid_out_revision_ = ~std::uint64_t{0};
+    laid_out_ = true;
+    view_w_ = v->rect.width;
+    view_h_ = v->rect.height;
+    refresh(focused());
+}
+
+void EditableText::finish_move() {
+    goal_x_.reset();
+    refresh(true);
+}
+
+void EditableText::finish_edit(const Result<bool>& outcome) {
+    if (!outcome) {
+        rejection_ = outcome.error();
+        apply_style();  // the error border
+        if (on_reject) on_reject(*rejection_);
+        return;
+    }
+    if (!*outcome) return;
+    affinity_ = CaretAffinity::downstream;
+    goal_x_.reset();
+    if (rejection_) {
+        rejection_.reset();
+        apply_style();
+    }
+    refresh(true);
+    if (on_change) on_change(edit_.text());  // last: it may change this widget
+}
+
+// [SECTION] Keys and text
+
+void EditableText::move_vertically(std::ptrdiff_t lines, bool extend) {
+    const Caret caret{edit_.caret(), affinity_};
+    if (!goal_x_) goal_x_ = caret_rect(layout_, caret).x;
+    const auto to = caret_move_lines(layout_, caret, lines, *goal_x_);
+    if (!to) return;
+    edit_.move_to(to->index, extend);
+    affinity_ = to->affinity;
+    refresh(true);  // the goal column stays for the next vertical move
+}
+
+bool EditableText::on_key(const ui::KeyEvent& e) {
+    if (!e.pressed || !enabled()) return false;
+    using K = ui::Key;
+    const bool shift = (e.mods & ui::mod_shift) != 0;
+    const bool ctrl = (e.mods & (ui::mod_control | ui::mod_super)) != 0;
+    const bool multi = edit_.multiline();
+    const Caret caret{edit_.caret(), affinity_};
+    ui::Platform& platform = context().platform();
+    switch (e.key) {
+        case K::left:
+        case K::right:
+            if (e.key == K::left) edit_.move_left(ctrl, shift);
+            else edit_.move_right(ctrl, shift);
+            affinity_ = CaretAffinity::downstream;
+            finish_move();
+            return true;
+        case K::home:
+        case K::end: {
+            Caret to;
+            if (e.key == K::home) to = ctrl && multi ? Caret{0} : caret_home(layout_, caret);
+            else to = ctrl && multi ? Caret{edit_.text().size()} : caret_end(layout_, caret);
+            edit_.move_to(to.index, shift);
+            affinity_ = to.affinity;
+            finish_move();
+            return true;
+        }
+        case K::up:
+        case K::down:
+            if (!multi) return false;
+            move_vertically(e.key == K::up ? -1 : 1, shift);
+            return true;
+        case K::page_up:
+        case K::page_down: {
+            if (!multi) return false;
+            const auto page = static_cast<std::ptrdiff_t>(
+                std::max(1.0f, line_height_ > 0 ? std::floor(view_h_ / line_height_) : 1.0f));
+            move_vertically(e.key == K::page_up ? -page : page, shift);
+            return true;
+        }
+        case K::backspace: finish_edit(edit_.backspace(ctrl)); return true;
+        case K::delete_key:
+            finish_edit(shift && !ctrl ? edit_.cut(platform) : edit_.delete_forward(ctrl));
+            return true;
+        case K::enter: return on_enter();
+        case K::insert:
+            if (ctrl) edit_.copy(platform);
+            else if (shift) finish_edit(edit_.paste(platform));
+            return ctrl || shift;
+        default: return ctrl && on_shortcut(e.key, shift);
+    }
+}
+
+bool EditableText::on_shortcut(ui::Key key, bool shift) {
+    ui::Platform& platform = context().platform();
+    switch (key) {
+        case ui::Key::a: select_all(); return true;
+        case ui::Key::c: edit_.copy(platform); return true;
+        case ui::Key::x: finish_edit(edit_.cut(platform)); return true;
+        case ui::Key::v: finish_edit(edit_.paste(platform)); return true;
+        case ui::Key::z: finish_edit(shift ? edit_.redo() : edit_.undo()); return true;
+        case ui::Key::y: finish_edit(edit_.redo()); return true;
+        default: return false;
+    }
+}
+
+bool EditableText::on_text(const ui::TextInput& e) {
+    // Control characters are keys (Enter, Tab), not text: leave them.
+    if (!enabled() || !TextEdit::is_typeable(e.code_point)) return false;
+    finish_edit(edit_.type(e.code_point));
+    return true;
+}
+
+void EditableText::on_focus(bool focused) {
+    if (!focused) dragging_ = false;
+    Widget::on_focus(focused);  // restyles, which shows or hides caret and selection
+}
+
+// [SECTION] Pointer
+
+std::pair<double, double> EditableText::local(float x, float y) const {
+    const ui::Node* v = tree().get(viewport_);
+    const ui::Node* t = tree().get(text_node_);
+    if (!v || !t) return {0, 0};
+    return {x - v->abs_x + scroll_x_ - t->rect.x, y - v->abs_y + scroll_y_ - t->rect.y};
+}
+
+bool EditableText::on_pointer_button(const ui::PointerButtonEvent& e) {
+    if (!enabled() || e.button != ui::PointerButton::left) return false;
+    if (!e.pressed) {
+        dragging_ = false;
+        return true;
+    }
+    const auto [x, y] = local(e.x, e.y);
+    const auto hit = hit_test(layout_, x, y);
+    if (!hit) return true;  // a point that is not finite: nothing to place
+    if (e.clicks >= 3 && edit_.multiline()) {
+        const Caret end = caret_end(layout_, *hit);
+        (void)edit_.select(caret_home(layout_, *hit).index, end.index);  // caret stops: always boundaries
+        affinity_ = end.affinity;
+    } else if (e.clicks >= 3) {
+        edit_.select_all();
+        affinity_ = CaretAffinity::downstream;
+    } else if (e.clicks == 2) {
+        edit_.select_word_at(cluster_under(layout_, x, y).value_or(hit->index));
+        affinity_ = CaretAffinity::downstream;
+    } else {
+        edit_.move_to(hit->index, (e.mods & ui::mod_shift) != 0);
+        affinity_ = hit->affinity;
+    }
+    dragging_ = e.clicks == 1;  // a drag after a double click keeps the word
+    finish_move();
+    return true;
+}
+
+void EditableText::on_pointer_move(const ui::PointerMove& e) {
+    if (!dragging_) return;
+    const auto [x, y] = local(e.x, e.y);
+    const auto hit = hit_test(layout_, x, y);
+    if (!hit) return;
+    edit_.move_to(hit->index, true);
+    affinity_ = hit->affinity;
+    finish_move();  // past the viewport's edge the view follows the caret
+}
+
+}  // namespace lucid::widgets

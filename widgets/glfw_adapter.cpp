@@ -1,0 +1,306 @@
+#include "widgets/glfw_adapter.hpp"
+
+#include <cmath>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace lucid::widgets {
+
+using ui::Key;
+
+// ---- Pure mappings ----------------------------------------------------------
+
+namespace {
+
+Key letter_key(char letter) {
+    switch (letter) {
+        case 'a': return Key::a;
+        case 'c': return Key::c;
+        case 'v': return Key::v;
+        case 'x': return Key::x;
+        case 'y': return Key::y;
+        case 'z': return Key::z;
+        default: return Key::unknown;
+    }
+}
+
+}  // namespace
+
+Key key_from_glfw(int glfw_key, const char* layout_name) {
+    // A one-letter ASCII name is the layout's letter; anything else (null,
+    // a non-Latin letter) keeps the key's US position, as most programs do.
+    if (layout_name && layout_name[0] != '\0' && layout_name[1] == '\0') {
+        const char c = layout_name[0];
+        if (c >= 'a' && c <= 'z') return letter_key(c);
+        if (c >= 'A' && c <= 'Z') return letter_key(static_cast<char>(c - 'A' + 'a'));
+    }
+    switch (glfw_key) {
+        case GLFW_KEY_TAB: return Key::tab;
+        case GLFW_KEY_ENTER:
+        case GLFW_KEY_KP_ENTER: return Key::enter;
+        case GLFW_KEY_ESCAPE: return Key::escape;
+        case GLFW_KEY_SPACE: return Key::space;
+        case GLFW_KEY_BACKSPACE: return Key::backspace;
+        case GLFW_KEY_DELETE: return Key::delete_key;
+        case GLFW_KEY_INSERT: return Key::insert;
+        case GLFW_KEY_LEFT: return Key::left;
+        case GLFW_KEY_RIGHT: return Key::right;
+        case GLFW_KEY_UP: return Key::up;
+        case GLFW_KEY_DOWN: return Key::down;
+        case GLFW_KEY_HOME: return Key::home;
+        case GLFW_KEY_END: return Key::end;
+        case GLFW_KEY_PAGE_UP: return Key::page_up;
+        case GLFW_KEY_PAGE_DOWN: return Key::page_down;
+        case GLFW_KEY_A: return Key::a;
+        case GLFW_KEY_C: return Key::c;
+        case GLFW_KEY_V: return Key::v;
+        case GLFW_KEY_X: return Key::x;
+        case GLFW_KEY_Y: return Key::y;
+        case GLFW_KEY_Z: return Key::z;
+        case GLFW_KEY_F2: return Key::f2;
+        case GLFW_KEY_F10: return Key::f10;
+        default: return Key::unknown;
+    }
+}
+
+ui::Modifiers modifiers_from_glfw(int glfw_mods) {
+    ui::Modifiers m = ui::mod_none;
+    if (glfw_mods & GLFW_MOD_SHIFT) m |= ui::mod_shift;
+    if (glfw_mods & GLFW_MOD_CONTROL) m |= ui::mod_control;
+    if (glfw_mods & GLFW_MOD_ALT) m |= ui::mod_alt;
+    if (glfw_mods & GLFW_MOD_SUPER) m |= ui::mod_super;
+    return m;
+}
+
+std::optional<ui::PointerButton> pointer_button_from_glfw(int glfw_button) {
+    switch (glfw_button) {
+        case GLFW_MOUSE_BUTTON_LEFT: return ui::PointerButton::left;
+        case GLFW_MOUSE_BUTTON_RIGHT: return ui::PointerButton::right;
+        case GLFW_MOUSE_BUTTON_MIDDLE: return ui::PointerButton::middle;
+        default: return std::nullopt;
+    }
+}
+
+namespace {
+
+// Framebuffer pixels per screen coordinate, per axis; 1 while the window
+// is minimized (zero sizes).
+double pixel_ratio(int framebuffer, int window) { return framebuffer > 0 && window > 0 ? double(framebuffer) / window : 1.0; }
+
+float usable_scale(float scale) { return std::isfinite(scale) && scale > 0 ? scale : 1.0f; }
+
+}  // namespace
+
+std::pair<float, float> logical_position(const WindowMetrics& m, double screen_x, double screen_y) {
+    const double s = usable_scale(m.content_scale);
+    return {static_cast<float>(screen_x * pixel_ratio(m.framebuffer_width, m.window_width) / s),
+            static_cast<float>(screen_y * pixel_ratio(m.framebuffer_height, m.window_height) / s)};
+}
+
+ui::Resize logical_size(const WindowMetrics& m) {
+    const float s = usable_scale(m.content_scale);
+    return {static_cast<float>(std::max(m.framebuffer_width, 0)) / s, static_cast<float>(std::max(m.framebuffer_height, 0)) / s};
+}
+
+void gamepad_edges(const GamepadButtons& before, const GamepadButtons& now, std::vector<ui::GamepadEvent>& out) {
+    struct Binding {
+        int glfw;
+        ui::GamepadButton button;
+    };
+    static constexpr Binding bindings[] = {
+        {GLFW_GAMEPAD_BUTTON_A, ui::GamepadButton::accept},
+        {GLFW_GAMEPAD_BUTTON_B, ui::GamepadButton::back},
+        {GLFW_GAMEPAD_BUTTON_LEFT_BUMPER, ui::GamepadButton::tab_prev},
+        {GLFW_GAMEPAD_BUTTON_RIGHT_BUMPER, ui::GamepadButton::tab_next},
+        {GLFW_GAMEPAD_BUTTON_DPAD_UP, ui::GamepadButton::dpad_up},
+        {GLFW_GAMEPAD_BUTTON_DPAD_RIGHT, ui::GamepadButton::dpad_right},
+        {GLFW_GAMEPAD_BUTTON_DPAD_DOWN, ui::GamepadButton::dpad_down},
+        {GLFW_GAMEPAD_BUTTON_DPAD_LEFT, ui::GamepadButton::dpad_left},
+    };
+    static_assert(GLFW_GAMEPAD_BUTTON_LAST + 1 == gamepad_button_count);
+    out.clear();
+    for (const Binding& b : bindings) {
+        const bool was = before[b.glfw] == GLFW_PRESS, is = now[b.glfw] == GLFW_PRESS;
+        if (was != is) out.push_back({b.button, is});
+    }
+}
+
+// ---- The adapter ------------------------------------------------------------
+
+GlfwAdapter::GlfwAdapter(GLFWwindow* window) : window_(window) { glfwSetWindowUserPointer(window_, this); }
+
+GlfwAdapter::~GlfwAdapter() {
+    glfwSetCursorPosCallback(window_, nullptr);
+    glfwSetMouseButtonCallback(window_, nullptr);
+    glfwSetScrollCallback(window_, nullptr);
+    glfwSetKeyCallback(window_, nullptr);
+    glfwSetCharCallback(window_, nullptr);
+    glfwSetWindowFocusCallback(window_, nullptr);
+    glfwSetFramebufferSizeCallback(window_, nullptr);
+    glfwSetWindowContentScaleCallback(window_, nullptr);
+    glfwSetWindowRefreshCallback(window_, nullptr);
+    glfwSetCursor(window_, nullptr);
+    for (GLFWcursor* c : cursors_) {
+        if (c) glfwDestroyCursor(c);
+    }
+    glfwSetWindowUserPointer(window_, nullptr);
+}
+
+void GlfwAdapter::install(Context& ctx) {
+    ctx_ = &ctx;
+    glfwSetCursorPosCallback(window_, on_cursor_pos);
+    glfwSetMouseButtonCallback(window_, on_mouse_button);
+    glfwSetScrollCallback(window_, on_scroll);
+    glfwSetKeyCallback(window_, on_key);
+    glfwSetCharCallback(window_, on_char);
+    glfwSetWindowFocusCallback(window_, on_focus);
+    glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
+    glfwSetWindowContentScaleCallback(window_, on_content_scale);
+    glfwSetWindowRefreshCallback(window_, on_refresh);
+    send_size();
+}
+
+WindowMetrics GlfwAdapter::metrics() const {
+    WindowMetrics m;
+    glfwGetWindowSize(window_, &m.window_width, &m.window_height);
+    glfwGetFramebufferSize(window_, &m.framebuffer_width, &m.framebuffer_height);
+    float sx = 1, sy = 1;
+    glfwGetWindowContentScale(window_, &sx, &sy);
+    m.content_scale = usable_scale(sx);
+    return m;
+}
+
+GlfwAdapter* GlfwAdapter::from(GLFWwindow* window) { return static_cast<GlfwAdapter*>(glfwGetWindowUserPointer(window)); }
+
+void GlfwAdapter::send(const ui::Event& event) {
+    if (!ctx_) return;
+    ++events_sent_;
+    ctx_->handle(event);
+}
+
+void GlfwAdapter::send_size() {
+    const WindowMetrics m = metrics();
+    send(ui::ContentScale{m.content_scale});
+    send(logical_size(m));
+}
+
+void GlfwAdapter::on_cursor_pos(GLFWwindow* w, double x, double y) {
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    const auto [lx, ly] = logical_position(a->metrics(), x, y);
+    a->send(ui::PointerMove{lx, ly});
+}
+
+void GlfwAdapter::on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
+    GlfwAdapter* a = from(w);
+    const auto b = pointer_button_from_glfw(button);
+    if (!a || !b) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    const auto [lx, ly] = logical_position(a->metrics(), x, y);
+    a->send(ui::PointerButtonEvent{lx, ly, *b, action == GLFW_PRESS, modifiers_from_glfw(mods)});
+}
+
+void GlfwAdapter::on_scroll(GLFWwindow* w, double dx, double dy) {
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    const auto [lx, ly] = logical_position(a->metrics(), x, y);
+    a->send(ui::Scroll{lx, ly, static_cast<float>(dx), static_cast<float>(dy)});
+}
+
+void GlfwAdapter::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    // glfwGetKeyName answers for printable keys only (null otherwise).
+    const char* name = key == GLFW_KEY_UNKNOWN ? nullptr : glfwGetKeyName(key, scancode);
+    const Key k = key_from_glfw(key, name);
+    if (k == Key::unknown) return;
+    a->send(ui::KeyEvent{k, action != GLFW_RELEASE, action == GLFW_REPEAT, modifiers_from_glfw(mods)});
+}
+
+void GlfwAdapter::on_char(GLFWwindow* w, unsigned int code_point) {
+    if (GlfwAdapter* a = from(w)) a->send(ui::TextInput{static_cast<char32_t>(code_point)});
+}
+
+void GlfwAdapter::on_focus(GLFWwindow* w, int focused) {
+    if (GlfwAdapter* a = from(w)) a->send(ui::WindowFocus{focused == GLFW_TRUE});
+}
+
+void GlfwAdapter::on_framebuffer_size(GLFWwindow* w, int, int) {
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    a->send_size();
+    a->redraw_requested_ = true;
+}
+
+void GlfwAdapter::on_refresh(GLFWwindow* w) {
+    if (GlfwAdapter* a = from(w)) a->redraw_requested_ = true;
+}
+
+bool GlfwAdapter::take_redraw_request() {
+    const bool requested = redraw_requested_;
+    redraw_requested_ = false;
+    return requested;
+}
+
+void GlfwAdapter::on_content_scale(GLFWwindow* w, float, float) {
+    if (GlfwAdapter* a = from(w)) a->send_size();
+}
+
+void GlfwAdapter::poll_gamepad() {
+    if (gamepad_ >= 0 && !glfwJoystickIsGamepad(gamepad_)) gamepad_ = -1;
+    if (gamepad_ < 0) {
+        for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST && gamepad_ < 0; ++jid) {
+            if (glfwJoystickIsGamepad(jid)) gamepad_ = jid;
+        }
+    }
+    GamepadButtons now{};  // no pad: everything released (a pad unplugged mid-press lets go)
+    GLFWgamepadstate state;
+    if (gamepad_ >= 0 && glfwGetGamepadState(gamepad_, &state)) {
+        for (std::size_t i = 0; i < gamepad_button_count; ++i) now[i] = state.buttons[i];
+    }
+    gamepad_edges(gamepad_buttons_, now, gamepad_events_);
+    gamepad_buttons_ = now;
+    for (const ui::GamepadEvent& e : gamepad_events_) send(e);
+}
+
+std::string GlfwAdapter::clipboard_text() {
+    const char* text = glfwGetClipboardString(window_);
+    return text ? std::string(text) : std::string();
+}
+
+void GlfwAdapter::set_clipboard_text(std::string_view utf8) {
+    const std::string copy(utf8);  // GLFW wants a terminated string
+    glfwSetClipboardString(window_, copy.c_str());
+}
+
+void GlfwAdapter::set_cursor(ui::Cursor cursor) {
+    if (cursor == cursor_) return;
+    cursor_ = cursor;
+    const auto index = static_cast<std::size_t>(cursor);
+    if (index >= cursors_.size()) return;
+    if (!cursors_[index]) {
+        int shape = GLFW_ARROW_CURSOR;
+        switch (cursor) {
+            case ui::Cursor::arrow: shape = GLFW_ARROW_CURSOR; break;
+            case ui::Cursor::text: shape = GLFW_IBEAM_CURSOR; break;
+            case ui::Cursor::hand: shape = GLFW_HAND_CURSOR; break;
+            case ui::Cursor::resize_horizontal: shape = GLFW_HRESIZE_CURSOR; break;
+            case ui::Cursor::resize_vertical: shape = GLFW_VRESIZE_CURSOR; break;
+            case ui::Cursor::resize_all:
+#ifdef GLFW_RESIZE_ALL_CURSOR
+                shape = GLFW_RESIZE_ALL_CURSOR;  // GLFW 3.4
+#else
+                shape = GLFW_CROSSHAIR_CURSOR;   // 3.3 has no four-way arrow: the crosshair reads as "move"
+#endif
+                break;
+        }
+        cursors_[index] = glfwCreateStandardCursor(shape);
+    }
+    glfwSetCursor(window_, cursors_[index]);  // null (creation failed): the default arrow
+}
+
+}  // namespace lucid::widgets
