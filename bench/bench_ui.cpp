@@ -9,16 +9,18 @@
 //   BM_UiOneLabelChanged  one label's text changed (same glyph count);
 //   BM_UiResize           the window resized (everything relaid out).
 //
-// Time is the toolkit's CPU time for Context::frame only (the glyph cache
-// is warm: rasterization is measured in bench_glyph_cache). Counters:
-// bytes_uploaded (the renderer's upload for that frame), widgets, glyphs.
+// Time is the toolkit's CPU time for Context::frame only: the timed loops
+// do not draw, and the glyph cache is warm (rasterization is measured in
+// bench_glyph_cache). Counters: bytes_uploaded (what the renderer uploads
+// for one such frame, drawn after the loop), widgets, glyphs, nodes, and
+// the layout and paint calls of that frame (Ui::stats).
 // Targets (issue #5): nothing changed < 1 us and 0 bytes; one changed
 // label < 2 % of a full build.
 //
 //   build/bench/bench_ui --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -189,10 +191,6 @@ void set_counters(benchmark::State& state, BenchUi& ui, double bytes_per_frame) 
     state.counters["paint_calls"] = ui.ctx.ui().stats().paint_calls;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // A UI built and drawn once, so the glyph cache and the renderer are warm.
 std::unique_ptr<BenchUi> ready_ui() {
     auto ui = std::make_unique<BenchUi>();
@@ -201,20 +199,27 @@ std::unique_ptr<BenchUi> ready_ui() {
     return ui;
 }
 
+// The bytes the renderer uploads for the frame that `change` makes, once it
+// has caught up with what the timed loop left to upload (the loops do not
+// draw: they time the toolkit alone).
+double bytes_of_one_frame(BenchUi& ui, const std::function<void()>& change) {
+    ui.render();
+    change();
+    must(ui.frame());
+    return static_cast<double>(ui.render());
+}
+
 void BM_UiFullBuild(benchmark::State& state) {
     ready_ui();  // warms the glyph cache with every glyph the UI uses
-    double bytes = 0;
-    std::unique_ptr<BenchUi> last;
+    std::unique_ptr<BenchUi> ui;
     for (auto _ : state) {
-        last.reset();
-        auto ui = std::make_unique<BenchUi>();
-        const auto t0 = std::chrono::steady_clock::now();
+        state.PauseTiming();
+        ui = std::make_unique<BenchUi>();  // the widgets are made (and the last UI freed) untimed
+        state.ResumeTiming();
         must(ui->frame());
-        state.SetIterationTime(seconds_since(t0));
-        bytes += static_cast<double>(ui->render());
-        last = std::move(ui);
     }
-    set_counters(state, *last, bytes / static_cast<double>(state.iterations()));
+    // A new list: the renderer uploads all of it.
+    set_counters(state, *ui, static_cast<double>(ui->render()));
 }
 
 void BM_UiNothingChanged(benchmark::State& state) {
@@ -223,9 +228,8 @@ void BM_UiNothingChanged(benchmark::State& state) {
         auto changed = ui->frame();
         benchmark::DoNotOptimize(changed);
     }
-    // What the renderer would send for such a frame (an application would
-    // not even call it: frame() said nothing changed).
-    set_counters(state, *ui, static_cast<double>(ui->render()));
+    // An application would not even call the renderer: frame() said nothing changed.
+    set_counters(state, *ui, bytes_of_one_frame(*ui, [] {}));
 }
 
 void BM_UiOneLabelChanged(benchmark::State& state) {
@@ -233,41 +237,35 @@ void BM_UiOneLabelChanged(benchmark::State& state) {
     Label& label = *ui->labels[ui->labels.size() / 2];
     // Same length, different glyphs: a value label ticking over.
     const std::string texts[2] = {"Frame time 16.6 ms, 1 draw call", "Frame time 17.3 ms, 1 draw call"};
-    double bytes = 0;
     std::size_t k = 0;
+    const auto change = [&] { label.set_text(texts[k++ & 1]); };
     for (auto _ : state) {
-        const auto t0 = std::chrono::steady_clock::now();
-        label.set_text(texts[k++ & 1]);
+        change();
         must(ui->frame());
-        state.SetIterationTime(seconds_since(t0));
-        bytes += static_cast<double>(ui->render());
     }
-    set_counters(state, *ui, bytes / static_cast<double>(state.iterations()));
+    set_counters(state, *ui, bytes_of_one_frame(*ui, change));
 }
 
 void BM_UiResize(benchmark::State& state) {
     auto ui = ready_ui();
-    double bytes = 0;
     std::size_t k = 0;
-    for (auto _ : state) {
+    // Narrower by more than a panel: the panels wrap into other rows.
+    const auto change = [&] {
         const bool narrow = (k++ & 1) == 0;
-        const auto t0 = std::chrono::steady_clock::now();
-        // Narrower by more than a panel: the panels wrap into other rows.
         ui->ctx.handle(ui::Resize{narrow ? viewport_w - 320.0f : float(viewport_w), narrow ? viewport_h - 40.0f : float(viewport_h)});
+    };
+    for (auto _ : state) {
+        change();
         must(ui->frame());
-        state.SetIterationTime(seconds_since(t0));
-        bytes += static_cast<double>(ui->render());
     }
-    set_counters(state, *ui, bytes / static_cast<double>(state.iterations()));
+    set_counters(state, *ui, bytes_of_one_frame(*ui, change));
 }
 
 }  // namespace
 
-BENCHMARK(BM_UiFullBuild)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UiFullBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UiNothingChanged)->Unit(benchmark::kNanosecond);
-// Each iteration also draws (for the bytes counter): bounded, or the
-// renderer's CPU time on llvmpipe would make this one minutes long.
-BENCHMARK(BM_UiOneLabelChanged)->UseManualTime()->MinTime(0.1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_UiResize)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UiOneLabelChanged)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_UiResize)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

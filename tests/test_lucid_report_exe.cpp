@@ -69,7 +69,7 @@ TEST_F(LucidReportExe, QuickRunWritesBothDocumentsAndTheirCharts) {
     EXPECT_GE(charts, 1);
 }
 
-TEST_F(LucidReportExe, ReadsBenchmarkJsonAndSaysWhichProgramsAreMissing) {
+TEST_F(LucidReportExe, ReadsBenchmarkJsonAndSaysWhichProgramsAreMissingOrFailed) {
     const fs::path json = dir_ / "bench-json";
     fs::create_directories(json);
     // The median aggregates of a bench_kerning run, as Google Benchmark writes
@@ -87,6 +87,7 @@ TEST_F(LucidReportExe, ReadsBenchmarkJsonAndSaysWhichProgramsAreMissing) {
        "real_time": 1390, "cpu_time": 1390, "time_unit": "ns"},
       {"run_name": "BM_FontLoad", "run_type": "aggregate", "aggregate_name": "cv", "repetitions": 5,
        "real_time": 0.1, "cpu_time": 0.1, "time_unit": "ms", "pairs": NaN, "bytes": -Infinity}]})";
+    std::ofstream(json / "bench_ui.failed") << "killed by signal SIGSEGV\n";  // as tools/make_docs.sh records it
     const ProcessResult r = report({"--quick", "--only", "benchmarks", "--bench-json", json.string(), "--out-dir",
                                     (dir_ / "docs").string()});
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -99,7 +100,36 @@ TEST_F(LucidReportExe, ReadsBenchmarkJsonAndSaysWhichProgramsAreMissing) {
               std::string::npos);
     EXPECT_NE(performance.find("| loading DejaVu Sans (validation + kerning) | 1.9 ms |"), std::string::npos);
     EXPECT_NE(performance.find("no `bench_renderer.json`"), std::string::npos);
-    EXPECT_NE(performance.find("no `bench_ui.json`"), std::string::npos);
+    EXPECT_NE(performance.find("no `bench_trades.json`"), std::string::npos);
+    EXPECT_NE(performance.find("`bench_ui` **failed in this run** (killed by signal SIGSEGV)"), std::string::npos);
+}
+
+TEST_F(LucidReportExe, HoldsTheUiBenchmarkAgainstItsTargets) {
+    const fs::path json = dir_ / "bench-json";
+    fs::create_directories(json);
+    const auto run = [](const char* name, double cpu, const char* unit, int bytes, int layouts, int paints) {
+        return std::string(R"({"run_type": "aggregate", "aggregate_name": "median", "repetitions": 5, "run_name": ")") +
+               name + R"(", "real_time": )" + std::to_string(cpu * 2) + R"(, "cpu_time": )" + std::to_string(cpu) +
+               R"(, "time_unit": ")" + unit + R"(", "bytes_uploaded": )" + std::to_string(bytes) +
+               R"(, "layout_calls": )" + std::to_string(layouts) + R"(, "paint_calls": )" + std::to_string(paints) +
+               R"(, "widgets": 1000, "nodes": 5001, "glyphs": 18511})";
+    };
+    std::ofstream(json / "bench_ui.json") << R"({"context": {}, "benchmarks": [)" +
+                                                 run("BM_UiFullBuild", 10, "ms", 1064760, 5081, 4761) + "," +
+                                                 run("BM_UiNothingChanged", 50, "ns", 0, 0, 0) + "," +
+                                                 run("BM_UiOneLabelChanged", 100, "us", 1760, 4, 1) + "," +
+                                                 run("BM_UiResize", 3, "ms", 1064760, 41, 4166) + "]}";
+    const ProcessResult r =
+        report({"--only", "benchmarks", "--bench-json", json.string(), "--out-dir", (dir_ / "docs").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string performance = read_all(dir_ / "docs" / "PERFORMANCE.md");
+    // CPU times; 100 us of 10 ms is 1.00 %; 1760 bytes are 40 instances of 44.
+    EXPECT_NE(performance.find("| one label's text changed | **100 us (1.00 % of a full build)** | 1760 | 4 | 1 |"),
+              std::string::npos)
+        << performance;
+    EXPECT_NE(performance.find("| nothing changed | **50.0 ns** | 0 | 0 | 0 |"), std::string::npos);
+    EXPECT_NE(performance.find("Both targets of issue #5 hold"), std::string::npos);
+    EXPECT_NE(performance.find("(1760 bytes, 40 instances of 44 bytes)"), std::string::npos);
 }
 
 TEST_F(LucidReportExe, RefusesBadArgumentsWithAMessage) {

@@ -273,7 +273,7 @@ TEST_F(ShiftVariantGl, FourVariantsPerSubpixelAreCloserToTheExactReference) {
     }
     RecordProperty("one_raster_mean", std::to_string(one.mean()));
     RecordProperty("four_variants_mean", std::to_string(four.mean()));
-    // Measured on llvmpipe: 2.0 against 1.3 levels (docs/ACCURACY.md, "Subpixel positioning").
+    // Measured on llvmpipe: 2.19 against 1.36 levels (docs/ACCURACY.md, "Subpixel positioning").
     EXPECT_LT(four.mean(), 0.8 * one.mean()) << one.mean() << " " << four.mean();
 }
 

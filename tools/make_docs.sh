@@ -42,20 +42,35 @@ cmake --build "$build" --target lucid-report $targets -j "$jobs"
 json="$build/bench-json"
 rm -rf "$json"
 mkdir -p "$json"
+# A program that fails leaves <program>.failed (the reason) instead of its
+# JSON: the documents say so, and this script exits with 1 at the end.
+failed=()
 for program in $targets; do
   step "running $program"
   exe=$(find "$build" -type f -perm -u+x -name "$program" -print -quit)
   [ -n "$exe" ] || { echo "make_docs.sh: $program was built but is not in $build" >&2; exit 1; }
   # The context entry records min_time in the JSON, for the document.
-  if ! "$exe" --benchmark_repetitions="$repetitions" --benchmark_min_time="$min_time" \
-      --benchmark_context=min_time="$min_time" \
-      --benchmark_out="$json/$program.json" --benchmark_out_format=json \
-      --benchmark_report_aggregates_only=true >"$json/$program.log" 2>&1; then
-    echo "make_docs.sh: $program failed; its output is in $json/$program.log" >&2
-    exit 1
+  status=0
+  "$exe" --benchmark_repetitions="$repetitions" --benchmark_min_time="$min_time" \
+    --benchmark_context=min_time="$min_time" \
+    --benchmark_out="$json/$program.json" --benchmark_out_format=json \
+    --benchmark_report_aggregates_only=true >"$json/$program.log" 2>&1 || status=$?
+  if [ "$status" -ne 0 ]; then
+    reason="exit status $status"
+    if [ "$status" -gt 128 ]; then
+      reason="killed by signal SIG$(kill -l $((status - 128)) 2>/dev/null || echo $((status - 128)))"
+    fi
+    echo "$reason" >"$json/$program.failed"
+    rm -f "$json/$program.json"
+    echo "make_docs.sh: $program failed ($reason); its output is in $json/$program.log" >&2
+    failed+=("$program")
   fi
 done
 
 step "running lucid-report"
 "$build/tools/lucid-report" --repetitions "$repetitions" --bench-json "$json" --out-dir "$out"
 step "done: $out/ACCURACY.md, $out/PERFORMANCE.md, $out/images/"
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "make_docs.sh: the documents say that these failed: ${failed[*]}" >&2
+  exit 1
+fi

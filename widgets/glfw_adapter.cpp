@@ -1,5 +1,6 @@
 #include "widgets/glfw_adapter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #define GLFW_INCLUDE_NONE

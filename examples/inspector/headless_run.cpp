@@ -76,6 +76,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
         }
         summary.width_px = w;
         summary.height_px = h;
+        if (ui.quit_requested()) break;  // File > Quit, scripted
     }
     if (!options.screenshot.empty()) {
         if (auto ok = write_png(options.screenshot, {target->width(), target->height(), target->read_rgba()}); !ok) {

@@ -51,7 +51,7 @@ std::string log_line(std::size_t index) {
     h = (h ^ (h >> 16)) * 0x85EBCA6Bu;
     h = (h ^ (h >> 13)) * 0xC2B2AE35u;
     h ^= h >> 16;
-    static const char* const levels[] = {"INFO ", "INFO ", "INFO ", "DEBUG", "DEBUG", "WARN ", "INFO ", "ERROR"};
+    static const char* const levels[] = {"INFO", "INFO", "INFO", "DEBUG", "DEBUG", "WARN", "INFO", "ERROR"};
     static const char* const systems[] = {"renderer", "atlas", "layout", "input", "assets", "audio", "scene"};
     static const char* const messages[] = {
         "frame %u: 1 draw call",
@@ -68,7 +68,8 @@ std::string log_line(std::size_t index) {
     char text[160];
     char message[96];
     std::snprintf(message, sizeof message, messages[system], static_cast<unsigned>((h >> 12) % 5000));
-    std::snprintf(text, sizeof text, "%05zu  %02u:%02u.%03u  %s  %-8s  %s", index + 1, minutes, seconds,
+    // No padding into columns: the list draws in the proportional body font.
+    std::snprintf(text, sizeof text, "%05zu  %02u:%02u.%03u  %s  %s: %s", index + 1, minutes, seconds,
                   static_cast<unsigned>(ms % 1000), levels[h % 8], systems[system], message);
     return text;
 }

@@ -73,6 +73,7 @@ struct Context {
 // Helpers shared by the sections (report_util.cpp).
 double median(std::vector<double> values);
 std::string fixed(double value, int decimals);  // "%.*f"; "inf" / "nan" for those
+std::string trimmed(double value, int max_decimals = 3);  // fixed() without trailing zeros: "12", "24.5", "0.005"
 
 // The median of `repetitions` timed calls of fn, in seconds of the calling
 // thread's CPU time (CLOCK_THREAD_CPUTIME_ID): on a shared machine, time the

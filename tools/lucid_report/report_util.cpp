@@ -34,6 +34,14 @@ double thread_cpu_seconds() {
 }
 }  // namespace
 
+std::string trimmed(double value, int max_decimals) {
+    std::string s = fixed(value, max_decimals);
+    if (s.find('.') == std::string::npos) return s;
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    return s;
+}
+
 double median_seconds(int repetitions, const std::function<void()>& fn) {
     std::vector<double> seconds;
     for (int i = 0; i < std::max(1, repetitions); ++i) {

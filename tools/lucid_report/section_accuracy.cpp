@@ -37,7 +37,7 @@ Corpus corpus_for(bool quick) {
     return c;
 }
 
-std::string size_name(double size) { return fixed(size, size == static_cast<int>(size) ? 0 : 1) + " px"; }
+std::string size_name(double size) { return trimmed(size) + " px"; }
 
 // One row per font plus "all fonts", one column per size.
 Table font_by_size(const Corpus& corpus, const std::map<std::string, std::map<double, ref::ErrorSummary>>& by_font,
@@ -173,7 +173,8 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
 
     const ref::ErrorSummary &small = by_size.at(corpus.sizes.front()), &large = by_size.at(corpus.sizes.back());
     s.conclusion = "Over the whole corpus Lucid is " + fixed(all.mean(), 2) + " levels from exact on average (" +
-                   fixed(all.psnr(), 1) + " dB); the error falls with size, from " + fixed(small.mean(), 2) +
+                   fixed(all.psnr(), 1) + " dB); from the smallest size to the largest the error " +
+                   (large.mean() < small.mean() ? "falls" : "does not fall") + ", from " + fixed(small.mean(), 2) +
                    " at " + size_name(corpus.sizes.front()) + " to " + fixed(large.mean(), 2) + " at " +
                    size_name(corpus.sizes.back()) + ". The worst line (" + worst_line_name + ") has a mean of " +
                    fixed(worst_line, 2) + " levels. `tests/test_accuracy.cpp` holds stated bounds on the same "

@@ -149,6 +149,7 @@ private:
 // The files of one run; absent programs are remembered, not errors.
 struct BenchSet {
     std::map<std::string, BenchFile> files;  // by program name ("bench_renderer")
+    std::map<std::string, std::string> failed;  // program -> why, from <program>.failed
     int repetitions = 0;                     // what this run asked for
     const BenchFile* find(const std::string& program) const {
         const auto it = files.find(program);
@@ -161,6 +162,13 @@ Result<BenchSet> load_all(const std::string& dir, int repetitions) {
     set.repetitions = repetitions;
     std::error_code error;
     for (const fs::directory_entry& e : fs::directory_iterator(dir, error)) {
+        if (e.is_regular_file() && e.path().extension() == ".failed") {
+            std::ifstream in(e.path());
+            std::string reason;
+            std::getline(in, reason);
+            set.failed[e.path().stem().string()] = reason.empty() ? "no reason given" : reason;
+            continue;
+        }
         if (!e.is_regular_file() || e.path().extension() != ".json") continue;
         auto f = BenchFile::load(e.path());
         if (!f) return f.error();
@@ -197,7 +205,11 @@ std::string command_line(const std::string& program, const BenchSet& set) {
            ".json\n";
 }
 
-std::string missing(const std::string& program) {
+std::string missing(const std::string& program, const BenchSet& set) {
+    const auto failed = set.failed.find(program);
+    if (failed != set.failed.end())
+        return "*No results*: `" + program + "` **failed in this run** (" + failed->second +
+               "); its output is `" + program + ".log` in the benchmark directory.";
     return "*No results*: the benchmark directory of this run has no `" + program + ".json` (`" + program +
            "` was not built or not run). `tools/make_docs.sh` runs every bench program the build defines.";
 }
@@ -239,7 +251,7 @@ Result<Section> renderer_section(const BenchSet& set) {
     const BenchFile* f = set.find("bench_renderer");
     s.body = command_line("bench_renderer", set) + "\n";
     if (!f) {
-        s.body += missing("bench_renderer");
+        s.body += missing("bench_renderer", set);
         return s;
     }
     Figures v(*f);
@@ -270,24 +282,30 @@ Result<Section> renderer_section(const BenchSet& set) {
                         {"100k instances rebuilt", "BM_FrameRebuilt", "100000"},
                         {"1M instances rebuilt", "BM_FrameRebuilt", "1000000"},
                         {"100k, one instance changed", "BM_FrameOneChanged", "100000"}};
-    double worst_ratio = 1;
+    double lowest_ratio = 1e9, highest_ratio = 0;
     for (const Row& r : rows) {
         const std::string sub = std::string(r.run) + "_SubData/" + r.arg + "/real_time";
         const std::string per = std::string(r.run) + "_Persistent/" + r.arg + "/real_time";
         const double sub_ns = v(sub, "real_time"), per_ns = v(per, "real_time");
         const double ratio = sub_ns > 0 ? per_ns / sub_ns : 0;
-        worst_ratio = std::max(worst_ratio, std::max(ratio, ratio > 0 ? 1 / ratio : 1));
+        lowest_ratio = std::min(lowest_ratio, ratio);
+        highest_ratio = std::max(highest_ratio, ratio);
         t.rows.push_back({r.what, "sub-data", duration(sub_ns), duration(v(sub, "gpu_ms") * 1e6), ""});
         t.rows.push_back({r.what, "persistent map", duration(per_ns), duration(v(per, "gpu_ms") * 1e6),
                           fixed(ratio, 2)});
     }
     if (auto ok = v.status(); !ok) return ok.error();
     s.tables.push_back(std::move(t));
+    s.defaults.push_back({"instance upload (`RendererDesc::upload`)", "sub-data (`glNamedBufferSubData`)",
+                          "none: both strategies draw identical pixels (tested)",
+                          "persistent map / sub-data wall time " + fixed(lowest_ratio, 2) + " to " +
+                              fixed(highest_ratio, 2) + "; " + fixed(one_changed, 0) +
+                              " bytes when one instance in 100k changes"});
     s.conclusion =
-        "**Upload strategy: sub-data (the default).** Wall time per frame differs between the two strategies by "
-        "at most " +
-        fixed((worst_ratio - 1) * 100, 0) +
-        " % in any row of this run. Sub-data needs no synchronisation of Lucid's own: with dirty ranges, a single "
+        "**Upload strategy: sub-data (the default).** In this run a frame with the persistent map takes " +
+        fixed(lowest_ratio, 2) + " to " + fixed(highest_ratio, 2) +
+        " times as long as with sub-data (last column). Sub-data needs no synchronisation of Lucid's own: with "
+        "dirty ranges, a single "
         "persistently mapped buffer must wait on the previous frame's fence before writing (the CPU then waits for "
         "the GPU every frame), and triple buffering would have to replay each frame's dirty ranges into every "
         "copy. The driver already does that copy-on-write for `glNamedBufferSubData`. The persistent path stays "
@@ -302,7 +320,7 @@ Result<Section> glyph_cache_section(const BenchSet& set) {
     const BenchFile* f = set.find("bench_glyph_cache");
     s.body = command_line("bench_glyph_cache", set) + "\n";
     if (!f) {
-        s.body += missing("bench_glyph_cache");
+        s.body += missing("bench_glyph_cache", set);
         return s;
     }
     Figures v(*f);
@@ -335,12 +353,20 @@ Result<Section> glyph_cache_section(const BenchSet& set) {
 
     Table d;
     d.caption = "Atlas upload bytes per frame on a growing workload, by how many dirty rectangles are kept apart "
-                "(1: one union; the default keeps 16, `default_max_dirty_rects` in text/glyph_atlas.cpp):";
+                "(1: one union):";
     d.header = {"dirty rectangles", "uploaded per frame", "new entries per frame", "uploaded / new"};
+    constexpr const char* default_dirty_rects = "16";  // text/glyph_atlas.cpp's default_max_dirty_rects
     for (const char* n : {"1", "4", "16", "64"}) {
         const std::string run = std::string("BM_DirtyUploadBytes/") + n + "/iterations:1";
         const double up = v(run, "upload_bytes_per_frame"), entries = v(run, "entry_bytes_per_frame");
-        d.rows.push_back({n, bytes(up), bytes(entries), fixed(entries > 0 ? up / entries : 0, 2)});
+        const bool is_default = std::string(n) == default_dirty_rects;
+        d.rows.push_back({is_default ? std::string("**") + n + "** (default)" : n, bytes(up), bytes(entries),
+                          fixed(entries > 0 ? up / entries : 0, 2)});
+        if (is_default)
+            s.defaults.push_back({"atlas dirty rectangles kept apart (`GlyphAtlas::set_max_dirty_rects`)", n,
+                                  "none: every changed texel is uploaded either way",
+                                  bytes(up) + " uploaded per frame for " + bytes(entries) + " of new entries (" +
+                                      fixed(entries > 0 ? up / entries : 0, 2) + "x)"});
     }
     if (auto ok = v.status(); !ok) return ok.error();
     s.tables.push_back(std::move(d));
@@ -354,8 +380,8 @@ Result<Section> layout_section(const BenchSet& set) {
     s.body = command_line("bench_text_layout", set) + command_line("bench_kerning", set) + "\n";
     const BenchFile* layout = set.find("bench_text_layout");
     const BenchFile* kerning = set.find("bench_kerning");
-    if (!layout) s.body += missing("bench_text_layout") + "\n\n";
-    if (!kerning) s.body += missing("bench_kerning") + "\n\n";
+    if (!layout) s.body += missing("bench_text_layout", set) + "\n\n";
+    if (!kerning) s.body += missing("bench_kerning", set) + "\n\n";
     Table t;
     t.header = {"figure", "median"};
     if (layout) {
@@ -404,7 +430,7 @@ Result<Section> flatness_bench_section(const BenchSet& set) {
     const BenchFile* f = set.find("bench_flatness");
     s.body = command_line("bench_flatness", set) + "\n";
     if (!f) {
-        s.body += missing("bench_flatness");
+        s.body += missing("bench_flatness", set);
         return s;
     }
     // Runs are named BM_RasterizeMix/size:S/flatness:F.
@@ -435,7 +461,7 @@ Result<Section> flatness_bench_section(const BenchSet& set) {
         t.header.push_back("ratio");
     }
     for (auto it = ns.rbegin(); it != ns.rend(); ++it) {  // coarsest first
-        std::vector<std::string> row{fixed(it->first, 3)};
+        std::vector<std::string> row{trimmed(it->first)};
         for (int size : sizes) {
             const auto v = it->second.find(size);
             const auto base = ns.at(stb).find(size);
@@ -460,40 +486,75 @@ Section ui_section(const BenchSet& set) {
     const BenchFile* f = set.find("bench_ui");
     if (!f) return generic_section("bench_ui", f, set, title);
     Figures v(*f);
-    // Wall time throughout: the manual-time runs time Context::frame alone
-    // with a steady clock, as the bench sets it.
-    const std::string full = "BM_UiFullBuild/manual_time", idle = "BM_UiNothingChanged",
-                      one = "BM_UiOneLabelChanged/manual_time", resize = "BM_UiResize/manual_time";
-    const double full_ns = v(full, "real_time"), idle_ns = v(idle, "real_time"), one_ns = v(one, "real_time");
-    const double resize_ns = v(resize, "real_time");
-    const double widgets = v(full, "widgets"), glyphs = v(full, "glyphs");
-    const double idle_bytes = v(idle, "bytes_uploaded"), one_bytes = v(one, "bytes_uploaded");
-    const double full_bytes = v(full, "bytes_uploaded"), resize_bytes = v(resize, "bytes_uploaded");
+    // CPU time of Context::frame; a run timed by hand (UseManualTime, a
+    // "/manual_time" suffix: the bench has had both forms) has its time as wall time.
+    const auto run_named = [&](const std::string& base) {
+        return f->medians().count(base + "/manual_time") ? base + "/manual_time" : base;
+    };
+    const auto frame_ns = [&](const std::string& run) {
+        return v(run, run.ends_with("/manual_time") ? "real_time" : "cpu_time");
+    };
+    const std::string full = run_named("BM_UiFullBuild"), idle = run_named("BM_UiNothingChanged"),
+                      one = run_named("BM_UiOneLabelChanged"), resize = run_named("BM_UiResize");
+    const double widgets = v(full, "widgets"), glyphs = v(full, "glyphs"), nodes = v(full, "nodes");
+    struct Frame {
+        const char* what;
+        double ns, bytes, layout_calls, paint_calls;
+    };
+    std::vector<Frame> frames;
+    for (const auto& [what, run] : {std::pair<const char*, std::string>{"first full build", full},
+                                    {"nothing changed", idle},
+                                    {"one label's text changed", one},
+                                    {"window resized (panels rewrap)", resize}}) {
+        frames.push_back({what, frame_ns(run), v(run, "bytes_uploaded"), v(run, "layout_calls"),
+                          v(run, "paint_calls")});
+    }
     if (!v.status()) {
         Section s = generic_section("bench_ui", f, set, title);
-        s.body += "\n\n(" + v.status().error().message + ": shown as the file has it.)";
+        s.body += "\n\nThe file lacks an entry the dedicated table needs (" + v.status().error().message +
+                  "), so its medians are shown as they are.";
         return s;
     }
+    const double full_ns = frames[0].ns, idle_ns = frames[1].ns, one_ns = frames[2].ns;
+    const double full_bytes = frames[0].bytes, idle_bytes = frames[1].bytes, one_bytes = frames[2].bytes;
+    const double resize_bytes = frames[3].bytes;
     constexpr double idle_target_ns = 1000;   // issue #5: nothing changed < 1 us ...
     constexpr double one_label_target = 0.02;  // ... and one changed label < 2 % of a full build
+    const bool idle_met = idle_ns < idle_target_ns && idle_bytes == 0;
+    const bool one_met = one_ns < one_label_target * full_ns;
     Section s;
     s.document = Document::performance;
     s.title = title;
-    s.body = command_line("bench_ui", set) + "\nMeasured: " + run_note(*f) + " A UI of " + fixed(widgets, 0) +
-             " widgets with " + fixed(glyphs, 0) +
-             " glyphs; time is `widgets::Context::frame` (layout + paint into the DrawList) with a warm glyph "
-             "cache; bytes are what the renderer then uploads.";
+    s.body = command_line("bench_ui", set) + "\nMeasured: " + run_note(*f) + " A " + fixed(widgets, 0) +
+             "-widget UI (labels, buttons, checkboxes, sliders and text fields in wrapping panels; " +
+             fixed(nodes, 0) + " nodes, " + fixed(glyphs, 0) +
+             " glyphs), glyph cache and renderer warm. Time is the toolkit's CPU time for `Context::frame` "
+             "(layout + paint + the DrawList update); bytes are what the renderer uploads for such a frame; "
+             "layout and paint calls are that frame's.";
     Table t;
-    t.header = {"frame", "wall time", "bytes uploaded", "target"};
-    const auto met = [](bool ok) { return ok ? std::string("met") : std::string("**missed**"); };
-    t.rows.push_back({"full build (first frame)", duration(full_ns), bytes(full_bytes), ""});
-    t.rows.push_back({"nothing changed", duration(idle_ns), bytes(idle_bytes),
-                      "< " + duration(idle_target_ns) + " and 0 B: " + met(idle_ns < idle_target_ns && idle_bytes == 0)});
-    t.rows.push_back({"one label changed", duration(one_ns) + " (" + fixed(100 * one_ns / full_ns, 2) + " % of a full build)",
-                      bytes(one_bytes),
-                      "< " + fixed(100 * one_label_target, 0) + " %: " + met(one_ns < one_label_target * full_ns)});
-    t.rows.push_back({"window resized (everything relaid out)", duration(resize_ns), bytes(resize_bytes), ""});
+    t.header = {"frame", "toolkit time", "bytes uploaded", "layout calls", "paint calls"};
+    for (const Frame& fr : frames) {
+        std::string time = duration(fr.ns);
+        if (&fr == &frames[2]) time += " (" + fixed(100 * fr.ns / full_ns, 2) + " % of a full build)";
+        const bool target_row = &fr == &frames[1] || &fr == &frames[2];
+        t.rows.push_back({fr.what, target_row ? "**" + time + "**" : time, fixed(fr.bytes, 0),
+                          fixed(fr.layout_calls, 0), fixed(fr.paint_calls, 0)});
+    }
     s.tables.push_back(std::move(t));
+    const double one_instances = one_bytes / static_cast<double>(sizeof(Instance));
+    s.conclusion = std::string(idle_met && one_met ? "Both targets of issue #5 hold" :
+                                                     "**Not every target of issue #5 holds**") +
+                   ": a frame with nothing changed costs " + duration(idle_ns) + " (target under " +
+                   duration(idle_target_ns) + ") and uploads " + fixed(idle_bytes, 0) +
+                   " bytes (target 0); one changed label costs " + fixed(100 * one_ns / full_ns, 2) +
+                   " % of a full build (target under " + fixed(100 * one_label_target, 0) + " %): its layout up to "
+                   "the nearest fixed-size boundary, one repaint, its slots rewritten in place (" +
+                   fixed(one_bytes, 0) + " bytes, " + fixed(one_instances, 0) + " instances of " +
+                   std::to_string(sizeof(Instance)) + " bytes). " +
+                   (resize_bytes == full_bytes
+                        ? "A resize moves every panel, so the whole list is uploaded again."
+                        : "A resize uploads " + bytes(resize_bytes) + " against " + bytes(full_bytes) +
+                              " for a full build.");
     return s;
 }
 
@@ -506,7 +567,7 @@ Section generic_section(const std::string& program, const BenchFile* f, const Be
     s.title = title;
     s.body = command_line(program, set) + "\n";
     if (!f) {
-        s.body += missing(program);
+        s.body += missing(program, set);
         return s;
     }
     static const std::set<std::string> not_counters = {

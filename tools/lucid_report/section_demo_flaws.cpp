@@ -72,7 +72,7 @@ Result<std::vector<Section>> demo_flaws_section(Context& ctx) {
     s.document = Document::accuracy;
     s.title = "The demo's flaws, measured";
     std::string size_list, pen_list;
-    for (double v : sizes) size_list += (size_list.empty() ? "" : ", ") + fixed(v, v == static_cast<int>(v) ? 0 : 1);
+    for (double v : sizes) size_list += (size_list.empty() ? "" : ", ") + trimmed(v);
     for (double v : pens) pen_list += (pen_list.empty() ? "" : ", ") + fixed(v, 2);
     s.body = "The same measurement with each flaw put back, everything else Lucid's: " +
              std::to_string(lucid.errors.lines) + " lines per variant (" + std::to_string(fonts.size()) +

@@ -82,12 +82,8 @@ Plan plan_for(bool quick) {
     return p;
 }
 
-std::string flatness_name(double f) {
-    std::string s = fixed(f, 3);
-    while (s.back() == '0') s.pop_back();
-    return s;
-}
-std::string size_name(double size) { return fixed(size, size == static_cast<int>(size) ? 0 : 1) + " px"; }
+std::string flatness_name(double f) { return trimmed(f); }
+std::string size_name(double size) { return trimmed(size) + " px"; }
 
 // [SECTION] Statistics
 
@@ -570,7 +566,7 @@ Section remaining_error_section(const Plan& plan, const RasterResults& raster, c
     for (double size : plan.gl_sizes) {
         const Pool& p = raster.rounding_alone.at(size);
         rounding_max += (rounding_max.empty() ? "" : " / ") + fixed(p.worst, 1);
-        rounding_sizes += (rounding_sizes.empty() ? "" : " / ") + fixed(size, size == static_cast<int>(size) ? 0 : 1);
+        rounding_sizes += (rounding_sizes.empty() ? "" : " / ") + trimmed(size);
         mean_lo = std::min(mean_lo, p.mean());
         mean_hi = std::max(mean_hi, p.mean());
     }
@@ -578,8 +574,8 @@ Section remaining_error_section(const Plan& plan, const RasterResults& raster, c
         sans.implied ? 100.0 * static_cast<double>(sans.rounded) / static_cast<double>(sans.implied) : 0.0;
     s.body =
         "1. **The shader's shift.** Linear interpolation between neighbouring *filtered* subpixels is a "
-        "resampling, not a re-rasterization at the exact position; it blurs slightly, most at a shift of half a "
-        "pixel (the pen-offset table above). This is the price of one atlas entry per glyph and size.\n"
+        "resampling, not a re-rasterization at the exact position, so its error depends on the pen's fraction "
+        "(the pen-offset table above). This is the price of one atlas entry per glyph and size.\n"
         "2. **stb_truetype's outline decoding.** It computes implied on-curve points as `(a+b)>>1` in font units, "
         "dropping half a unit whenever `a+b` is odd (" +
         std::to_string(sans.rounded) + " of " + std::to_string(sans.implied) + " implied points, " +
