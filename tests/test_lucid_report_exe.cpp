@@ -100,7 +100,7 @@ TEST_F(LucidReportExe, ReadsBenchmarkJsonAndSaysWhichProgramsAreMissingOrFailed)
               std::string::npos);
     EXPECT_NE(performance.find("| loading DejaVu Sans (validation + kerning) | 1.9 ms |"), std::string::npos);
     EXPECT_NE(performance.find("no `bench_renderer.json`"), std::string::npos);
-    EXPECT_NE(performance.find("no `bench_trades.json`"), std::string::npos);
+    EXPECT_NE(performance.find("no `bench_flatness.json`"), std::string::npos);
     EXPECT_NE(performance.find("`bench_ui` **failed in this run** (killed by signal SIGSEGV)"), std::string::npos);
 }
 

@@ -305,6 +305,8 @@ Result<std::vector<Section>> atlas_section(Context& ctx) {
     // Every page where a policy evicted or failed: how the two compare.
     std::string comparison;
     int lru_fewer = 0, flush_fewer = 0, lru_only_fails = 0, flush_only_fails = 0, lru_calmer = 0, flush_calmer = 0;
+    int compared = 0;  // pages where both policies fit every frame and at least one evicted
+    const auto page_count = [](int n) { return std::to_string(n) + (n == 1 ? " page" : " pages"); };
     for (std::size_t i = 0; i + 1 < configs.size(); i += 2) {
         const ScrollResult &lru = results[i], &flush = results[i + 1];
         const bool lru_fits = lru.failure.empty(), flush_fits = flush.failure.empty();
@@ -320,6 +322,7 @@ Result<std::vector<Section>> atlas_section(Context& ctx) {
         if (lru_fits && !flush_fits) ++flush_only_fails;
         if (!lru_fits && flush_fits) ++lru_only_fails;
         if (lru_fits && flush_fits) {
+            ++compared;
             lru_fewer += lru.rerasters < flush.rerasters;
             flush_fewer += flush.rerasters < lru.rerasters;
             lru_calmer += lru.worst_frame_rerasters < flush.worst_frame_rerasters;
@@ -327,28 +330,38 @@ Result<std::vector<Section>> atlas_section(Context& ctx) {
         }
     }
     const ScrollResult& d = results[default_row];
+    std::uint64_t worst_rerasters = 0;
+    for (const ScrollResult& r : results)
+        if (r.failure.empty()) worst_rerasters = std::max<std::uint64_t>(worst_rerasters, r.rerasters);
     sec.conclusion =
         "**Default: LRU eviction, and an atlas that grows on demand** (1024 texels wide from 256 high, up to "
         "4096, or the GL's largest texture in `HeadlessSession`). On this scroll it reaches " +
         kib(d.atlas_bytes) + " and re-rasters " + std::to_string(d.rerasters) +
         ": at the default size the policy never runs. The policies differ only on pages about one screen's "
         "glyphs in size. Re-rasters over the scroll there: " +
-        (comparison.empty() ? std::string("no page here evicted") : comparison) + ". LRU re-rasters fewer at " +
-        std::to_string(lru_fewer) + " of these pages and flushing at " + std::to_string(flush_fewer) +
-        "; LRU's worst frame is the smaller at " + std::to_string(lru_calmer) + ", flushing's at " +
-        std::to_string(flush_calmer) +
-        (lru_only_fails ? "; and at " + std::to_string(lru_only_fails) +
-                              " page(s) LRU runs out of room for a frame that flushing, which empties the page at "
-                              "once and packs it anew, still draws"
+        (comparison.empty() ? std::string("no page here evicted") : comparison) + ". " +
+        (compared == 0 ? std::string()
+                       : "Of the " + page_count(compared) + " where both fit a frame, LRU re-rasters fewer glyphs at " +
+                             std::to_string(lru_fewer) + " and flushing at " + std::to_string(flush_fewer) +
+                             "; LRU has the smaller worst frame at " + std::to_string(lru_calmer) +
+                             " and flushing at " + std::to_string(flush_calmer) + ". ") +
+        (lru_only_fails ? "At " + page_count(lru_only_fails) +
+                              " LRU runs out of room for a frame that flushing still draws: LRU frees one glyph's "
+                              "space at a time, so the page fragments, while a flush empties it and packs the frame "
+                              "anew. "
                         : std::string()) +
-        (flush_only_fails ? "; at " + std::to_string(flush_only_fails) + " page(s) only LRU fits" : std::string()) +
-        ". " +
+        (flush_only_fails ? "At " + page_count(flush_only_fails) + " only LRU fits a frame. " : std::string()) +
         (lru_fewer == 0 && lru_calmer == 0 && flush_only_fails == 0 && flush_fewer + flush_calmer + lru_only_fails > 0
              ? std::string("**Here flushing did at least as well at every such page.** ")
              : std::string()) +
         "The default stays LRU: the default atlas never evicts on this workload, so the policy matters only to an "
         "application that fixes a small page, and one that does should measure its own workload and may choose "
         "`EvictionPolicy::flush_stale`.";
+    sec.defaults.push_back({"glyph atlas and eviction (`GlyphAtlas`, `EvictionPolicy`)",
+                            "1024 texels wide, grows to 4096; LRU",
+                            std::to_string(d.rerasters) + " re-rasters over the scroll (a too-small fixed page: up to " +
+                                std::to_string(worst_rerasters) + ")",
+                            kib(d.atlas_bytes) + " of atlas on the scroll"});
     return std::vector<Section>{std::move(sec)};
 }
 

@@ -558,8 +558,9 @@ Section ui_section(const BenchSet& set) {
     return s;
 }
 
-// Programs this section has no dedicated table for (bench_ui, bench_trades,
-// any later one): every median, as the file has it.
+// Programs this section has no dedicated table for (any later one, or a
+// bench_ui file without the counters its table needs): every median, as the
+// file has it.
 Section generic_section(const std::string& program, const BenchFile* f, const BenchSet& set,
                         const std::string& title) {
     Section s;
@@ -611,10 +612,8 @@ Result<std::vector<Section>> benchmarks_section(Context& ctx) {
         out.push_back(std::move(s).value());
     }
     out.push_back(ui_section(*set));
-    out.push_back(generic_section("bench_trades", set->find("bench_trades"), *set, "Trades (bench_trades)"));
     static const std::set<std::string> shown = {"bench_renderer", "bench_glyph_cache", "bench_text_layout",
-                                                "bench_kerning",  "bench_flatness",    "bench_ui",
-                                                "bench_trades"};
+                                                "bench_kerning",  "bench_flatness",    "bench_ui"};
     for (const auto& [program, file] : set->files) {
         if (!shown.count(program)) out.push_back(generic_section(program, &file, *set, "Other: " + program));
     }

@@ -254,11 +254,17 @@ Result<std::vector<Section>> colour_section(Context& ctx) {
         fixed(opaque_ramp.at(linear.label).worst, 1) + " level, at " +
         fixed((*gpu_ms)[1] / std::max((*gpu_ms)[base_index], 1e-9), 2) +
         "x the perceptual page's time on llvmpipe, which blends sRGB targets in float on the CPU (a GPU's "
-        "blender converts in fixed function; not measured here). pow 2.2 saves nothing (" +
+        "blender converts in fixed function; not measured here). pow 2.2 takes " +
         fixed((*gpu_ms)[2] / std::max((*gpu_ms)[1], 1e-9), 2) +
-        "x the exact curve's time) and distorts dark shades: an opaque grey comes out up to " +
+        "x the exact curve's time here and distorts dark shades: an opaque grey comes out up to " +
         fixed(pow_opaque.worst, 1) + " levels off (level " + std::to_string(pow_opaque.worst_level) +
         "); it exists only to be measured.";
+    sec.defaults.push_back({"colour transfer (`FrameDesc::blend`)", "perceptual",
+                            "dark/light weight balance " + fixed(balance_perceptual, 3) + " (linear light " +
+                                fixed(balance_linear, 3) + "); opaque flat colours within " +
+                                fixed(opaque_ramp.at(baseline->label).worst, 1) + " level of exact",
+                            fixed((*gpu_ms)[base_index], 2) + " ms per text page; linear light " +
+                                fixed((*gpu_ms)[1] / std::max((*gpu_ms)[base_index], 1e-9), 1) + "x on llvmpipe"});
     return std::vector<Section>{std::move(sec)};
 }
 

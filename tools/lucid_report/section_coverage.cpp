@@ -261,6 +261,11 @@ Result<std::vector<Section>> coverage_section(Context& ctx) {
                                    : std::string("so pow is measurably slower here. ")) +
         "Linear stays the default curve because its strength reads directly (k = 0.25: every partial subpixel "
         "gets a quarter more coverage, capped at full) and it leaves faint edges faint.";
+    sec.defaults.push_back({"coverage adjustment (`TextStyle::curve`, `coverage_adjust`)", "linear, 0 (none)",
+                            "stem ink " + fixed(mean_darkening(all[base].label), 1) + " % from the exact outline's",
+                            fixed((*gpu_ms)[base], 2) + " ms per text page; pow " + fixed(pow_ratio, 2) +
+                                "x (" + (pow_ratio < linear_spread ? "within" : "beyond") +
+                                " the linear settings' own spread of " + fixed(linear_spread, 2) + "x)"});
     return std::vector<Section>{std::move(sec)};
 }
 

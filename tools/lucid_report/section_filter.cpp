@@ -215,6 +215,12 @@ Result<std::vector<Section>> filter_section(Context& ctx) {
                    "shift the light filter keeps less of its extra sharpness than its weights promise. "
              : std::string()) +
         "Both other filters stay settings.";
+    sec.defaults.push_back({"LCD filter (`RasterSettings::mode`)", "FreeType's default, [8 77 86 77 8]/256",
+                            "mean chroma " + fixed(base_fringe.mean(), 1) + " (light " + fixed(light_fringe.mean(), 1) +
+                                ", none " + fixed(none_fringe.mean(), 1) + "); " +
+                                fixed(own_error.at(baseline->label).mean(), 2) + " levels from its exact image",
+                            fixed(base_cost[0], 2) + " us per glyph at 12 px (light " + fixed(light_ratio, 2) +
+                                "x, none " + fixed(none_ratio, 2) + "x); cache misses only"});
     return std::vector<Section>{std::move(sec)};
 }
 

@@ -190,7 +190,7 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
 
     Chart chart;
     chart.file = "trade_shift_variants.png";
-    chart.title = "Shift variants: error against atlas memory (rounded pens: table)";
+    chart.title = "Shift variants: error against atlas memory (pen rounding is off the chart)";
     chart.x_label = "atlas KiB for the corpus";
     chart.y_label = "mean error, 8-bit levels";
     for (const ShiftSetting& s : settings) {
@@ -227,6 +227,12 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
         "page size and eviction policy\": a page barely too small re-rasters in many frames), and every cache "
         "miss grow with the number of variants. Large text, or text that moves slowly across the pixel grid, "
         "where the shader's resampling shows most, can ask for 3 or 4 variants per subpixel when memory allows.";
+    sec.defaults.push_back({"subpixel positioning (`TextStyle::shift_variants`, `shift_spacing`)",
+                            "1 raster, shifted by the shader",
+                            "mean " + fixed(base_error.mean(), 2) + " levels (pen rounded: " + fixed(rounded.mean(), 2) +
+                                "; 4 variants per subpixel: " + fixed(best_error.mean(), 2) + ")",
+                            fixed(base.atlas_kib, 1) + " KiB of atlas for the corpus; 4 variants take " +
+                                fixed(best_cost.atlas_kib / std::max(base.atlas_kib, 1e-9), 1) + "x that"});
     return std::vector<Section>{std::move(sec)};
 }
 
