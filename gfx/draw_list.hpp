@@ -59,6 +59,7 @@ Status check_text_style(const TextStyle& style);
 struct CornerRadii {
     float top_left = 0, top_right = 0, bottom_right = 0, bottom_left = 0;
     static CornerRadii all(float r) { return {r, r, r, r}; }
+    bool operator==(const CornerRadii&) const = default;
 };
 
 struct RectStyle {
@@ -74,6 +75,7 @@ struct ShadowStyle {
     float spread = 0;            // grows (or, negative, shrinks) the caster
     float offset_x = 0, offset_y = 4;
     CornerRadii radii{};         // of the caster
+    bool operator==(const ShadowStyle&) const = default;
 };
 
 enum class Layer : std::uint8_t { content = 0, overlay = 1, popup = 2, tooltip = 3 };

@@ -149,5 +149,35 @@ TEST_F(CheckboxPixels, CheckedBoxIsAccentWithALightMark) {
     EXPECT_LE(test::color_distance(pixel(b, vx, vy), th.color(R::control)), 1);
 }
 
+// The focus ring is an accent tint, so on a checked (accent) box a border
+// in its colour would not show: the focused checked box has a halo outside
+// its edge instead, the ring colour over the window.
+TEST_F(CheckboxPixels, AFocusedCheckedBoxShowsAHaloOutsideIt) {
+    test::WidgetHarness h(240, 40);
+    ASSERT_TRUE(h.ctx.tree().set_padding(h.ctx.root(), ui::Edges::all(8)).ok());
+    ASSERT_TRUE(h.ctx.tree().set_gap(h.ctx.root(), 16).ok());
+    Checkbox& focused = h.ctx.make<Checkbox>(h.ctx.root(), "Focused", true);
+    Checkbox& other = h.ctx.make<Checkbox>(h.ctx.root(), "Not focused", true);
+    h.frame();
+    h.key(ui::Key::tab);
+    ASSERT_TRUE(focused.focused());
+    const test::WidgetImage img = render_widgets(h, 240, 40, "checkbox_focus");
+    const ui::Theme& th = h.ctx.theme();
+    const ui::NodeRect a = h.box(focused.box_node()), b = h.box(other.box_node());
+    const auto left_of = [&](const ui::NodeRect& r) {
+        return img.at(static_cast<int>(r.x) - 2, static_cast<int>(r.y + r.height / 2));
+    };
+    const Rgba8 window = th.color(R::window), ring = th.color(R::focus_ring);
+    const auto over = [&](std::uint8_t fg, std::uint8_t bg) {
+        return static_cast<std::uint8_t>(std::lround((fg * ring.a + bg * (255 - ring.a)) / 255.0));
+    };
+    const Rgba8 halo{over(ring.r, window.r), over(ring.g, window.g), over(ring.b, window.b), 255};
+    EXPECT_LE(test::color_distance(left_of(a), halo), 2);
+    EXPECT_LE(test::color_distance(left_of(b), window), 1);
+    EXPECT_GE(test::color_distance(halo, window), 40);  // the halo is plainly visible
+    // Inside, the box keeps its accent fill.
+    EXPECT_LE(test::color_distance(img.at(static_cast<int>(a.x + 3), static_cast<int>(a.y + 3)), th.color(R::accent)), 1);
+}
+
 }  // namespace
 }  // namespace lucid::widgets

@@ -285,6 +285,29 @@ TEST(ScriptPlayer, CatchesUpOnSkippedFrames) {
     EXPECT_TRUE(player.done());
 }
 
+// Double clicks are counted on the script's clock (frames at its fps), as
+// the GLFW adapter counts them on glfwGetTime.
+TEST(ScriptPlayer, CountsDoubleAndTripleClicksOnTheScriptsClock) {
+    const EventScript s = parse_ok(
+        "click 5 5\nclick 5 5\nclick 6 5\nclick 6 5\n"  // frames 1-4: 1, 2, 3, then a new sequence
+        "wait 30\nclick 6 5\n"                            // frame 35: half a second later, single
+        "click 20 5\n"                                     // moved 14 units: single
+        "fps 4\nclick 20 5\nclick 20 5\n"                // 0.25 s apart at 4 fps: then 0.5 s: double, triple
+        "focus out\nclick 20 5\n");                       // focus loss starts afresh
+    ASSERT_EQ(s.actions.size(), 10u);
+    EXPECT_NEAR(s.actions[4].seconds, 35.0 / 60.0, 1e-12);
+    EXPECT_NEAR(s.actions[6].seconds, 36.0 / 60.0 + 1.0 / 4.0, 1e-12);
+    ScriptPlayer player(s, {});
+    std::vector<int> downs, ups;
+    std::vector<std::string> shots;
+    const EventSink sink = [&](const ui::Event& e) {
+        if (auto* b = std::get_if<ui::PointerButtonEvent>(&e)) (b->pressed ? downs : ups).push_back(b->clicks);
+    };
+    ASSERT_TRUE(player.play(100, sink, shots));
+    EXPECT_EQ(downs, (std::vector<int>{1, 2, 3, 1, 1, 1, 2, 3, 1}));
+    EXPECT_EQ(ups, downs);  // a release reports its press's count
+}
+
 TEST(ScriptPlayer, AnUnknownTargetStopsWithItsLine) {
     const EventScript s = parse_ok("move 1 1\nclick @missing\nmove 2 2\n");
     ScriptPlayer player(s, [](std::string_view) { return std::nullopt; });

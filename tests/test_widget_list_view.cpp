@@ -90,6 +90,23 @@ TEST(ListView, FewRowsMakeFewSlots) {
     EXPECT_TRUE(s.h.ctx.tree().get(s.list->scrollbar().node())->layout.visible);
 }
 
+// A wheel moves the rows under a pointer that stays put: the highlight moves
+// to the row now under the pointer, not along with the row it was on.
+TEST(ListView, TheHoverHighlightFollowsThePointerThroughAWheelScroll) {
+    Scene s(1000);
+    const Rgba8 hover = s.h.ctx.theme().color(ColorRole::control_hover);
+    const auto [x, y] = s.row_center(2);
+    s.h.move(x, y);
+    s.h.frame();
+    ASSERT_EQ(s.h.ctx.tree().get(s.list->slot_node(2))->box.fill, hover);
+    s.h.scroll(x, y, -1);  // three rows: row 5 is under the pointer now, in slot 2
+    s.h.frame();
+    ASSERT_EQ(s.list->first_visible_row(), 3u);
+    for (std::size_t k = 0; k < s.list->slot_count(); ++k) {
+        EXPECT_EQ(s.h.ctx.tree().get(s.list->slot_node(k))->box.fill == hover, k == 2) << "slot " << k;
+    }
+}
+
 TEST(ListView, ScrollingRebindsTheSameSlots) {
     Scene s(100000);
     const NodeId first_slot = s.list->slot_node(0);

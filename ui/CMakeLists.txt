@@ -7,6 +7,7 @@ add_library(lucid_ui STATIC
   ui.cpp
   hit_test.cpp
   input_router.cpp
-  theme.cpp)
+  theme.cpp
+  click_counter.cpp)
 add_library(lucid::ui ALIAS lucid_ui)
 target_link_libraries(lucid_ui PUBLIC lucid_gfx)

@@ -412,6 +412,7 @@ Status NodeTree::set_shadow(NodeId id, const ShadowStyle* shadow) {
         }
         if (s.blur < 0 || s.blur > max_shadow_blur_px) return bad("shadow blur must be within [0, 256] px");
     }
+    if (shadow ? n->box.has_shadow && n->box.shadow == *shadow : !n->box.has_shadow) return Ok{};  // unchanged
     n->box.has_shadow = shadow != nullptr;
     if (shadow) n->box.shadow = *shadow;
     mark_paint(id.index);

@@ -439,6 +439,8 @@ Result<EventScript> parse_event_script(std::string_view text, std::string_view s
     std::uint64_t cursor = 0;   // the previous action's frame
     int cursor_line = 0;        // where it was set, for messages
     double fps = 60;
+    double seconds = 0;               // the clock at frame `clock_frame`
+    std::uint64_t clock_frame = 0;
     int line_number = 0;
     for (std::size_t start = 0; start <= text.size();) {
         const std::size_t end = std::min(text.find('\n', start), text.size());
@@ -502,6 +504,9 @@ Result<EventScript> parse_event_script(std::string_view text, std::string_view s
         ScriptAction a;
         a.line = line_number;
         a.frame = frame;
+        seconds += static_cast<double>(frame - clock_frame) / fps;
+        clock_frame = frame;
+        a.seconds = seconds;
         if (auto ok = parse_command(p, command->command, command->name, a); !ok) return ok.error();
         script.actions.push_back(std::move(a));
         cursor = frame;
@@ -543,7 +548,8 @@ Result<std::pair<float, float>> ScriptPlayer::resolve(const ScriptAction& a, con
 
 Status ScriptPlayer::send(const ScriptAction& a, const EventSink& sink, std::vector<std::string>& screenshots) {
     auto button = [&](float x, float y, bool pressed) {
-        sink(ui::PointerButtonEvent{x, y, a.button, pressed, a.mods});
+        const std::uint8_t clicks = pressed ? clicks_.press(a.button, x, y, a.seconds) : clicks_.last();
+        sink(ui::PointerButtonEvent{x, y, a.button, pressed, a.mods, clicks});
     };
     switch (a.command) {
         case ScriptCommand::move:
@@ -589,7 +595,10 @@ Status ScriptPlayer::send(const ScriptAction& a, const EventSink& sink, std::vec
             return Ok{};
         case ScriptCommand::resize: sink(ui::Resize{a.width, a.height}); return Ok{};
         case ScriptCommand::scale: sink(ui::ContentScale{a.scale}); return Ok{};
-        case ScriptCommand::focus: sink(ui::WindowFocus{a.focused}); return Ok{};
+        case ScriptCommand::focus:
+            if (!a.focused) clicks_.reset();
+            sink(ui::WindowFocus{a.focused});
+            return Ok{};
         case ScriptCommand::gamepad:
             sink(ui::GamepadEvent{a.pad, true});
             sink(ui::GamepadEvent{a.pad, false});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "text/error.hpp"
+#include "ui/click_counter.hpp"
 #include "ui/event.hpp"
 #include "ui/node_tree.hpp"
 
@@ -35,6 +36,7 @@ struct ScriptAction {
     ScriptCommand command = ScriptCommand::move;
     int line = 0;                  // 1-based, in the script's text
     std::uint64_t frame = 0;       // delivered before this frame is laid out and drawn
+    double seconds = 0;            // the script's clock there (frames / fps), which counts double clicks
     ScriptPoint at, to;            // pointer commands (drag: from `at` to `to`)
     ui::PointerButton button = ui::PointerButton::left;
     int steps = 4;                 // drag: moves between press and release
@@ -88,6 +90,7 @@ private:
 
     const EventScript& script_;
     TargetLookup targets_;
+    ui::ClickCounter clicks_;  // as a platform adapter counts them, on the script's clock
     std::size_t next_ = 0;
 };
 

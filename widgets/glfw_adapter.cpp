@@ -200,7 +200,9 @@ void GlfwAdapter::on_mouse_button(GLFWwindow* w, int button, int action, int mod
     double x = 0, y = 0;
     glfwGetCursorPos(w, &x, &y);
     const auto [lx, ly] = logical_position(a->metrics(), x, y);
-    a->send(ui::PointerButtonEvent{lx, ly, *b, action == GLFW_PRESS, modifiers_from_glfw(mods)});
+    const bool pressed = action == GLFW_PRESS;
+    const std::uint8_t clicks = pressed ? a->clicks_.press(*b, lx, ly, glfwGetTime()) : a->clicks_.last();
+    a->send(ui::PointerButtonEvent{lx, ly, *b, pressed, modifiers_from_glfw(mods), clicks});
 }
 
 void GlfwAdapter::on_scroll(GLFWwindow* w, double dx, double dy) {
@@ -227,7 +229,10 @@ void GlfwAdapter::on_char(GLFWwindow* w, unsigned int code_point) {
 }
 
 void GlfwAdapter::on_focus(GLFWwindow* w, int focused) {
-    if (GlfwAdapter* a = from(w)) a->send(ui::WindowFocus{focused == GLFW_TRUE});
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    if (focused != GLFW_TRUE) a->clicks_.reset();  // a click that refocuses the window starts afresh
+    a->send(ui::WindowFocus{focused == GLFW_TRUE});
 }
 
 void GlfwAdapter::on_framebuffer_size(GLFWwindow* w, int, int) {

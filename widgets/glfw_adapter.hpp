@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ui/click_counter.hpp"
 #include "ui/event.hpp"
 #include "ui/platform.hpp"
 #include "widgets/context.hpp"
@@ -119,6 +120,7 @@ private:
     int gamepad_ = -1;                      // GLFW joystick id of the pad being read
     GamepadButtons gamepad_buttons_{};
     std::vector<ui::GamepadEvent> gamepad_events_;
+    ui::ClickCounter clicks_;               // double and triple clicks, on glfwGetTime
     std::uint64_t events_sent_ = 0;
     bool redraw_requested_ = true;          // the first frame is always drawn
 };

@@ -258,6 +258,10 @@ bool ListView::on_pointer_button(const ui::PointerButtonEvent& e) {
 void ListView::on_pointer_move(const ui::PointerMove& e) {
     const std::optional<std::size_t> row = row_at(e.y);
     if (row && select_on_hover_ && enabled()) user_select(*row, false);  // the view holds still under the pointer
+    hover_row(row);
+}
+
+void ListView::hover_row(std::optional<std::size_t> row) {
     if (row == hovered_row_) return;
     hovered_row_ = row;
     for (std::size_t k = 0; k < slots_.size(); ++k) style_slot(k);
@@ -272,7 +276,11 @@ bool ListView::on_scroll(const ui::Scroll& e) {
     if (!enabled()) return false;
     const double before = scroll_;
     apply_scroll(scroll_ - e.dy * wheel_rows * row_height());
-    return scroll_ != before;
+    if (scroll_ == before) return false;
+    // The rows moved under a pointer that did not: the highlight follows the
+    // row now under it (a wheel sends no pointer move).
+    if (hovered()) hover_row(row_at(e.y));
+    return true;
 }
 
 bool ListView::on_key(const ui::KeyEvent& e) {

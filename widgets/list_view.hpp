@@ -98,6 +98,7 @@ private:
     void style_slot(std::size_t k);
     void apply_scroll(double px);                  // clamps, binds, syncs the bar
     void user_select(std::size_t row, bool reveal = true);
+    void hover_row(std::optional<std::size_t> row);  // restyles the slots when it changes
 
     ListModel model_;
     std::size_t count_ = 0;

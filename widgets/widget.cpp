@@ -82,6 +82,16 @@ void Widget::style_control_box(ui::NodeId box, bool accent, std::optional<float>
     const bool ring = focused_ && enabled_;
     (void)tree().set_border(box, ring ? theme().focus_ring_width : theme().border_width,
                             ring ? color(R::focus_ring) : color(R::control_border));
+    // On an accent fill a border in the ring's colour cannot be seen (the ring
+    // is an accent tint): such a box shows focus as a halo around it instead,
+    // a sharp shadow spread beyond its edge.
+    if (accent && ring) {
+        const float spread = theme().focus_ring_width + 1;
+        const ShadowStyle halo{color(R::focus_ring), 0, spread, 0, 0, {}};  // paint rounds it like the box
+        (void)tree().set_shadow(box, &halo);
+    } else {
+        (void)tree().set_shadow(box, nullptr);
+    }
 }
 
 }  // namespace lucid::widgets
