@@ -287,6 +287,15 @@ TEST_F(InspectorExe, AfterTheScriptFurtherFramesDrawNothing) {
     EXPECT_EQ(image("end.png").png.pixels, short_end.png.pixels);
 }
 
+// The File menu's labels are its shortcuts: Ctrl+Q quits at once, and F10
+// opens the menu bar for the keyboard.
+TEST_F(InspectorExe, CtrlQQuitsAndF10OpensTheFileMenu) {
+    const ProcessResult quit = inspect("key ctrl+q\n", {"--frames", "100"});
+    EXPECT_NE(quit.output.find("frames: 2,"), std::string::npos) << quit.output;  // frame 1 has the key
+    inspect("key f10\n", {"--frames", "5"});
+    EXPECT_TRUE(layout_.has("menu.file.quit"));
+}
+
 TEST_F(InspectorExe, ScaleAndSizeAreLogical) {
     inspect("click @props.shadows\n", {"--size", "1000x700", "--scale", "1.5"});
     const Image end = image("end.png");

@@ -174,6 +174,56 @@ TEST_F(UiInputRouter, KeysAndTextGoToTheFocusedHandlerAndBubble) {
     EXPECT_EQ(log, (std::vector<std::string>{"c:key2", "p:key2", "c:text120"}));
 }
 
+// Shortcuts run for presses the focused handlers leave, with exactly their
+// modifiers, never on key repeat; binding a chord again replaces it.
+TEST_F(UiInputRouter, ShortcutsTakeTheKeysFocusedHandlersLeave) {
+    Recorder field("f", &log);
+    field.can_focus = true;
+    const NodeId nf = box(ui.tree().root(), 0, 0, 100, 20);
+    ASSERT_TRUE(input.attach(nf, &field).ok());
+    frame();
+    int quits = 0, saves = 0, tabs = 0;
+    const auto quit = input.add_shortcut(Key::q, mod_control, [&] { ++quits; });
+    ASSERT_TRUE(quit);
+    ASSERT_TRUE(input.add_shortcut(Key::s, mod_control, [&] { saves += 1; }));
+    ASSERT_TRUE(input.add_shortcut(Key::s, mod_control, [&] { saves += 10; }));  // replaces
+    key(Key::q, mod_control);
+    key(Key::q, mod_control | mod_shift);  // other modifiers: not the chord
+    key(Key::q);
+    input.handle(KeyEvent{Key::q, true, true, mod_control});  // a repeat
+    key(Key::s, mod_control);
+    EXPECT_EQ(quits, 1);
+    EXPECT_EQ(saves, 10);
+    // A focused handler that takes the key comes first.
+    ASSERT_TRUE(input.focus(nf).ok());
+    field.takes_keys = true;
+    key(Key::q, mod_control);
+    EXPECT_EQ(quits, 1);
+    field.takes_keys = false;
+    key(Key::q, mod_control);
+    EXPECT_EQ(quits, 2);
+    input.remove_shortcut(*quit);
+    EXPECT_FALSE(input.has_shortcut(Key::q, mod_control));
+    key(Key::q, mod_control);
+    EXPECT_EQ(quits, 2);
+    // A bound Tab replaces focus traversal; an action may remove itself.
+    InputRouter::ShortcutId tab_id = 0;
+    tab_id = input.add_shortcut(Key::tab, mod_none, [&] {
+                      ++tabs;
+                      input.remove_shortcut(tab_id);
+                  }).value();
+    key(Key::tab);
+    key(Key::tab);
+    EXPECT_EQ(tabs, 1);
+}
+
+TEST_F(UiInputRouter, ShortcutsRefuseWhatCannotBeAChord) {
+    EXPECT_EQ(input.add_shortcut(Key::unknown, mod_none, [] {}).error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(input.add_shortcut(Key::q, mod_control, {}).error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(input.add_shortcut(Key::q, 0x80, [] {}).error().code, ErrorCode::invalid_argument);
+    EXPECT_FALSE(input.has_shortcut(Key::q, mod_control));
+}
+
 TEST_F(UiInputRouter, APopupIsDismissedByAnOutsidePressWhichItConsumesOrByEscape) {
     Recorder owner("owner", &log), item("item", &log), under("under", &log);
     const NodeId nu = box(ui.tree().root(), 200, 200, 50, 50);

@@ -168,7 +168,7 @@ TEST(EventScriptParse, MalformedLinesAreRefusedWithTheirLineNumber) {
     EXPECT_NE(refused("type \"\\u{D800}\"\n", 1).find("Unicode scalar value"), std::string::npos);
     EXPECT_NE(refused("type \"\xC3\x28\"\n", 1).find("not valid UTF-8"), std::string::npos);
     EXPECT_NE(refused("type\n", 1).find("missing text"), std::string::npos);
-    EXPECT_NE(refused("key ctrl+q\n", 1).find("unknown key 'ctrl+q'"), std::string::npos);
+    EXPECT_NE(refused("key ctrl+f13\n", 1).find("unknown key 'ctrl+f13'"), std::string::npos);
     EXPECT_NE(refused("key ctrl+\n", 1).find("unknown key"), std::string::npos);
     EXPECT_NE(refused("key +a\n", 1).find("unknown key"), std::string::npos);
     EXPECT_NE(refused("key hyper+a\n", 1).find("unknown key"), std::string::npos);
@@ -201,7 +201,7 @@ TEST(EventScriptParse, KeyChordsAndNames) {
     EXPECT_FALSE(parse_key_chord("ctrl"));
     EXPECT_FALSE(parse_key_chord("ctrl++a"));
     // Every key has a name the parser reads back.
-    for (int k = 1; k <= static_cast<int>(ui::Key::f10); ++k) {
+    for (int k = 1; k <= static_cast<int>(ui::Key::f12); ++k) {
         const auto key = static_cast<ui::Key>(k);
         const auto back = parse_key_chord(key_name(key));
         ASSERT_TRUE(back) << key_name(key);

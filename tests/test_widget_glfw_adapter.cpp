@@ -14,17 +14,19 @@ using namespace lucid::widgets;
 using ui::Key;
 
 TEST(GlfwAdapterKeys, EveryLucidKeyHasItsGlfwKey) {
-    const std::pair<int, Key> expected[] = {
+    std::vector<std::pair<int, Key>> expected = {
         {GLFW_KEY_TAB, Key::tab},         {GLFW_KEY_ENTER, Key::enter},       {GLFW_KEY_KP_ENTER, Key::enter},
         {GLFW_KEY_ESCAPE, Key::escape},   {GLFW_KEY_SPACE, Key::space},       {GLFW_KEY_BACKSPACE, Key::backspace},
         {GLFW_KEY_DELETE, Key::delete_key}, {GLFW_KEY_INSERT, Key::insert},   {GLFW_KEY_LEFT, Key::left},
         {GLFW_KEY_RIGHT, Key::right},     {GLFW_KEY_UP, Key::up},             {GLFW_KEY_DOWN, Key::down},
         {GLFW_KEY_HOME, Key::home},       {GLFW_KEY_END, Key::end},           {GLFW_KEY_PAGE_UP, Key::page_up},
         {GLFW_KEY_PAGE_DOWN, Key::page_down}, {GLFW_KEY_A, Key::a},           {GLFW_KEY_C, Key::c},
-        {GLFW_KEY_V, Key::v},             {GLFW_KEY_X, Key::x},               {GLFW_KEY_Y, Key::y},
-        {GLFW_KEY_Z, Key::z},             {GLFW_KEY_F2, Key::f2},             {GLFW_KEY_F10, Key::f10},
+        {GLFW_KEY_Q, Key::q},             {GLFW_KEY_R, Key::r},               {GLFW_KEY_Z, Key::z},
+        {GLFW_KEY_F1, Key::f1},           {GLFW_KEY_F10, Key::f10},           {GLFW_KEY_F12, Key::f12},
     };
-    std::vector<bool> covered(static_cast<std::size_t>(Key::f10) + 1, false);
+    for (int k = GLFW_KEY_A; k <= GLFW_KEY_Z; ++k) expected.push_back({k, static_cast<Key>(int(Key::a) + k - GLFW_KEY_A)});
+    for (int k = GLFW_KEY_F1; k <= GLFW_KEY_F12; ++k) expected.push_back({k, static_cast<Key>(int(Key::f1) + k - GLFW_KEY_F1)});
+    std::vector<bool> covered(static_cast<std::size_t>(Key::f12) + 1, false);
     for (const auto& [glfw, key] : expected) {
         EXPECT_EQ(key_from_glfw(glfw), key) << "GLFW key " << glfw;
         covered[static_cast<std::size_t>(key)] = true;
@@ -35,7 +37,7 @@ TEST(GlfwAdapterKeys, EveryLucidKeyHasItsGlfwKey) {
 }
 
 TEST(GlfwAdapterKeys, OtherKeysAreUnknown) {
-    for (int glfw : {GLFW_KEY_UNKNOWN, GLFW_KEY_B, GLFW_KEY_Q, GLFW_KEY_1, GLFW_KEY_F1, GLFW_KEY_F11, GLFW_KEY_LEFT_SHIFT,
+    for (int glfw : {GLFW_KEY_UNKNOWN, GLFW_KEY_1, GLFW_KEY_F13, GLFW_KEY_F25, GLFW_KEY_LEFT_SHIFT,
                      GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_CAPS_LOCK, GLFW_KEY_KP_5, GLFW_KEY_MENU, GLFW_KEY_LAST, 100000}) {
         EXPECT_EQ(key_from_glfw(glfw), Key::unknown) << "GLFW key " << glfw;
     }
@@ -44,7 +46,7 @@ TEST(GlfwAdapterKeys, OtherKeysAreUnknown) {
 TEST(GlfwAdapterKeys, LettersFollowTheKeyboardLayout) {
     // AZERTY: the key in QWERTY's W place is marked Z; the A place says 'q'.
     EXPECT_EQ(key_from_glfw(GLFW_KEY_W, "z"), Key::z);
-    EXPECT_EQ(key_from_glfw(GLFW_KEY_A, "q"), Key::unknown);
+    EXPECT_EQ(key_from_glfw(GLFW_KEY_A, "q"), Key::q);
     EXPECT_EQ(key_from_glfw(GLFW_KEY_Q, "a"), Key::a);
     EXPECT_EQ(key_from_glfw(GLFW_KEY_V, "V"), Key::v);
     // A non-Latin layout (Cyrillic 'м' is two bytes) keeps the US position,

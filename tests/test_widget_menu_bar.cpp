@@ -66,6 +66,54 @@ TEST(MenuBar, APressOnATitleOpensItsMenuBelowIt) {
     EXPECT_GT(s.h.box(s.bar->title_node(1)).x, title.x + title.width - 0.5f);
 }
 
+TEST(MenuBar, F10OpensTheFirstMenuForTheKeyboardAndClosesIt) {
+    Scene s;
+    s.h.key(Key::f10);
+    ASSERT_EQ(s.bar->open_menu(), 0u);
+    EXPECT_EQ(s.bar->highlighted_item(), 0u);  // Enter works at once
+    s.h.key(Key::down);
+    EXPECT_EQ(s.bar->highlighted_item(), 1u);
+    s.h.key(Key::f10);  // the open menu has focus, does not take F10: the bar closes it
+    EXPECT_FALSE(s.bar->open_menu());
+    s.h.key(Key::f10);
+    s.h.key(Key::enter);
+    EXPECT_EQ(s.activated, std::vector<std::string>{"new"});
+    EXPECT_FALSE(s.bar->open_menu());
+}
+
+TEST(MenuBar, ShortcutLabelsAreBoundAndActivateEnabledItemsOnly) {
+    Scene s;
+    s.h.key(Key::q, mod_control);
+    s.h.key(Key::x, mod_control);
+    s.h.key(Key::y, mod_control);   // Redo is disabled
+    s.h.key(Key::q);                // without Ctrl: not the chord
+    s.h.key(Key::q, mod_control | mod_shift);
+    EXPECT_EQ(s.activated, (std::vector<std::string>{"quit", "cut"}));
+    EXPECT_TRUE(s.h.ctx.input().has_shortcut(Key::o, mod_control));
+    (void)s.bar->set_item_enabled(1, 1, true);
+    s.h.key(Key::y, mod_control);
+    EXPECT_EQ(s.activated.back(), "redo");
+    // A shortcut while a menu is open activates its item and closes the menu.
+    s.h.click(s.bar->title_node(2));
+    ASSERT_TRUE(s.bar->open_menu());
+    s.h.key(Key::n, mod_control);
+    EXPECT_EQ(s.activated.back(), "new");
+    EXPECT_FALSE(s.bar->open_menu());
+}
+
+TEST(MenuBar, ItsShortcutsGoWithIt) {
+    test::WidgetHarness h;
+    auto* bar = &h.ctx.make<MenuBar>(h.ctx.root());
+    (void)bar->add_item(bar->add_menu("File"), "Quit", "Ctrl+Q", [] {});
+    (void)bar->add_item(0, "Symbol", "\u2318Q", [] {});  // not a chord: a label only
+    EXPECT_TRUE(h.ctx.input().has_shortcut(Key::q, mod_control));
+    EXPECT_TRUE(h.ctx.input().has_shortcut(Key::f10, mod_none));
+    h.ctx.destroy(*bar);
+    EXPECT_FALSE(h.ctx.input().has_shortcut(Key::q, mod_control));
+    EXPECT_FALSE(h.ctx.input().has_shortcut(Key::f10, mod_none));
+    h.key(Key::f10);  // nothing left to call
+}
+
 TEST(MenuBar, HoveringAnotherTitleWhileOpenSwitchesMenus) {
     Scene s;
     s.h.click(s.bar->title_node(0));

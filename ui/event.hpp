@@ -16,14 +16,15 @@ enum class PointerButton : std::uint8_t { left, right, middle };
 enum Modifier : std::uint8_t { mod_none = 0, mod_shift = 1, mod_control = 2, mod_alt = 4, mod_super = 8 };
 using Modifiers = std::uint8_t;
 
-// The keys widgets act on; letters are there for shortcuts (Ctrl+C, ...).
-// Text arrives separately as TextInput (what a key types depends on the layout).
+// The keys widgets and shortcuts act on (Ctrl+C, Ctrl+Q, F10, ...): letters
+// are the layout's letters. Text arrives separately as TextInput (what a key
+// types depends on the layout). f12 stays last: tests walk every key up to it.
 enum class Key : std::uint8_t {
     unknown,
     tab, enter, escape, space, backspace, delete_key, insert,
     left, right, up, down, home, end, page_up, page_down,
-    a, c, v, x, y, z,
-    f2, f10,
+    a, b, c, d, e, f, g, h, i, j, k, l, m, n, o, p, q, r, s, t, u, v, w, x, y, z,
+    f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12,
 };
 
 // What a gamepad offers a HUD: focus navigation and two buttons.

@@ -180,8 +180,36 @@ bool InputRouter::deliver_key(const KeyEvent& e) {
     return false;
 }
 
+Result<InputRouter::ShortcutId> InputRouter::add_shortcut(Key key, Modifiers mods, std::function<void()> action) {
+    if (key == Key::unknown) return make_error(ErrorCode::invalid_argument, "a shortcut needs a key");
+    if (!action) return make_error(ErrorCode::invalid_argument, "a shortcut needs an action");
+    if (mods & ~(mod_shift | mod_control | mod_alt | mod_super)) {
+        return make_error(ErrorCode::invalid_argument, "a shortcut's modifiers must be shift, control, alt, super");
+    }
+    std::erase_if(shortcuts_, [&](const Shortcut& s) { return s.key == key && s.mods == mods; });
+    const ShortcutId id = next_shortcut_++;
+    shortcuts_.push_back({id, key, mods, std::move(action)});
+    return id;
+}
+
+void InputRouter::remove_shortcut(ShortcutId id) {
+    std::erase_if(shortcuts_, [&](const Shortcut& s) { return s.id == id; });
+}
+
+bool InputRouter::has_shortcut(Key key, Modifiers mods) const {
+    return std::any_of(shortcuts_.begin(), shortcuts_.end(),
+                       [&](const Shortcut& s) { return s.key == key && s.mods == mods; });
+}
+
 void InputRouter::on_key(const KeyEvent& e) {
     if (deliver_key(e) || !e.pressed) return;
+    for (const Shortcut& s : shortcuts_) {
+        if (s.key != e.key || s.mods != e.mods) continue;
+        if (e.repeat) return;
+        const std::function<void()> action = s.action;  // it may add or remove shortcuts
+        action();
+        return;
+    }
     if (e.key == Key::tab && !(e.mods & (mod_control | mod_alt | mod_super))) {
         focus_next((e.mods & mod_shift) != 0);
     } else if (e.key == Key::escape && !popups_.empty()) {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ui/event.hpp"
@@ -72,6 +73,15 @@ public:
     float pointer_x() const { return pointer_x_; }
     float pointer_y() const { return pointer_y_; }
 
+    // Keyboard shortcuts: a press of `key` with exactly `mods` that the
+    // focused handlers leave unhandled runs `action` (not on key repeat).
+    // Tab and Escape keep their own meaning unless bound. Binding a chord
+    // again replaces its action; the id removes it.
+    using ShortcutId = std::uint32_t;
+    Result<ShortcutId> add_shortcut(Key key, Modifiers mods, std::function<void()> action);
+    void remove_shortcut(ShortcutId id);
+    bool has_shortcut(Key key, Modifiers mods) const;
+
 private:
     struct Slot {
         std::uint32_t generation = 0;
@@ -80,6 +90,12 @@ private:
     struct Popup {
         NodeId root;
         EventHandler* owner;
+    };
+    struct Shortcut {
+        ShortcutId id;
+        Key key;
+        Modifiers mods;
+        std::function<void()> action;
     };
     NodeId handler_node_at_or_above(NodeId node) const;
     NodeId parent_handler_node(NodeId node) const;
@@ -99,6 +115,8 @@ private:
     Platform* platform_ = nullptr;
     std::vector<Slot> slots_;  // by node index
     std::vector<Popup> popups_;
+    std::vector<Shortcut> shortcuts_;
+    ShortcutId next_shortcut_ = 1;
     NodeId hovered_{}, captured_{}, focused_{};
     float pointer_x_ = -1, pointer_y_ = -1;
     Cursor cursor_ = Cursor::arrow;

@@ -29,9 +29,13 @@ constexpr KeyNameEntry key_names[] = {
     {"insert", ui::Key::insert},     {"left", ui::Key::left},           {"right", ui::Key::right},
     {"up", ui::Key::up},             {"down", ui::Key::down},           {"home", ui::Key::home},
     {"end", ui::Key::end},           {"page_up", ui::Key::page_up},     {"page_down", ui::Key::page_down},
-    {"a", ui::Key::a},               {"c", ui::Key::c},                 {"v", ui::Key::v},
-    {"x", ui::Key::x},               {"y", ui::Key::y},                 {"z", ui::Key::z},
-    {"f2", ui::Key::f2},             {"f10", ui::Key::f10},
+    {"a", ui::Key::a}, {"b", ui::Key::b}, {"c", ui::Key::c}, {"d", ui::Key::d}, {"e", ui::Key::e}, {"f", ui::Key::f},
+    {"g", ui::Key::g}, {"h", ui::Key::h}, {"i", ui::Key::i}, {"j", ui::Key::j}, {"k", ui::Key::k}, {"l", ui::Key::l},
+    {"m", ui::Key::m}, {"n", ui::Key::n}, {"o", ui::Key::o}, {"p", ui::Key::p}, {"q", ui::Key::q}, {"r", ui::Key::r},
+    {"s", ui::Key::s}, {"t", ui::Key::t}, {"u", ui::Key::u}, {"v", ui::Key::v}, {"w", ui::Key::w}, {"x", ui::Key::x},
+    {"y", ui::Key::y}, {"z", ui::Key::z}, {"f1", ui::Key::f1}, {"f2", ui::Key::f2}, {"f3", ui::Key::f3}, {"f4", ui::Key::f4},
+    {"f5", ui::Key::f5}, {"f6", ui::Key::f6}, {"f7", ui::Key::f7}, {"f8", ui::Key::f8}, {"f9", ui::Key::f9}, {"f10", ui::Key::f10},
+    {"f11", ui::Key::f11}, {"f12", ui::Key::f12},
 };
 
 struct NamedPad {

@@ -14,16 +14,9 @@ using ui::Key;
 
 namespace {
 
+// ui::Key lists a..z and f1..f12 in order, as GLFW does.
 Key letter_key(char letter) {
-    switch (letter) {
-        case 'a': return Key::a;
-        case 'c': return Key::c;
-        case 'v': return Key::v;
-        case 'x': return Key::x;
-        case 'y': return Key::y;
-        case 'z': return Key::z;
-        default: return Key::unknown;
-    }
+    return static_cast<Key>(static_cast<int>(Key::a) + (letter - 'a'));
 }
 
 }  // namespace
@@ -53,16 +46,13 @@ Key key_from_glfw(int glfw_key, const char* layout_name) {
         case GLFW_KEY_END: return Key::end;
         case GLFW_KEY_PAGE_UP: return Key::page_up;
         case GLFW_KEY_PAGE_DOWN: return Key::page_down;
-        case GLFW_KEY_A: return Key::a;
-        case GLFW_KEY_C: return Key::c;
-        case GLFW_KEY_V: return Key::v;
-        case GLFW_KEY_X: return Key::x;
-        case GLFW_KEY_Y: return Key::y;
-        case GLFW_KEY_Z: return Key::z;
-        case GLFW_KEY_F2: return Key::f2;
-        case GLFW_KEY_F10: return Key::f10;
-        default: return Key::unknown;
+        default: break;
     }
+    if (glfw_key >= GLFW_KEY_A && glfw_key <= GLFW_KEY_Z) return letter_key(static_cast<char>('a' + (glfw_key - GLFW_KEY_A)));
+    if (glfw_key >= GLFW_KEY_F1 && glfw_key <= GLFW_KEY_F12) {
+        return static_cast<Key>(static_cast<int>(Key::f1) + (glfw_key - GLFW_KEY_F1));
+    }
+    return Key::unknown;
 }
 
 ui::Modifiers modifiers_from_glfw(int glfw_mods) {

@@ -1,5 +1,6 @@
 #include "widgets/menu_bar.hpp"
 
+#include "widgets/event_script.hpp"  // parse_key_chord: shortcut labels
 #include "widgets/popup.hpp"
 
 namespace lucid::widgets {
@@ -167,10 +168,24 @@ private:
 
 MenuBar::MenuBar(Context& ctx, ui::NodeId parent) : Widget(ctx, parent) {
     (void)tree().set_cross_align(node(), ui::CrossAlign::center);
+    if (auto id = context().input().add_shortcut(ui::Key::f10, ui::mod_none, [this] { toggle_from_keyboard(); })) {
+        shortcuts_.push_back(*id);
+    }
     apply_style();
 }
 
-MenuBar::~MenuBar() = default;
+MenuBar::~MenuBar() {
+    for (const ui::InputRouter::ShortcutId id : shortcuts_) context().input().remove_shortcut(id);
+}
+
+void MenuBar::toggle_from_keyboard() {
+    if (open_) {
+        close();
+    } else if (!menus_.empty()) {
+        switch_to(0);
+        menus_[0]->step(+1);
+    }
+}
 
 Status MenuBar::bad_menu(const char* what) const {
     return make_error(ErrorCode::invalid_argument, std::string("MenuBar::") + what + ": no such menu");
@@ -190,7 +205,14 @@ std::size_t MenuBar::add_menu(std::string_view title) {
 Result<std::size_t> MenuBar::add_item(std::size_t menu, std::string_view text, std::string_view shortcut,
                                       std::function<void()> on_activate) {
     if (menu >= menus_.size()) return bad_menu("add_item").error();
-    return menus_[menu]->add_entry(false, text, shortcut, std::move(on_activate));
+    const std::size_t item = menus_[menu]->add_entry(false, text, shortcut, std::move(on_activate));
+    if (const auto chord = shortcut.empty() ? std::nullopt : parse_key_chord(shortcut)) {
+        auto id = context().input().add_shortcut(chord->key, chord->mods, [this, menu, item] {
+            if (menus_[menu]->selectable(item)) activate(menu, item);
+        });
+        if (id) shortcuts_.push_back(*id);
+    }
+    return item;
 }
 
 Status MenuBar::add_separator(std::size_t menu) {

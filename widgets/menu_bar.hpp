@@ -2,10 +2,13 @@
 // items (text, an optional shortcut label, separators, on_activate) below it.
 // While a menu is open, moving the pointer over another title switches to
 // that menu; the pointer highlights items and releasing the button over one
-// activates it. Keys while a menu is open: Up/Down move the highlight (over
-// separators and disabled items), Enter/Space activate, Left/Right switch
-// menus, Escape (or a press outside) closes. Shortcut labels are text only:
-// the application binds the keys.
+// activates it. F10 opens the first menu with its first item highlighted
+// (and closes an open one). Keys while a menu is open: Up/Down move the
+// highlight (over separators and disabled items), Enter/Space activate,
+// Left/Right switch menus, Escape (or a press outside) closes. An item's
+// shortcut label that reads as a key chord ("Ctrl+Q", "Shift+F5", "F2") is
+// bound as a shortcut (InputRouter::add_shortcut) that activates the item
+// while it is enabled; any other label is text only.
 #pragma once
 
 #include <functional>
@@ -55,7 +58,10 @@ private:
     void menu_closed();
     Status bad_menu(const char* what) const;
 
+    void toggle_from_keyboard();
+
     std::vector<std::unique_ptr<Menu>> menus_;
+    std::vector<ui::InputRouter::ShortcutId> shortcuts_;  // F10 and the items' chords, removed with the bar
     std::optional<std::size_t> open_;
     std::optional<std::size_t> hovered_title_;
 };

@@ -177,10 +177,10 @@ void InspectorUi::build_menu(ui::NodeId root) {
     Parts& p = *parts_;
     p.menu = &ctx_.make<MenuBar>(root);
     const std::size_t file = p.menu->add_menu("File");
-    // No shortcut labels: ui::Key has no R or Q to bind them to.
-    (void)p.menu->add_item(file, "Reset properties", "", [this] { reset_properties(); });
+    // The labels are bound as shortcuts too (MenuBar::add_item).
+    (void)p.menu->add_item(file, "Reset properties", "Ctrl+R", [this] { reset_properties(); });
     (void)p.menu->add_separator(file);
-    (void)p.menu->add_item(file, "Quit", "", [this] { quit_ = true; });
+    (void)p.menu->add_item(file, "Quit", "Ctrl+Q", [this] { quit_ = true; });
     const std::size_t edit = p.menu->add_menu("Edit");
     (void)p.menu->add_item(edit, "Copy selected log line", "", [this] {
         if (const auto row = parts_->log->selected()) ctx_.platform().set_clipboard_text(log_line(*row));
