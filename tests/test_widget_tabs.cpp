@@ -147,6 +147,18 @@ TEST(Tabs, SwitchingRepaintsTheTitlesAndTheNewPageOnly) {
     EXPECT_FALSE(s.h.frame());
 }
 
+// A page taller than the Tabs gives way; the strip keeps its height.
+TEST(Tabs, AnOverflowingPageDoesNotSqueezeTheStrip) {
+    Scene s;
+    const float strip_height = s.h.box(s.tabs->strip()).height;
+    ASSERT_GT(strip_height, 0);
+    ASSERT_TRUE(s.h.ctx.tree().set_height(s.fillers[0], Size::px(2000)).ok());
+    s.h.frame();
+    EXPECT_EQ(s.h.box(s.tabs->strip()).height, strip_height);
+    EXPECT_LE(s.h.box(s.pages[0]).y + s.h.box(s.pages[0]).height,
+              s.h.box(s.tabs->node()).y + s.h.box(s.tabs->node()).height + 0.5f);
+}
+
 TEST(Tabs, BadIndicesAreRefused) {
     Scene s;
     auto bad = s.tabs->select(3);

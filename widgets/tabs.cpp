@@ -59,6 +59,10 @@ Tabs::Tabs(Context& ctx, ui::NodeId parent) : Widget(ctx, parent) {
     strip_ = std::make_unique<Strip>(ctx, *this);
     rule_ = add_node(node());
     pages_ = add_node(node());
+    // When the pages overflow, they give way (and scroll); the strip and its
+    // rule keep their height, or the tab titles would be squeezed.
+    (void)t.set_shrink(strip_->node(), 0);
+    (void)t.set_shrink(rule_, 0);
     (void)t.set_direction(pages_, ui::Direction::column);
     (void)t.set_cross_align(pages_, ui::CrossAlign::stretch);
     (void)t.set_grow(pages_, 1);
