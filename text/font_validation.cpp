@@ -62,14 +62,9 @@ struct Directory {
     std::uint32_t count = 0;
 
     std::optional<Bytes> find(std::string_view tag) const {
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const std::uint64_t rec = start + 16ull * i;
-            if (!file.tag_is(rec, tag)) continue;
-            const std::uint32_t offset = file.u32(rec + 8);
-            if (offset == 0) return std::nullopt;
-            return file.sub(offset, file.u32(rec + 12));
-        }
-        return std::nullopt;
+        const auto record = fontcheck::find_table_record(file, start, count, tag);
+        if (!record || record->offset == 0) return std::nullopt;
+        return file.sub(record->offset, record->length);
     }
 };
 

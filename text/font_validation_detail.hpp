@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -53,6 +54,22 @@ public:
 private:
     std::span<const std::uint8_t> data_;
 };
+
+// A record of an sfnt table directory: where its table lies in the file.
+struct TableRecord {
+    std::uint32_t offset = 0, length = 0;
+};
+// The first record with `tag` among the `count` records at `directory` (the
+// face offset + 12), as stbtt__find_table chooses; nullopt when there is none.
+// The caller has checked that the directory lies in the file.
+inline std::optional<TableRecord> find_table_record(Bytes file, std::uint64_t directory, std::uint32_t count,
+                                                    std::string_view tag) {
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const std::uint64_t rec = directory + 16ull * i;
+        if (file.tag_is(rec, tag)) return TableRecord{file.u32(rec + 8), file.u32(rec + 12)};
+    }
+    return std::nullopt;
+}
 
 // "font table 'hmtx' <problem>": every validation error names its table.
 Error table_error(std::string_view tag, std::string_view problem);

@@ -58,17 +58,12 @@ Result<std::optional<Bytes>> find_table(Bytes file, std::uint64_t face, std::str
     const std::uint32_t count = file.u16(face + 4);
     if (!file.has(face + 12, 16ull * count))
         return table_error(tag, "cannot be found: the table directory runs past the file");
-    for (std::uint32_t i = 0; i < count; ++i) {
-        const std::uint64_t rec = face + 12 + 16ull * i;
-        if (!file.tag_is(rec, tag)) continue;
-        const std::uint32_t offset = file.u32(rec + 8), length = file.u32(rec + 12);
-        if (offset == 0) return std::optional<Bytes>{};
-        if (!file.has(offset, length))
-            return table_error(tag, "at offset " + num(offset) + " with length " + num(length) +
-                                        " runs past the end of the file");
-        return std::optional<Bytes>{file.sub(offset, length)};
-    }
-    return std::optional<Bytes>{};
+    const auto record = fontcheck::find_table_record(file, face + 12, count, tag);
+    if (!record || record->offset == 0) return std::optional<Bytes>{};
+    if (!file.has(record->offset, record->length))
+        return table_error(tag, "at offset " + num(record->offset) + " with length " + num(record->length) +
+                                    " runs past the end of the file");
+    return std::optional<Bytes>{file.sub(record->offset, record->length)};
 }
 
 // A ValueRecord layout. HarfBuzz sizes a record by all 16 format bits and
