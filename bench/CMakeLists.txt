@@ -17,3 +17,7 @@ target_compile_definitions(bench_flatness PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJA
 add_executable(bench_ui bench_ui.cpp)
 target_link_libraries(bench_ui PRIVATE lucid::lucid benchmark::benchmark)
 target_compile_definitions(bench_ui PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+add_executable(bench_glyph_outline bench_glyph_outline.cpp)
+target_link_libraries(bench_glyph_outline PRIVATE lucid::text benchmark::benchmark)
+target_include_directories(bench_glyph_outline PRIVATE ${LUCID_STB_INCLUDE_DIR})
+target_compile_definitions(bench_glyph_outline PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")

@@ -135,3 +135,5 @@ lucid_test(test_inspector_exe test_inspector_exe.cpp ${PROJECT_SOURCE_DIR}/examp
 target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TARGET_FILE:lucid-inspector>"
   LUCID_INSPECTOR_TOUR="${PROJECT_SOURCE_DIR}/examples/inspector/tour.script")
 add_dependencies(test_inspector_exe lucid-inspector)
+lucid_test(test_glyph_outline test_glyph_outline.cpp)
+target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)

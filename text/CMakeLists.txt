@@ -11,6 +11,7 @@ add_library(lucid_text STATIC
   stb_truetype_impl.cpp
   lcd_filter.cpp
   glyph_raster.cpp
+  glyph_outline.cpp
   atlas_allocator.cpp
   glyph_atlas.cpp
   glyph_cache.cpp

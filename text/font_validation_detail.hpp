@@ -77,6 +77,17 @@ Error table_error(std::string_view tag, std::string_view problem);
 Error header_error(std::string_view problem);
 inline std::string num(std::uint64_t v) { return std::to_string(v); }
 
+// A simple glyph's points (numberOfContours > 0), decoded from its glyf slice
+// `g` as stbtt__GetGlyphShapeTT decodes them (coordinates as int16 running
+// sums). False when the data runs out or contour ends do not increase. The
+// vectors are reused between glyphs (font_validation_glyf.cpp).
+struct SimpleGlyphPoints {
+    std::vector<std::uint16_t> contour_ends;  // index of each contour's last point
+    std::vector<std::uint8_t> flags;          // bit 0: on the curve
+    std::vector<std::int16_t> xs, ys;
+};
+bool decode_simple_glyph(Bytes g, std::uint32_t contours, SimpleGlyphPoints& out);
+
 // glyf + loca (font_validation_glyf.cpp). Damaged glyphs are appended to bad_glyphs.
 Status check_glyf(Bytes loca, Bytes glyf, int index_to_loc_format, std::uint32_t num_glyphs,
                   std::vector<std::uint32_t>& bad_glyphs);

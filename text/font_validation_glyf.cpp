@@ -99,23 +99,22 @@ bool decode_axis(Bytes g, std::uint64_t& p, const std::vector<std::uint8_t>& fla
     return true;
 }
 
-// A simple glyph (numberOfContours > 0) inside its slice `g`.
-bool check_simple(Bytes g, std::uint32_t contours, std::vector<std::uint8_t>& flags, std::vector<std::int16_t>& xs,
-                  std::vector<std::int16_t>& ys, Glyph& out) {
-    flags.clear();  // the caller counts flags.size() as this glyph's points
-    if (!g.has(10, 2ull * contours + 2)) return false;
-    std::uint32_t last_end = 0, prev_end = 0;
+}  // namespace
+
+bool decode_simple_glyph(Bytes g, std::uint32_t contours, SimpleGlyphPoints& out) {
+    out.flags.clear();
+    out.contour_ends.clear();
+    if (contours == 0 || !g.has(10, 2ull * contours + 2)) return false;
     for (std::uint32_t i = 0; i < contours; ++i) {
-        const std::uint32_t end = g.u16(10 + 2ull * i);
-        if (i > 0 && end <= last_end) return false;  // endPtsOfContours must increase
-        prev_end = last_end;
-        last_end = end;
+        const std::uint16_t end = g.u16(10 + 2ull * i);
+        if (i > 0 && end <= out.contour_ends.back()) return false;  // endPtsOfContours must increase
+        out.contour_ends.push_back(end);
     }
-    const std::uint32_t points = last_end + 1;
+    const std::uint32_t points = std::uint32_t{out.contour_ends.back()} + 1;
     std::uint64_t p = 12 + 2ull * contours + g.u16(10 + 2ull * contours);  // past the instructions
     if (p > g.size()) return false;
 
-    flags.assign(points, 0);
+    out.flags.assign(points, 0);
     std::uint8_t flag = 0;
     std::uint32_t repeat = 0;
     for (std::uint32_t i = 0; i < points; ++i) {
@@ -129,14 +128,24 @@ bool check_simple(Bytes g, std::uint32_t contours, std::vector<std::uint8_t>& fl
         } else {
             --repeat;
         }
-        flags[i] = flag;
+        out.flags[i] = flag;
     }
-    if (!decode_axis(g, p, flags, 0x02, 0x10, xs) || !decode_axis(g, p, flags, 0x04, 0x20, ys)) return false;
+    return decode_axis(g, p, out.flags, 0x02, 0x10, out.xs) && decode_axis(g, p, out.flags, 0x04, 0x20, out.ys);
+}
 
+namespace {
+
+// A simple glyph (numberOfContours > 0) inside its slice `g`.
+bool check_simple(Bytes g, std::uint32_t contours, SimpleGlyphPoints& pts, Glyph& out) {
+    // The caller counts pts.flags.size() as this glyph's points, decoded or not.
+    if (!decode_simple_glyph(g, contours, pts)) return false;
+    const std::vector<std::uint8_t>& flags = pts.flags;
+    const std::uint32_t points = static_cast<std::uint32_t>(flags.size());
     // A contour starting off-curve makes stb look at the next point; for a
     // final one-point contour that is one past its vertex buffer.
-    const std::uint32_t last_start = contours == 1 ? 0 : prev_end + 1;
+    const std::uint32_t last_start = contours == 1 ? 0 : std::uint32_t{pts.contour_ends[contours - 2]} + 1;
     if (last_start == points - 1 && !(flags[points - 1] & kOnCurve)) return false;
+    const std::vector<std::int16_t>&xs = pts.xs, &ys = pts.ys;
 
     out.vertices = points + 2ull * contours;  // stb's own allocation bound
     out.work = out.vertices;
@@ -253,8 +262,7 @@ Status check_glyf(Bytes loca, Bytes glyf, int index_to_loc_format, std::uint32_t
 
     std::vector<Glyph> glyphs(num_glyphs);
     std::uint64_t points = 0;
-    std::vector<std::uint8_t> flags;
-    std::vector<std::int16_t> xs, ys;
+    SimpleGlyphPoints pts;
     for (std::uint32_t i = 0; i < num_glyphs; ++i) {
         Glyph& g = glyphs[i];
         const std::uint64_t begin = offset(i), end = offset(i + 1);
@@ -270,8 +278,8 @@ Status check_glyf(Bytes loca, Bytes glyf, int index_to_loc_format, std::uint32_t
         }
         const std::int16_t contours = slice.s16(0);
         if (contours > 0) {
-            g.bad = !check_simple(slice, static_cast<std::uint32_t>(contours), flags, xs, ys, g);
-            if ((points += flags.size()) > kMaxFontPoints)
+            g.bad = !check_simple(slice, static_cast<std::uint32_t>(contours), pts, g);
+            if ((points += pts.flags.size()) > kMaxFontPoints)
                 return table_error("glyf", "has more than " + num(kMaxFontPoints) + " points in all");
         } else if (contours < 0) {  // stb treats any negative count as composite
             if (!parse_composite(slice, num_glyphs, g.components)) {

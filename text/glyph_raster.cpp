@@ -4,8 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include <stb/stb_truetype.h>
+
+#include "text/glyph_outline.hpp"
 
 namespace lucid {
 
@@ -76,17 +79,30 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     GlyphBitmap out;
     if (font.glyph_is_damaged(glyph)) return out;  // skipped: drawn as empty
 
+    // The outline in half font units with its implied points exact
+    // (text/glyph_outline.hpp), rasterized at half the scale; stb's own for
+    // what that does not handle.
     const stbtt_fontinfo& info = font.stb_info();
-    stbtt_vertex* raw = nullptr;
-    const int count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &raw);
-    std::unique_ptr<stbtt_vertex, ShapeDeleter> shape(raw, ShapeDeleter{&info});
-    if (count <= 0 || !raw) return out;
+    std::optional<std::vector<stbtt_vertex>> exact = half_unit_outline(font, glyph);
+    std::unique_ptr<stbtt_vertex, ShapeDeleter> shape(nullptr, ShapeDeleter{&info});
+    stbtt_vertex* vertices = nullptr;
+    int count = 0;
+    double unit = 1.0;  // font units per vertex unit
+    if (exact) {
+        vertices = exact->data();
+        count = static_cast<int>(exact->size());
+        unit = 0.5;
+    } else {
+        count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &vertices);
+        shape.reset(vertices);
+    }
+    if (count <= 0 || !vertices) return out;
 
     const bool lcd = settings.mode != RasterMode::pixel;
     const int samples_per_px = lcd ? 3 : 1;
-    const double scale = font.scale_for_size(size_px);
+    const double scale = font.scale_for_size(size_px) * unit;  // per vertex unit
     const double scale_x = scale * samples_per_px;
-    const Bounds b = shape_bounds(raw, count);
+    const Bounds b = shape_bounds(vertices, count);
     // In raster samples, and as the float stb adds to every vertex.
     const float shift_x = static_cast<float>(offset_px * samples_per_px);
 
@@ -109,7 +125,7 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     stbtt__bitmap target{raster_w, out.height, raster_w, coverage.data()};
     // stb divides the flatness by its smaller scale (the vertical one), so
     // passing it in pixels of that scale gives the same distance in pixels.
-    stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), raw, count,
+    stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), vertices, count,
                     static_cast<float>(scale_x), static_cast<float>(scale), shift_x, 0.0f,
                     out.left * samples_per_px, out.top, 1, info.userdata);
 

@@ -7,10 +7,10 @@
 // 2. Error of the raster alone: rasterize_glyph's bitmap against the exact
 //    coverage of the same glyph at the bitmap's own origin (shift 0), per
 //    subpixel: no shift, no blend, so what is left is flattening,
-//    stb_truetype's float rasterizer, its outline rounding and 8-bit
-//    quantization. A third reference, the exact outline with its implied
-//    on-curve points rounded the way stbtt_GetGlyphShape rounds them
-//    ((a + b) >> 1 in font units), separates that rounding from flattening.
+//    stb_truetype's float rasterizer and 8-bit quantization. A third
+//    reference, the exact outline with its implied on-curve points rounded
+//    the way stbtt_GetGlyphShape rounds them ((a + b) >> 1 in font units),
+//    measures what Lucid's half-unit outlines (text/glyph_outline.hpp) avoid.
 // 3. Cost: raster + LCD filter per glyph, the median of repetitions, as a
 //    ratio to stb's 0.35 px timed alongside; and line pieces per glyph after
 //    stb's flattening, a count that machine load cannot blur.
@@ -429,8 +429,9 @@ Section trade_section(const Plan& plan, const std::vector<CorpusFont>& fonts, co
         std::to_string(raster.glyphs) +
         " glyph bitmaps (printable ASCII of the same fonts and sizes), per subpixel, over samples where the "
         "reference or the bitmap is non-zero. 'unfiltered': the 3x coverage (`RasterMode::lcd_unfiltered`) "
-        "against the exact outline's coverage, and against the outline with stb's implied-point rounding "
-        "(which isolates flattening); 'filtered': the LCD-filtered bitmap against the exact coverage filtered "
+        "against the exact outline's coverage, and against the outline as `stbtt_GetGlyphShape` rounds it "
+        "(what rasterizing stb's own vertices would approach; Lucid rasterizes exact half-unit outlines, so it "
+        "is further from that one); 'filtered': the LCD-filtered bitmap against the exact coverage filtered "
         "in double.\n\n"
         "**Cost**: raster + LCD filter (`rasterize_glyph`) of printable ASCII of " +
         fonts[0].name() + " and " + fonts[std::min<std::size_t>(1, fonts.size() - 1)].name() + " (" +
@@ -481,7 +482,7 @@ Section trade_section(const Plan& plan, const std::vector<CorpusFont>& fonts, co
 
     Table rasters;
     rasters.caption = "The raster alone (8-bit levels per subpixel):";
-    rasters.header = {"flatness px", "unfiltered mean", "max", "PSNR", "vs rounded outline: mean", "max",
+    rasters.header = {"flatness px", "unfiltered mean", "max", "PSNR", "vs stb's rounded outline: mean", "max",
                       "filtered mean", "max", "filtered max diff vs " + flatness_name(finest_flatness_px)};
     for (double f : plan.flatness) {
         const Pool &u = raster.unfiltered.at(f), &r = raster.unfiltered_rounded.at(f), &l = raster.filtered.at(f);
@@ -545,9 +546,12 @@ Section trade_section(const Plan& plan, const std::vector<CorpusFont>& fonts, co
                     " px. The cost is paid on glyph-cache misses only: a new " + fixed(alphabet, 0) + "-glyph alphabet at " +
                     fixed(alphabet_size, 0) + " px takes about " + fixed(alphabet_default, 2) + " ms instead of " +
                     fixed(alphabet_stb, 2) +
-                    " ms. Below the default the raster's worst error is set by stb's outline rounding (next "
-                    "section), not by flattening. The flatness is a setting (`RasterSettings::curve_flatness_px`, "
-                    "`lucid-render --flatness`).";
+                    " ms. Finer values still lower the raster's own worst error (" +
+                    fixed(raster.unfiltered.at(default_px).worst, 1) + " levels per subpixel at the default, " +
+                    fixed(raster.unfiltered.at(finest_flatness_px).worst, 1) + " at " +
+                    flatness_name(finest_flatness_px) +
+                    " px), but not the drawn text's: the shader's shift sets that (next section). The flatness is "
+                    "a setting (`RasterSettings::curve_flatness_px`, `lucid-render --flatness`).";
     s.defaults.push_back({"curve flatness (`RasterSettings::curve_flatness_px`)", flatness_name(default_px) + " px",
                           "GL mean " + fixed(gl.summary.at(default_px).mean(), 2) + " levels (stb's 0.35 px: " +
                               fixed(gl.summary.at(stb_default_flatness_px).mean(), 2) + ")",
@@ -570,28 +574,34 @@ Section remaining_error_section(const Plan& plan, const RasterResults& raster, c
         mean_lo = std::min(mean_lo, p.mean());
         mean_hi = std::max(mean_hi, p.mean());
     }
+    const auto at_default = raster.unfiltered.find(RasterSettings{}.curve_flatness_px);
+    const Pool default_raster = at_default != raster.unfiltered.end() ? at_default->second : Pool{};
     const double share =
         sans.implied ? 100.0 * static_cast<double>(sans.rounded) / static_cast<double>(sans.implied) : 0.0;
     s.body =
         "1. **The shader's shift.** Linear interpolation between neighbouring *filtered* subpixels is a "
         "resampling, not a re-rasterization at the exact position, so its error depends on the pen's fraction "
         "(the pen-offset table above). This is the price of one atlas entry per glyph and size.\n"
-        "2. **stb_truetype's outline decoding.** It computes implied on-curve points as `(a+b)>>1` in font units, "
-        "dropping half a unit whenever `a+b` is odd (" +
-        std::to_string(sans.rounded) + " of " + std::to_string(sans.implied) + " implied points, " +
-        fixed(share, 0) + " %, in " + sans_name +
-        "). Against the exact outline, with the same exact rasterizer, that alone is up to " + rounding_max +
-        " levels at " + rounding_sizes + " px (mean " + fixed(mean_lo, 3) + " to " + fixed(mean_hi, 3) +
-        ").\n"
+        "2. **stb_truetype's rasterizer**, in float, and the flattening (the flatness table above): at the "
+        "default the raster alone is " +
+        fixed(default_raster.mean(), 3) + " levels per subpixel from exact on average, at most " +
+        fixed(default_raster.worst, 1) + ".\n"
         "3. **Overlapping glyphs** are blended twice where the reference covers their union once (kerned pairs "
         "such as \"AV\").\n"
         "4. **8-bit coverage** in the atlas and 8-bit blending: the exact coverage rounded to 8 bits is " +
         fixed(raster.quantization_floor.mean(), 3) + " levels from exact on average (at most " +
         fixed(raster.quantization_floor.worst, 2) + ").";
     s.conclusion =
-        "Known and not yet fixed: the outline rounding (2.) could be removed by building stb's vertices in half "
-        "font units from the raw `glyf` points (twice the coordinates, half the scale); stb's 16-bit vertices "
-        "lose the half unit before anything later can restore it.";
+        "**Fixed: stb_truetype's outline decoding.** `stbtt_GetGlyphShape` computes implied on-curve points as "
+        "`(a+b)>>1` in font units, dropping half a unit whenever `a+b` is odd (" +
+        std::to_string(sans.rounded) + " of " + std::to_string(sans.implied) + " implied points, " +
+        fixed(share, 0) + " %, in " + sans_name +
+        "). Against the exact outline, with the same exact rasterizer, that alone costs up to " + rounding_max +
+        " levels at " + rounding_sizes + " px (mean " + fixed(mean_lo, 3) + " to " + fixed(mean_hi, 3) +
+        "). Lucid gives stb's rasterizer the same vertex list in half font units with those points exact "
+        "(`text/glyph_outline.hpp`, half the scale; `tests/test_glyph_outline.cpp` checks every glyph of five "
+        "fonts against the exact reader). Left to stb, in whole units: composites with scaled or rotated "
+        "components, and CFF outlines (none in this corpus).";
     return s;
 }
 
