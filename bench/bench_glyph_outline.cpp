@@ -7,6 +7,7 @@
 //   bench_glyph_outline --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -44,10 +45,10 @@ const Mix& mix() {
     return m;
 }
 
+// items_per_second: glyphs per second (1e9 / that: ns per glyph).
 void per_glyph(benchmark::State& state) {
-    state.counters["ns_per_glyph"] = benchmark::Counter(
-        static_cast<double>(state.iterations() * mix().glyphs.size()),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mix().glyphs.size()));
+    state.counters["glyphs"] = static_cast<double>(mix().glyphs.size());
 }
 
 void BM_OutlineStb(benchmark::State& state) {
