@@ -8,6 +8,7 @@ add_library(lucid_ui STATIC
   hit_test.cpp
   input_router.cpp
   theme.cpp
-  click_counter.cpp)
+  click_counter.cpp
+  key_chord.cpp)
 add_library(lucid::ui ALIAS lucid_ui)
 target_link_libraries(lucid_ui PUBLIC lucid_gfx)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "text/utf8.hpp"
+#include "ui/key_chord.hpp"
 
 namespace lucid::widgets {
 
@@ -18,25 +19,6 @@ constexpr std::uint64_t max_frame = 1'000'000;
 constexpr int max_drag_steps = 1000;
 constexpr float max_viewport_side = 16384;
 constexpr float max_content_scale = 8;
-
-struct KeyNameEntry {
-    std::string_view name;
-    ui::Key key;
-};
-constexpr KeyNameEntry key_names[] = {
-    {"tab", ui::Key::tab},           {"enter", ui::Key::enter},         {"escape", ui::Key::escape},
-    {"space", ui::Key::space},       {"backspace", ui::Key::backspace}, {"delete", ui::Key::delete_key},
-    {"insert", ui::Key::insert},     {"left", ui::Key::left},           {"right", ui::Key::right},
-    {"up", ui::Key::up},             {"down", ui::Key::down},           {"home", ui::Key::home},
-    {"end", ui::Key::end},           {"page_up", ui::Key::page_up},     {"page_down", ui::Key::page_down},
-    {"a", ui::Key::a}, {"b", ui::Key::b}, {"c", ui::Key::c}, {"d", ui::Key::d}, {"e", ui::Key::e}, {"f", ui::Key::f},
-    {"g", ui::Key::g}, {"h", ui::Key::h}, {"i", ui::Key::i}, {"j", ui::Key::j}, {"k", ui::Key::k}, {"l", ui::Key::l},
-    {"m", ui::Key::m}, {"n", ui::Key::n}, {"o", ui::Key::o}, {"p", ui::Key::p}, {"q", ui::Key::q}, {"r", ui::Key::r},
-    {"s", ui::Key::s}, {"t", ui::Key::t}, {"u", ui::Key::u}, {"v", ui::Key::v}, {"w", ui::Key::w}, {"x", ui::Key::x},
-    {"y", ui::Key::y}, {"z", ui::Key::z}, {"f1", ui::Key::f1}, {"f2", ui::Key::f2}, {"f3", ui::Key::f3}, {"f4", ui::Key::f4},
-    {"f5", ui::Key::f5}, {"f6", ui::Key::f6}, {"f7", ui::Key::f7}, {"f8", ui::Key::f8}, {"f9", ui::Key::f9}, {"f10", ui::Key::f10},
-    {"f11", ui::Key::f11}, {"f12", ui::Key::f12},
-};
 
 struct NamedPad {
     std::string_view name;
@@ -252,41 +234,12 @@ std::optional<ui::PointerButton> button_from_name(std::string_view name) {
     return std::nullopt;
 }
 
-std::optional<ui::Modifiers> modifier_from_name(std::string_view name) {
-    if (name == "ctrl" || name == "control") return ui::mod_control;
-    if (name == "shift") return ui::mod_shift;
-    if (name == "alt") return ui::mod_alt;
-    if (name == "super") return ui::mod_super;
-    return std::nullopt;
-}
-
-// "shift+ctrl": only modifiers.
-std::optional<ui::Modifiers> parse_modifiers(std::string_view text) {
-    ui::Modifiers mods = ui::mod_none;
-    while (!text.empty()) {
-        const std::size_t plus = text.find('+');
-        const auto m = modifier_from_name(text.substr(0, plus));
-        if (!m) return std::nullopt;
-        mods |= *m;
-        if (plus == std::string_view::npos) break;
-        text.remove_prefix(plus + 1);
-        if (text.empty()) return std::nullopt;  // a trailing '+'
-    }
-    return mods;
-}
-
-std::string key_list() {
-    std::string s;
-    for (const auto& k : key_names) s += (s.empty() ? "" : ", ") + std::string(k.name);
-    return s;
-}
-
 // Pointer commands end with an optional button and modifiers, in any order.
 Status pointer_options(LineParser& p, ScriptAction& a, std::string_view command) {
     while (!p.at_end()) {
         const std::string w = lower(p.take().text);
         if (auto b = button_from_name(w)) a.button = *b;
-        else if (auto m = parse_modifiers(w)) a.mods |= *m;
+        else if (auto m = ui::parse_modifiers(w)) a.mods |= *m;
         else {
             return p.error("'" + w + "' after " + std::string(command) +
                            " is neither a button (left, right, middle) nor modifiers (ctrl, shift, alt, super, joined by '+')");
@@ -345,7 +298,7 @@ Status parse_command(LineParser& p, ScriptCommand command, std::string_view name
             const auto chord = parse_key_chord(*chord_text);
             if (!chord) {
                 return p.error("unknown key '" + *chord_text + "' (modifiers ctrl, shift, alt, super joined by '+' to one of: " +
-                               key_list() + ")");
+                               ui::key_name_list() + ")");
             }
             a.key = chord->key;
             a.mods = chord->mods;
@@ -410,33 +363,6 @@ Status parse_command(LineParser& p, ScriptCommand command, std::string_view name
 }
 
 }  // namespace
-
-std::optional<KeyChord> parse_key_chord(std::string_view text) {
-    const std::string s = lower(text);
-    const std::size_t last_plus = s.rfind('+');
-    KeyChord chord;
-    std::string_view key_part = s;
-    if (last_plus != std::string::npos) {
-        const auto mods = parse_modifiers(std::string_view(s).substr(0, last_plus));
-        if (!mods || last_plus == 0) return std::nullopt;
-        chord.mods = *mods;
-        key_part = std::string_view(s).substr(last_plus + 1);
-    }
-    for (const KeyNameEntry& k : key_names) {
-        if (k.name == key_part) {
-            chord.key = k.key;
-            return chord;
-        }
-    }
-    return std::nullopt;
-}
-
-std::string_view key_name(ui::Key key) {
-    for (const KeyNameEntry& k : key_names) {
-        if (k.key == key) return k.name;
-    }
-    return "unknown";
-}
 
 Result<EventScript> parse_event_script(std::string_view text, std::string_view source) {
     EventScript script;

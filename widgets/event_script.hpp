@@ -16,6 +16,7 @@
 #include "text/error.hpp"
 #include "ui/click_counter.hpp"
 #include "ui/event.hpp"
+#include "ui/key_chord.hpp"
 #include "ui/node_tree.hpp"
 
 namespace lucid::widgets {
@@ -60,13 +61,10 @@ struct EventScript {
 Result<EventScript> parse_event_script(std::string_view text, std::string_view source = "script");
 Result<EventScript> load_event_script(const std::string& path);
 
-// "ctrl+shift+z" -> Key::z with control and shift; nullopt when malformed.
-struct KeyChord {
-    ui::Key key = ui::Key::unknown;
-    ui::Modifiers mods = ui::mod_none;
-};
-std::optional<KeyChord> parse_key_chord(std::string_view text);
-std::string_view key_name(ui::Key key);  // "page_down"; "unknown" for Key::unknown
+// Key chords ("ctrl+shift+z") are ui/key_chord.hpp's.
+using ui::KeyChord;
+using ui::key_name;
+using ui::parse_key_chord;
 
 // The box of a named target in the last frame (absolute, logical units).
 using TargetLookup = std::function<std::optional<ui::NodeRect>(std::string_view name)>;

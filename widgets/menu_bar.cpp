@@ -1,6 +1,6 @@
 #include "widgets/menu_bar.hpp"
 
-#include "widgets/event_script.hpp"  // parse_key_chord: shortcut labels
+#include "ui/key_chord.hpp"  // shortcut labels
 #include "widgets/popup.hpp"
 
 namespace lucid::widgets {
@@ -206,7 +206,7 @@ Result<std::size_t> MenuBar::add_item(std::size_t menu, std::string_view text, s
                                       std::function<void()> on_activate) {
     if (menu >= menus_.size()) return bad_menu("add_item").error();
     const std::size_t item = menus_[menu]->add_entry(false, text, shortcut, std::move(on_activate));
-    if (const auto chord = shortcut.empty() ? std::nullopt : parse_key_chord(shortcut)) {
+    if (const auto chord = shortcut.empty() ? std::nullopt : ui::parse_key_chord(shortcut)) {
         auto id = context().input().add_shortcut(chord->key, chord->mods, [this, menu, item] {
             if (menus_[menu]->selectable(item)) activate(menu, item);
         });
