@@ -16,9 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "reference/exact_coverage.hpp"
 #include "reference/exact_outline.hpp"
 #include "support/test_fonts.hpp"
 #include "text/glyph_outline.hpp"
+#include "text/glyph_raster.hpp"
 
 using namespace lucid;
 
@@ -117,4 +119,46 @@ TEST(GlyphOutline, CffOutlinesAreLeftToStb) {
     if (!std::filesystem::exists(path)) GTEST_SKIP() << "install fonts-urw-base35 for a CFF font";
     const Font font = test::load_font(path);
     EXPECT_FALSE(half_unit_outline(font, font.glyph_for(U'O')));
+}
+
+// The raster that the exact outline buys: printable ASCII of DejaVu Sans at
+// 48 px, 3x coverage without the filter, against the exact outline's
+// coverage per subpixel. With half units what is left is stb's float
+// rasterizer and flattening at 0.001 px: measured at most 0.97 levels, mean
+// 0.07 (llvmpipe machine, any CPU gives the same). Rasterizing stb's own
+// whole-unit vertices instead: at most 10.75.
+TEST(GlyphOutline, TheRasterIsWithinALevelOfTheExactOutline) {
+    const Font font = test::load_font(test::dejavu_sans());
+    const std::vector<std::uint8_t> bytes = read_file(test::dejavu_sans());
+    auto reference = reference::ReferenceFont::open(bytes, 0);
+    ASSERT_TRUE(reference);
+    constexpr double size = 48;
+    const RasterSettings settings{RasterMode::lcd_unfiltered, 0.001};
+    double worst = 0, sum = 0;
+    std::size_t samples = 0;
+    for (char32_t c = U'!'; c <= U'~'; ++c) {
+        const GlyphId glyph = font.glyph_for(c);
+        auto bitmap = rasterize_glyph(font, glyph, size, settings);
+        ASSERT_TRUE(bitmap) << bitmap.error().message;
+        const auto outline = reference->outline(static_cast<int>(glyph));
+        ASSERT_TRUE(outline);
+        const reference::Placement at{size / reference->units_per_em(), -static_cast<double>(bitmap->left),
+                                      -static_cast<double>(bitmap->top)};
+        const reference::CoverageGrid exact = reference::rasterize_nonzero(
+            reference::flatten_outline(*outline, at), 3 * bitmap->width, bitmap->height, 1.0 / 3.0, 1.0);
+        ASSERT_EQ(exact.coverage.size(), bitmap->rgb.size());
+        for (std::size_t i = 0; i < exact.coverage.size(); ++i) {
+            const double e = std::clamp(exact.coverage[i], 0.0, 1.0) * 255.0;
+            if (e < 1e-6 && bitmap->rgb[i] == 0) continue;
+            const double d = std::abs(e - bitmap->rgb[i]);
+            worst = std::max(worst, d);
+            sum += d;
+            ++samples;
+        }
+    }
+    ASSERT_GT(samples, 10000u);
+    RecordProperty("worst_levels", std::to_string(worst));
+    RecordProperty("mean_levels", std::to_string(sum / static_cast<double>(samples)));
+    EXPECT_LE(worst, 2.0);
+    EXPECT_LE(sum / static_cast<double>(samples), 0.15);
 }
