@@ -125,7 +125,7 @@ TEST(GlyphOutline, CffOutlinesAreLeftToStb) {
 // 48 px, 3x coverage without the filter, against the exact outline's
 // coverage per subpixel. With half units what is left is stb's float
 // rasterizer and flattening at 0.001 px: measured at most 0.97 levels, mean
-// 0.07 (llvmpipe machine, any CPU gives the same). Rasterizing stb's own
+// 0.07 (CPU code: no GL involved). Rasterizing stb's own
 // whole-unit vertices instead: at most 10.75.
 TEST(GlyphOutline, TheRasterIsWithinALevelOfTheExactOutline) {
     const Font font = test::load_font(test::dejavu_sans());
