@@ -137,10 +137,9 @@ TEST(Tabs, SwitchingRepaintsTheTitlesAndTheNewPageOnly) {
     ASSERT_TRUE(s.tabs->select(1));
     s.h.frame();
     // The new page and its filler appear; the two titles and underlines that
-    // changed repaint. (Re-laying the pages also repaints a few stretched
-    // boxes whose size the layout pass changes and restores.)
-    EXPECT_GE(s.h.ctx.ui().stats().paint_calls, 6u);
-    EXPECT_LE(s.h.ctx.ui().stats().paint_calls, 10u);
+    // changed repaint, and nothing else: boxes that the layout pass measures
+    // loose and then restores to their old size are not repainted.
+    EXPECT_EQ(s.h.ctx.ui().stats().paint_calls, 6u);
     EXPECT_EQ(t.get(s.tabs->tab_node(2))->paint_count, log_title);
     EXPECT_EQ(t.get(kids[0])->paint_count, log_text);
     EXPECT_EQ(t.get(s.fillers[0])->paint_count, old_filler);

@@ -39,8 +39,22 @@ Constraints read_by(const LayoutStyle& s, Constraints c) {
 
 class Layouter {
 public:
-    Layouter(NodeTree& tree, std::span<FontFallback* const> fonts, LayoutStats& stats, std::vector<Line>& lines)
-        : tree_(tree), fonts_(fonts), stats_(stats), lines_(lines) {}
+    Layouter(NodeTree& tree, std::span<FontFallback* const> fonts, LayoutStats& stats, std::vector<Line>& lines,
+             LayoutTouches& touches)
+        : tree_(tree), fonts_(fonts), stats_(stats), lines_(lines), touches_(touches) {
+        touches_.begin(tree.nodes().size());
+    }
+
+    // A parent measures some children loose and then at their final size,
+    // so a box may change during the pass and end where it was: what needs
+    // paint is decided once the pass is over, from where each box began.
+    void mark_what_changed() {
+        for (const LayoutTouches::Touch& t : touches_.list) {
+            const NodeRect now = node(t.node).rect;
+            if (now.x != t.before.x || now.y != t.before.y) tree_.mark_paint_subtree(t.node);  // all below moved
+            else if (now.width != t.before.width || now.height != t.before.height) tree_.mark_paint(t.node);
+        }
+    }
 
     // Runs perform() unless the node is clean and asked the same as last time.
     Status layout_node(std::uint32_t i, const Constraints& asked) {
@@ -49,11 +63,11 @@ public:
         if (!n.needs_layout && n.has_constraints && n.constraints == c) return Ok{};
         n.constraints = c;
         n.has_constraints = true;
-        const float old_w = n.rect.width, old_h = n.rect.height;
+        touches_.remember(i, n.rect);
         if (auto ok = perform(i, c); !ok) return ok;
         Node& m = node(i);
         m.needs_layout = false;
-        if (m.rect.width != old_w || m.rect.height != old_h || !m.text.empty()) tree_.mark_paint(i);
+        if (!m.text.empty()) tree_.mark_paint(i);  // its lines may differ at the same size
         return Ok{};
     }
 
@@ -63,9 +77,9 @@ private:
     void place(std::uint32_t i, float x, float y) {
         Node& n = node(i);
         if (n.rect.x == x && n.rect.y == y) return;
+        touches_.remember(i, n.rect);
         n.rect.x = x;
         n.rect.y = y;
-        tree_.mark_paint_subtree(i);  // every absolute position below moved
     }
 
     Status perform(std::uint32_t i, const Constraints& c) {
@@ -297,6 +311,7 @@ private:
     std::span<FontFallback* const> fonts_;
     LayoutStats& stats_;
     std::vector<Line>& lines_;  // a stack: each perform() pops what it pushed
+    LayoutTouches& touches_;
 };
 
 std::uint32_t depth(std::span<const Node> nodes, std::uint32_t i) {
@@ -328,7 +343,7 @@ Status LayoutPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, flo
     // Shallowest first: a deeper boundary inside a relaid one is then clean.
     std::sort(roots.begin(), roots.end(),
               [&](std::uint32_t a, std::uint32_t b) { return depth(nodes, a) < depth(nodes, b); });
-    Layouter layouter(tree, fonts, stats, lines_);
+    Layouter layouter(tree, fonts, stats, lines_, touches_);
     Status result = Ok{};
     for (std::uint32_t i : roots) {
         Node& n = tree.nodes()[i];
@@ -337,6 +352,7 @@ Status LayoutPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, flo
         else if (n.has_constraints) result = layouter.layout_node(i, n.constraints);
         if (!result) break;
     }
+    layouter.mark_what_changed();
     roots.clear();
     return result;
 }

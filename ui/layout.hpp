@@ -29,8 +29,10 @@
 //    (Node::layout_count counts the runs).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "text/font_fallback.hpp"
 #include "ui/node_tree.hpp"
@@ -47,6 +49,32 @@ struct LayoutLine {
     std::uint32_t count = 0;
     float used = 0;   // natural main size, margins and gaps included
     float cross = 0;
+};
+
+// The boxes one pass changed, each with its rect when the pass first
+// touched it (LayoutPass decides their repaint from that at the end).
+struct LayoutTouches {
+    struct Touch {
+        std::uint32_t node;
+        NodeRect before;
+    };
+    std::vector<Touch> list;
+    std::vector<std::uint32_t> stamp;  // by node: the pass that last touched it
+    std::uint32_t pass = 0;
+
+    void begin(std::size_t nodes) {
+        list.clear();
+        if (stamp.size() < nodes) stamp.resize(nodes, 0);
+        if (++pass == 0) {  // wrapped: forget every stamp
+            std::fill(stamp.begin(), stamp.end(), 0);
+            pass = 1;
+        }
+    }
+    void remember(std::uint32_t node, NodeRect before) {
+        if (stamp[node] == pass) return;
+        stamp[node] = pass;
+        list.push_back({node, before});
+    }
 };
 
 class LayoutPass {
@@ -66,6 +94,7 @@ public:
 
 private:
     std::vector<LayoutLine> lines_;  // reused: no allocation in the steady state
+    LayoutTouches touches_;          // likewise
 };
 
 }  // namespace lucid::ui
