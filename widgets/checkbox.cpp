@@ -20,15 +20,8 @@ float box_side(const ui::Theme& th) { return std::round(th.control_height * 2 / 
 }  // namespace
 
 Checkbox::Checkbox(Context& ctx, ui::NodeId parent, std::string_view text, bool checked)
-    : Clickable(ctx, parent), checked_(checked) {
-    ui::NodeTree& t = tree();
-    (void)t.set_cross_align(node(), ui::CrossAlign::center);
-    box_ = add_node(node());
-    for (ui::NodeId& dot : mark_) dot = add_node(box_);
-    label_ = add_node(node());
-    ui::TextOptions options;
-    options.wrap = false;
-    (void)t.set_text_options(label_, options);
+    : LabeledControl(ctx, parent), checked_(checked) {
+    for (ui::NodeId& dot : mark_) dot = add_node(indicator());
     set_text(text);
     apply_style();
 }
@@ -39,8 +32,6 @@ void Checkbox::set_checked(bool checked) {
     apply_style();
 }
 
-void Checkbox::set_text(std::string_view text) { (void)tree().set_text(label_, text); }
-
 void Checkbox::activate() {
     set_checked(!checked_);
     if (on_change) on_change(checked_);
@@ -50,13 +41,12 @@ void Checkbox::apply_style() {
     const ui::Theme& th = theme();
     ui::NodeTree& t = tree();
     using R = ui::ColorRole;
-    (void)t.set_gap(node(), th.gap);
-    (void)t.set_min_size(node(), 0, th.control_height);
+    style_row_and_label();
 
     const float side = box_side(th);
-    (void)t.set_width(box_, ui::Size::px(side));
-    (void)t.set_height(box_, ui::Size::px(side));
-    style_control_box(box_, checked_ && enabled());
+    (void)t.set_width(indicator(), ui::Size::px(side));
+    (void)t.set_height(indicator(), ui::Size::px(side));
+    style_control_box(indicator(), checked_ && enabled());
 
     const float dot = side * mark_stroke;
     const Rgba8 mark = !checked_ ? Rgba8{0, 0, 0, 0} : enabled() ? color(R::text_on_accent) : color(R::text_disabled);
@@ -79,9 +69,6 @@ void Checkbox::apply_style() {
         (void)t.set_radii(d, CornerRadii::all(dot / 2));
         (void)t.set_fill(d, mark);
     }
-
-    set_font_role(label_, ui::FontRoleName::body);
-    (void)t.set_text_color(label_, color(enabled() ? R::text : R::text_disabled));
 }
 
 }  // namespace lucid::widgets

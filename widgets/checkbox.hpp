@@ -7,21 +7,19 @@
 #include <functional>
 #include <string_view>
 
-#include "widgets/clickable.hpp"
+#include "widgets/labeled_control.hpp"
 
 namespace lucid::widgets {
 
-class Checkbox : public Clickable {
+class Checkbox : public LabeledControl {
 public:
     Checkbox(Context& ctx, ui::NodeId parent, std::string_view text, bool checked = false);
 
     bool checked() const { return checked_; }
     // Programmatic: does not call on_change.
     void set_checked(bool checked);
-    void set_text(std::string_view text);  // invalid UTF-8 shows as U+FFFD
 
-    ui::NodeId box_node() const { return box_; }
-    ui::NodeId label_node() const { return label_; }
+    ui::NodeId box_node() const { return indicator(); }
 
     // The user flipped it (click, Enter, Space).
     std::function<void(bool checked)> on_change;
@@ -34,7 +32,6 @@ protected:
     void activate() override;
 
 private:
-    ui::NodeId box_, label_;
     std::array<ui::NodeId, mark_dots> mark_{};
     bool checked_;
 };

@@ -146,25 +146,6 @@ private:
     std::size_t pos_ = 0;
 };
 
-// text/utf8.hpp decodes only; a script's \u{...} escapes need the other way.
-void append_utf8(std::string& out, std::uint32_t cp) {
-    if (cp < 0x80) {
-        out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-        out += static_cast<char>(0xC0 | (cp >> 6));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-        out += static_cast<char>(0xE0 | (cp >> 12));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else {
-        out += static_cast<char>(0xF0 | (cp >> 18));
-        out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-        out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-}
-
 // Words and "quoted strings" (escapes \" \\ \n \t \u{HEX}); '#' outside
 // quotes starts a comment.
 Status LineParser::read(std::string_view line) {
@@ -204,7 +185,7 @@ Status LineParser::read(std::string_view line) {
                         (cp >= 0xD800 && cp <= 0xDFFF)) {
                         return error("'\\u{...}' needs a Unicode scalar value in hexadecimal");
                     }
-                    append_utf8(t.text, cp);
+                    append_utf8(t.text, static_cast<char32_t>(cp));
                     i = close + 1;
                 } else {
                     return error(std::string("unknown escape '\\") + e + "' in a string (use \\\" \\\\ \\n \\t \\u{HEX})");

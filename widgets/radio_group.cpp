@@ -6,15 +6,8 @@
 namespace lucid::widgets {
 
 RadioOption::RadioOption(Context& ctx, RadioGroup& group, std::size_t index, std::string_view text)
-    : Clickable(ctx, group.node()), group_(group), index_(index) {
-    ui::NodeTree& t = tree();
-    (void)t.set_cross_align(node(), ui::CrossAlign::center);
-    ring_ = add_node(node());
-    dot_ = add_node(ring_);
-    label_ = add_node(node());
-    ui::TextOptions options;
-    options.wrap = false;
-    (void)t.set_text_options(label_, options);
+    : LabeledControl(ctx, group.node()), group_(group), index_(index) {
+    dot_ = add_node(indicator());
     set_text(text);
     apply_style();
 }
@@ -24,32 +17,27 @@ bool RadioOption::selected() const { return group_.selected() == index_; }
 // One Tab stop per group: the selected option.
 bool RadioOption::focusable() const { return enabled() && selected(); }
 
-void RadioOption::set_text(std::string_view text) { (void)tree().set_text(label_, text); }
-
 void RadioOption::activate() { group_.select_from_user(index_); }
 
 void RadioOption::apply_style() {
     const ui::Theme& th = theme();
     ui::NodeTree& t = tree();
     using R = ui::ColorRole;
-    (void)t.set_gap(node(), th.gap);
-    (void)t.set_min_size(node(), 0, th.control_height);
+    style_row_and_label();
 
     // The ring matches the checkbox's box (two thirds of a control), the dot
     // is two fifths of the ring.
     const float side = std::round(th.control_height * 2 / 3), dot = std::round(side * 2 / 5);
     const bool on = selected();
-    (void)t.set_width(ring_, ui::Size::px(side));
-    (void)t.set_height(ring_, ui::Size::px(side));
-    style_control_box(ring_, on && enabled(), side / 2);
+    const ui::NodeId ring = indicator();
+    (void)t.set_width(ring, ui::Size::px(side));
+    (void)t.set_height(ring, ui::Size::px(side));
+    style_control_box(ring, on && enabled(), side / 2);
     (void)t.set_width(dot_, ui::Size::px(dot));
     (void)t.set_height(dot_, ui::Size::px(dot));
     (void)t.set_anchor(dot_, ui::Anchor::center);
     (void)t.set_radii(dot_, CornerRadii::all(dot / 2));
     (void)t.set_fill(dot_, !on ? Rgba8{0, 0, 0, 0} : color(enabled() ? R::text_on_accent : R::text_disabled));
-
-    set_font_role(label_, ui::FontRoleName::body);
-    (void)t.set_text_color(label_, color(enabled() ? R::text : R::text_disabled));
 }
 
 RadioGroup::RadioGroup(Context& ctx, ui::NodeId parent, const std::vector<std::string>& options)

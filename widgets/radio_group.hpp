@@ -12,22 +12,20 @@
 #include <string_view>
 #include <vector>
 
-#include "widgets/clickable.hpp"
+#include "widgets/labeled_control.hpp"
 
 namespace lucid::widgets {
 
 class RadioGroup;
 
 // One option of a RadioGroup; the group creates and owns them.
-class RadioOption : public Clickable {
+class RadioOption : public LabeledControl {
 public:
     RadioOption(Context& ctx, RadioGroup& group, std::size_t index, std::string_view text);
 
     bool selected() const;
     bool focusable() const override;
-    ui::NodeId ring_node() const { return ring_; }
-    ui::NodeId label_node() const { return label_; }
-    void set_text(std::string_view text);
+    ui::NodeId ring_node() const { return indicator(); }
 
     void apply_style() override;
 
@@ -37,7 +35,7 @@ protected:
 private:
     RadioGroup& group_;
     std::size_t index_;
-    ui::NodeId ring_, dot_, label_;
+    ui::NodeId dot_;
 };
 
 class RadioGroup : public Widget {

@@ -6,22 +6,20 @@
 #include <functional>
 #include <string_view>
 
-#include "widgets/clickable.hpp"
+#include "widgets/labeled_control.hpp"
 
 namespace lucid::widgets {
 
-class Toggle : public Clickable {
+class Toggle : public LabeledControl {
 public:
     Toggle(Context& ctx, ui::NodeId parent, std::string_view text, bool on = false);
 
     bool on() const { return on_; }
     // Programmatic: does not call on_change.
     void set_on(bool on);
-    void set_text(std::string_view text);  // invalid UTF-8 shows as U+FFFD
 
-    ui::NodeId track_node() const { return track_; }
+    ui::NodeId track_node() const { return indicator(); }
     ui::NodeId knob_node() const { return knob_; }
-    ui::NodeId label_node() const { return label_; }
 
     // The user flipped it (click, Enter, Space).
     std::function<void(bool on)> on_change;
@@ -32,7 +30,7 @@ protected:
     void activate() override;
 
 private:
-    ui::NodeId track_, knob_, label_;
+    ui::NodeId knob_;
     bool on_;
 };
 
