@@ -30,6 +30,34 @@ Result<CorpusFont> open_corpus_font(const CorpusFontSpec& spec, const std::strin
     return CorpusFont::open((spec.liberation ? liberation_dir : dejavu_dir) + "/" + spec.file, spec.name);
 }
 
+Result<std::vector<CorpusFont>> open_corpus_fonts(const LineCorpus& corpus, const std::string& dejavu_dir,
+                                                  const std::string& liberation_dir) {
+    std::vector<CorpusFont> fonts;
+    for (const CorpusFontSpec* spec : corpus.fonts) {
+        auto font = open_corpus_font(*spec, dejavu_dir, liberation_dir);
+        if (!font) return font.error();
+        fonts.push_back(std::move(font).value());
+    }
+    return fonts;
+}
+
+Status for_each_line(const std::vector<CorpusFont>& fonts, const LineCorpus& corpus, const std::u32string& text,
+                     const std::function<Status(const LineCase&, double pen)>& visit) {
+    for (const CorpusFont& font : fonts) {
+        for (double size : corpus.sizes) {
+            for (double pen : corpus.pens) {
+                LineCase c;
+                c.font = &font;
+                c.size_px = size;
+                c.pen_x = line_margin_px + pen;
+                c.text = text;
+                if (auto ok = visit(c, pen); !ok) return ok;
+            }
+        }
+    }
+    return Ok{};
+}
+
 ref::ReferenceColor to_reference_color(Rgba8 c) { return {c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0}; }
 
 ref::ReferenceBlend to_reference_blend(BlendSpace space) {

@@ -12,6 +12,7 @@
 // measure_line() for every style (flatness, coverage, render mode) under test.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,25 @@ Result<CorpusFont> open_corpus_font(const CorpusFontSpec& spec, const std::strin
 // Frame margin: callers put it into pen_x (plus the pen's fraction); the
 // right side gets twice as much, for glyphs that overhang their advance.
 inline constexpr int line_margin_px = 4;
+
+// The text every line corpus sets: round, straight, diagonal, kerned, digits.
+inline constexpr const char* corpus_sample_text = "Hamburgefonstiv AVA 0.1";
+
+struct LineCase;
+
+// A corpus of lines: every font at every size and pen fraction.
+struct LineCorpus {
+    std::vector<const CorpusFontSpec*> fonts;
+    std::vector<double> sizes, pens;
+};
+Result<std::vector<CorpusFont>> open_corpus_fonts(const LineCorpus& corpus, const std::string& dejavu_dir,
+                                                  const std::string& liberation_dir);
+// Calls `visit` with one case per font (of `fonts`, opened from the corpus),
+// size and pen, in that order: `text` at the frame margin plus the pen's
+// fraction (also passed as it is in the corpus), the case's other fields at
+// their defaults. Stops at the first error.
+Status for_each_line(const std::vector<CorpusFont>& fonts, const LineCorpus& corpus, const std::u32string& text,
+                     const std::function<Status(const LineCase&, double pen)>& visit);
 
 struct LineCase {
     const CorpusFont* font = nullptr;

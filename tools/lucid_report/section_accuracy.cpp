@@ -16,15 +16,8 @@ namespace ref = lucid::reference;
 
 constexpr double corpus_sizes[] = {6, 7.5, 9, 12, 16, 24.5, 48, 96};
 constexpr double pen_fractions[] = {0, 0.25, 0.5, 0.77};
-constexpr const char* sample_text = "Hamburgefonstiv AVA 0.1";  // round, straight, diagonal, kerned, digits
-
-struct Corpus {
-    std::vector<const CorpusFontSpec*> fonts;
-    std::vector<double> sizes, pens;
-};
-
-Corpus corpus_for(bool quick) {
-    Corpus c;
+LineCorpus corpus_for(bool quick) {
+    LineCorpus c;
     if (quick) {
         c.fonts = {&corpus_fonts[0], &corpus_fonts[4]};
         c.sizes = {9, 24.5};
@@ -40,7 +33,7 @@ Corpus corpus_for(bool quick) {
 std::string size_name(double size) { return trimmed(size) + " px"; }
 
 // One row per font plus "all fonts", one column per size.
-Table font_by_size(const Corpus& corpus, const std::map<std::string, std::map<double, ref::ErrorSummary>>& by_font,
+Table font_by_size(const LineCorpus& corpus, const std::map<std::string, std::map<double, ref::ErrorSummary>>& by_font,
                    const std::map<double, ref::ErrorSummary>& by_size, const std::string& caption,
                    std::string (*cell)(const ref::ErrorSummary&)) {
     Table t;
@@ -69,7 +62,10 @@ std::vector<std::string> summary_cells(const ref::ErrorSummary& s) {
 }
 
 Result<std::vector<Section>> accuracy_section(Context& ctx) {
-    const Corpus corpus = corpus_for(ctx.quick);
+    const LineCorpus corpus = corpus_for(ctx.quick);
+    auto opened = open_corpus_fonts(corpus, ctx.dejavu_dir, ctx.liberation_dir);
+    if (!opened) return opened.error();
+    const std::vector<CorpusFont> fonts = std::move(opened).value();  // the cases point into it
     std::map<std::string, std::map<double, ref::ErrorSummary>> by_font_size;
     std::map<double, ref::ErrorSummary> by_size, by_pen;
     std::map<std::string, ref::ErrorSummary> by_colour;
@@ -77,39 +73,32 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
     double worst_line = 0;
     std::string worst_line_name;
 
-    for (const CorpusFontSpec* spec : corpus.fonts) {
-        auto font = open_corpus_font(*spec, ctx.dejavu_dir, ctx.liberation_dir);
-        if (!font) return font.error();
-        for (double size : corpus.sizes) {
-            const std::u32string text = decode_utf8(sample_text);
-            for (double pen : corpus.pens) {
-                for (const ColourCase& colours : colour_cases) {
-                    LineCase c;
-                    c.font = &*font;
-                    c.size_px = size;
-                    c.pen_x = line_margin_px + pen;
-                    c.text = text;
-                    c.foreground = colours.foreground;
-                    c.background = colours.background;
-                    auto prepared = prepare_line_reference(c);
-                    if (!prepared) return prepared.error();
-                    auto m = measure_line(ctx.gl, c, *prepared, TextStyle{});
-                    if (!m) return m.error();
-                    by_font_size[spec->name][size].add(m->stats);
-                    by_size[size].add(m->stats);
-                    by_pen[pen].add(m->stats);
-                    by_colour[colours.name].add(m->stats);
-                    all.add(m->stats);
-                    floor.add(quantization_floor(*prepared));
-                    if (m->stats.mean_abs > worst_line) {
-                        worst_line = m->stats.mean_abs;
-                        worst_line_name = std::string(spec->name) + ", " + size_name(size) + ", pen +" +
-                                          fixed(pen, 2) + ", " + colours.name;
-                    }
-                }
+    const std::u32string text = decode_utf8(corpus_sample_text);
+    auto measured = for_each_line(fonts, corpus, text, [&](const LineCase& line, double pen) -> Status {
+        const std::string& font = line.font->name();
+        const double size = line.size_px;
+        for (const ColourCase& colours : colour_cases) {
+            LineCase c = line;
+            c.foreground = colours.foreground;
+            c.background = colours.background;
+            auto prepared = prepare_line_reference(c);
+            if (!prepared) return prepared.error();
+            auto m = measure_line(ctx.gl, c, *prepared, TextStyle{});
+            if (!m) return m.error();
+            by_font_size[font][size].add(m->stats);
+            by_size[size].add(m->stats);
+            by_pen[pen].add(m->stats);
+            by_colour[colours.name].add(m->stats);
+            all.add(m->stats);
+            floor.add(quantization_floor(*prepared));
+            if (m->stats.mean_abs > worst_line) {
+                worst_line = m->stats.mean_abs;
+                worst_line_name = font + ", " + size_name(size) + ", pen +" + fixed(pen, 2) + ", " + colours.name;
             }
         }
-    }
+        return Ok{};
+    });
+    if (!measured) return measured.error();
 
     Section s;
     s.document = Document::accuracy;
@@ -132,7 +121,7 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
         std::to_string(all.lines) + " lines = " + std::to_string(corpus.fonts.size()) + " fonts x " +
         std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +
         " pen offsets (fraction of a pixel after a whole-pixel margin) x " + std::to_string(std::size(colour_cases)) +
-        " colour cases, text `" + sample_text + "`.";
+        " colour cases, text `" + corpus_sample_text + "`.";
 
     s.tables.push_back(font_by_size(corpus, by_font_size, by_size,
                                     "Mean error (levels) by font and size, over pens and colour cases:",

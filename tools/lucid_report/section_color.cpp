@@ -32,14 +32,7 @@ constexpr ColourSetting settings[] = {
 
 bool is_default(const ColourSetting& s) { return s.space == FrameDesc{}.blend; }
 
-constexpr const char* sample_text = "Hamburgefonstiv AVA 0.1";
-
-struct Corpus {
-    std::vector<const CorpusFontSpec*> fonts;
-    std::vector<double> sizes, pens;
-};
-
-Corpus corpus_for(bool quick) {
+LineCorpus corpus_for(bool quick) {
     if (quick) return {{&corpus_fonts[0]}, {16}, {0.37}};
     return {{&corpus_fonts[0], &corpus_fonts[1]}, {12, 16, 24.5}, {0.25, 0.77}};
 }
@@ -90,14 +83,11 @@ double ink(const std::vector<std::uint8_t>& rgba, bool dark_text) {
 }
 
 Result<std::vector<Section>> colour_section(Context& ctx) {
-    const Corpus corpus = corpus_for(ctx.quick);
-    const std::u32string text = decode_utf8(sample_text);
-    std::vector<CorpusFont> fonts;
-    for (const CorpusFontSpec* spec : corpus.fonts) {
-        auto font = open_corpus_font(*spec, ctx.dejavu_dir, ctx.liberation_dir);
-        if (!font) return font.error();
-        fonts.push_back(std::move(font).value());
-    }
+    const LineCorpus corpus = corpus_for(ctx.quick);
+    const std::u32string text = decode_utf8(corpus_sample_text);
+    auto opened = open_corpus_fonts(corpus, ctx.dejavu_dir, ctx.liberation_dir);
+    if (!opened) return opened.error();
+    const std::vector<CorpusFont> fonts = std::move(opened).value();  // the cases point into it
 
     // Text: every colour case in every space, against the exact linear-light
     // reference and against the reference of its own space.
@@ -105,49 +95,42 @@ Result<std::vector<Section>> colour_section(Context& ctx) {
     std::map<std::string, ref::ErrorSummary> vs_exact_all, vs_own;
     std::map<std::string, double> dark_ink, light_ink;
     constexpr Rgba8 black{0, 0, 0, 255}, white{255, 255, 255, 255};
-    for (const CorpusFont& font : fonts) {
-        for (double size : corpus.sizes) {
-            for (double pen : corpus.pens) {
-                LineCase base;
-                base.font = &font;
-                base.size_px = size;
-                base.pen_x = line_margin_px + pen;
-                base.text = text;
-                for (const ColourCase& colours : colour_cases) {
-                    LineCase c = base;
-                    c.foreground = colours.foreground;
-                    c.background = colours.background;
-                    c.blend = BlendSpace::linear_light;
-                    auto exact = prepare_line_reference(c);
-                    if (!exact) return exact.error();
-                    for (const ColourSetting& s : settings) {
-                        LineCase in_space = c;
-                        in_space.blend = s.space;
-                        auto own = prepare_line_reference(in_space);
-                        if (!own) return own.error();
-                        auto m = measure_line(ctx.gl, in_space, *own, TextStyle{});
-                        if (!m) return m.error();
-                        vs_own[s.label].add(m->stats);
-                        auto e = ref::compare_with_reference(exact->exact, m->image.pixels, exact->options);
-                        if (!e) return make_error(ErrorCode::invalid_argument, "frame sizes differ");
-                        vs_exact[s.label][colours.name].add(*e);
-                        vs_exact_all[s.label].add(*e);
-                    }
-                }
-                for (const ColourSetting& s : settings) {
-                    for (bool dark : {true, false}) {
-                        LineCase c = base;
-                        c.foreground = dark ? black : white;
-                        c.background = dark ? white : black;
-                        c.blend = s.space;
-                        auto m = measure_line(ctx.gl, c, TextStyle{});
-                        if (!m) return m.error();
-                        (dark ? dark_ink : light_ink)[s.label] += ink(m->image.pixels, dark);
-                    }
-                }
+    auto measured = for_each_line(fonts, corpus, text, [&](const LineCase& base, double) -> Status {
+        for (const ColourCase& colours : colour_cases) {
+            LineCase c = base;
+            c.foreground = colours.foreground;
+            c.background = colours.background;
+            c.blend = BlendSpace::linear_light;
+            auto exact = prepare_line_reference(c);
+            if (!exact) return exact.error();
+            for (const ColourSetting& s : settings) {
+                LineCase in_space = c;
+                in_space.blend = s.space;
+                auto own = prepare_line_reference(in_space);
+                if (!own) return own.error();
+                auto m = measure_line(ctx.gl, in_space, *own, TextStyle{});
+                if (!m) return m.error();
+                vs_own[s.label].add(m->stats);
+                auto e = ref::compare_with_reference(exact->exact, m->image.pixels, exact->options);
+                if (!e) return make_error(ErrorCode::invalid_argument, "frame sizes differ");
+                vs_exact[s.label][colours.name].add(*e);
+                vs_exact_all[s.label].add(*e);
             }
         }
-    }
+        for (const ColourSetting& s : settings) {
+            for (bool dark : {true, false}) {
+                LineCase c = base;
+                c.foreground = dark ? black : white;
+                c.background = dark ? white : black;
+                c.blend = s.space;
+                auto m = measure_line(ctx.gl, c, TextStyle{});
+                if (!m) return m.error();
+                (dark ? dark_ink : light_ink)[s.label] += ink(m->image.pixels, dark);
+            }
+        }
+        return Ok{};
+    });
+    if (!measured) return measured.error();
 
     std::map<std::string, RampError> opaque_ramp, half_ramp;
     for (const ColourSetting& s : settings) {
@@ -190,7 +173,7 @@ Result<std::vector<Section>> colour_section(Context& ctx) {
         "(perceptual; linear light; pow 2.2 decode), i.e. whether the GL path does what it says. Text: " +
         std::to_string(vs_own.at(baseline->label).lines) + " lines per mode = " + std::to_string(fonts.size()) +
         " fonts x " + std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +
-        " pens x " + std::to_string(std::size(colour_cases)) + " colour cases, `" + sample_text +
+        " pens x " + std::to_string(std::size(colour_cases)) + " colour cases, `" + corpus_sample_text +
         "`. Flat colours: each 8-bit grey drawn as a rect, opaque over black and at alpha 128 over white. "
         "**Weight balance**: the ink of white-on-black text divided by the ink of black-on-white text, both "
         "measured as coverage moved from the background towards the text colour (1: equally heavy). "

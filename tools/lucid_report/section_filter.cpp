@@ -32,14 +32,7 @@ constexpr FilterSetting settings[] = {
 
 bool is_default(const FilterSetting& s) { return s.mode == RasterSettings{}.mode; }
 
-constexpr const char* sample_text = "Hamburgefonstiv AVA 0.1";
-
-struct Corpus {
-    std::vector<const CorpusFontSpec*> fonts;
-    std::vector<double> sizes, pens;
-};
-
-Corpus corpus_for(bool quick) {
+LineCorpus corpus_for(bool quick) {
     if (quick) return {{&corpus_fonts[0]}, {12}, {0.25, 0.77}};
     return {{&corpus_fonts[0], &corpus_fonts[1], &corpus_fonts[4]}, {9, 12, 16, 24.5}, {0.0, 0.25, 0.5, 0.77}};
 }
@@ -76,48 +69,38 @@ Status raster_alphabet(const std::vector<CorpusFont>& fonts, double size_px, Ras
 constexpr int alphabet_size = U'~' - U'!' + 1;
 
 Result<std::vector<Section>> filter_section(Context& ctx) {
-    const Corpus corpus = corpus_for(ctx.quick);
-    const std::u32string text = decode_utf8(sample_text);
-    std::vector<CorpusFont> fonts;
-    for (const CorpusFontSpec* spec : corpus.fonts) {
-        auto font = open_corpus_font(*spec, ctx.dejavu_dir, ctx.liberation_dir);
-        if (!font) return font.error();
-        fonts.push_back(std::move(font).value());
-    }
+    const LineCorpus corpus = corpus_for(ctx.quick);
+    const std::u32string text = decode_utf8(corpus_sample_text);
+    auto opened = open_corpus_fonts(corpus, ctx.dejavu_dir, ctx.liberation_dir);
+    if (!opened) return opened.error();
+    const std::vector<CorpusFont> fonts = std::move(opened).value();  // the cases point into it
 
     std::map<std::string, ref::ErrorSummary> own_error, default_error;
     std::map<std::string, Fringing> fringing, exact_fringing;
-    for (const CorpusFont& font : fonts) {
-        for (double size : corpus.sizes) {
-            for (double pen : corpus.pens) {
-                LineCase c;
-                c.font = &font;
-                c.size_px = size;
-                c.pen_x = line_margin_px + pen;
-                c.text = text;
-                // The default filter's exact image: what each filter is also compared with.
-                auto exact_default = prepare_line_reference(c);
-                if (!exact_default) return exact_default.error();
-                for (const FilterSetting& s : settings) {
-                    LineCase own = c;
-                    own.reference.filter = s.exact;
-                    auto exact = prepare_line_reference(own);
-                    if (!exact) return exact.error();
-                    TextStyle style;
-                    style.raster.mode = s.mode;
-                    auto m = measure_line(ctx.gl, own, *exact, style);
-                    if (!m) return m.error();
-                    own_error[s.label].add(m->stats);
-                    fringing[s.label].add(m->image.pixels);
-                    exact_fringing[s.label].add(ref::quantize_rgba8(exact->exact));
-                    auto against_default = ref::compare_with_reference(exact_default->exact, m->image.pixels,
-                                                                       exact_default->options);
-                    if (!against_default) return make_error(ErrorCode::invalid_argument, "frame sizes differ");
-                    default_error[s.label].add(*against_default);
-                }
-            }
+    auto measured = for_each_line(fonts, corpus, text, [&](const LineCase& c, double) -> Status {
+        // The default filter's exact image: what each filter is also compared with.
+        auto exact_default = prepare_line_reference(c);
+        if (!exact_default) return exact_default.error();
+        for (const FilterSetting& s : settings) {
+            LineCase own = c;
+            own.reference.filter = s.exact;
+            auto exact = prepare_line_reference(own);
+            if (!exact) return exact.error();
+            TextStyle style;
+            style.raster.mode = s.mode;
+            auto m = measure_line(ctx.gl, own, *exact, style);
+            if (!m) return m.error();
+            own_error[s.label].add(m->stats);
+            fringing[s.label].add(m->image.pixels);
+            exact_fringing[s.label].add(ref::quantize_rgba8(exact->exact));
+            auto against_default = ref::compare_with_reference(exact_default->exact, m->image.pixels,
+                                                               exact_default->options);
+            if (!against_default) return make_error(ErrorCode::invalid_argument, "frame sizes differ");
+            default_error[s.label].add(*against_default);
         }
-    }
+        return Ok{};
+    });
+    if (!measured) return measured.error();
 
     // Per glyph, us: every setting timed in the same interleaved rounds.
     constexpr double cost_sizes[] = {12, 48};
@@ -156,7 +139,7 @@ Result<std::vector<Section>> filter_section(Context& ctx) {
         "Corpus: " +
         std::to_string(own_error.at(baseline->label).lines) + " lines = " + std::to_string(fonts.size()) +
         " fonts x " + std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +
-        " pen fractions, text `" + sample_text + "`, black on white. Cost: `rasterize_glyph` (raster and filter) "
+        " pen fractions, text `" + corpus_sample_text + "`, black on white. Cost: `rasterize_glyph` (raster and filter) "
         "of printable ASCII of the same fonts, per glyph, median of " +
         std::to_string(ctx.repetitions) +
         " interleaved rounds (steady clock), ratio against the default measured alongside.";

@@ -49,16 +49,9 @@ bool is_default(const ShiftSetting& s) {
            (s.variants == 1 || s.spacing == d.shift_spacing);
 }
 
-constexpr const char* sample_text = "Hamburgefonstiv AVA 0.1";
-
-struct Corpus {
-    std::vector<const CorpusFontSpec*> fonts;
-    std::vector<double> sizes, pens;
-};
-
-Corpus corpus_for(bool quick) {
+LineCorpus corpus_for(bool quick) {
     if (quick) return {{&corpus_fonts[0]}, {12}, {0.1, 0.45, 0.8}};
-    Corpus c{{&corpus_fonts[0], &corpus_fonts[1], &corpus_fonts[4]}, {9, 12, 16, 24.5}, {}};
+    LineCorpus c{{&corpus_fonts[0], &corpus_fonts[1], &corpus_fonts[4]}, {9, 12, 16, 24.5}, {}};
     for (int k = 0; k < 8; ++k) c.pens.push_back(k / 8.0 + 0.03);  // across the pixel, off the variant grids
     return c;
 }
@@ -74,7 +67,7 @@ struct Cost {
 // stores (into `cost`) and, timed by the caller, what filling it costs
 // (layout excluded: done once, outside).
 Status fill_cold_cache(const std::vector<CorpusFont>& fonts, const std::vector<std::vector<LineLayout>>& lines,
-                       const Corpus& corpus, const TextStyle& style, Cost& cost) {
+                       const LineCorpus& corpus, const TextStyle& style, Cost& cost) {
     GlyphAtlas atlas;
     GlyphCache cache(atlas);
     DrawList list;
@@ -95,17 +88,16 @@ Status fill_cold_cache(const std::vector<CorpusFont>& fonts, const std::vector<s
 }
 
 Result<std::vector<Section>> shift_section(Context& ctx) {
-    const Corpus corpus = corpus_for(ctx.quick);
-    const std::u32string text = decode_utf8(sample_text);
-    std::vector<CorpusFont> fonts;
+    const LineCorpus corpus = corpus_for(ctx.quick);
+    const std::u32string text = decode_utf8(corpus_sample_text);
+    auto opened = open_corpus_fonts(corpus, ctx.dejavu_dir, ctx.liberation_dir);
+    if (!opened) return opened.error();
+    const std::vector<CorpusFont> fonts = std::move(opened).value();  // the cases point into it
     std::vector<std::vector<LineLayout>> lines;  // [font][size]
-    for (const CorpusFontSpec* spec : corpus.fonts) {
-        auto font = open_corpus_font(*spec, ctx.dejavu_dir, ctx.liberation_dir);
-        if (!font) return font.error();
-        fonts.push_back(std::move(font).value());
+    for (const CorpusFont& font : fonts) {
         lines.emplace_back();
         for (double size : corpus.sizes) {
-            auto line = layout_line(fonts.back().font(), size, text);
+            auto line = layout_line(font.font(), size, text);
             if (!line) return line.error();
             lines.back().push_back(std::move(line).value());
         }
@@ -114,25 +106,18 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
     // Error: every line's reference once, every setting against it.
     std::map<std::string, ref::ErrorSummary> error;
     std::map<std::string, double> worst_line;
-    for (const CorpusFont& font : fonts) {
-        for (double size : corpus.sizes) {
-            for (double pen : corpus.pens) {
-                LineCase c;
-                c.font = &font;
-                c.size_px = size;
-                c.pen_x = line_margin_px + pen;
-                c.text = text;
-                auto prepared = prepare_line_reference(c);
-                if (!prepared) return prepared.error();
-                for (const ShiftSetting& s : settings) {
-                    auto m = measure_line(ctx.gl, c, *prepared, style_for(s));
-                    if (!m) return m.error();
-                    error[s.label].add(m->stats);
-                    worst_line[s.label] = std::max(worst_line[s.label], m->stats.mean_abs);
-                }
-            }
+    auto measured = for_each_line(fonts, corpus, text, [&](const LineCase& c, double) -> Status {
+        auto prepared = prepare_line_reference(c);
+        if (!prepared) return prepared.error();
+        for (const ShiftSetting& s : settings) {
+            auto m = measure_line(ctx.gl, c, *prepared, style_for(s));
+            if (!m) return m.error();
+            error[s.label].add(m->stats);
+            worst_line[s.label] = std::max(worst_line[s.label], m->stats.mean_abs);
         }
-    }
+        return Ok{};
+    });
+    if (!measured) return measured.error();
 
     std::map<std::string, Cost> cost;
     Status failure = Ok{};
@@ -167,7 +152,7 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
         "Error: each line through Lucid's GL path against the exact reference (`line_error.cpp`), " +
         std::to_string(base_error.lines) + " lines = " + std::to_string(fonts.size()) + " fonts x " +
         std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +
-        " pen fractions, text `" + sample_text + "`, dark on light. Cost: the same corpus through a fresh atlas "
+        " pen fractions, text `" + corpus_sample_text + "`, dark on light. Cost: the same corpus through a fresh atlas "
         "and cache (every pen of every line): atlas entries and their bytes, and the time to fill the cold "
         "cache (raster, LCD filter, atlas insert; median of " +
         std::to_string(ctx.repetitions) +
