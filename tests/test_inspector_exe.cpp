@@ -5,8 +5,6 @@
 // from the same themes the program uses.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +17,7 @@
 
 #include "examples/inspector/sample_content.hpp"
 #include "gfx/png_io.hpp"
+#include "support/run_process.hpp"
 #include "ui/theme.hpp"
 
 namespace fs = std::filesystem;
@@ -28,29 +27,10 @@ using lucid::ui::Theme;
 
 namespace {
 
-struct ProcessResult {
-    int exit_code = -1;
-    std::string output;
-};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+using lucid::test::ProcessResult;
 
 ProcessResult run(const std::vector<std::string>& args, const fs::path& cwd) {
-    std::string cmd = "cd " + quote(cwd.string()) + " && " + quote(LUCID_INSPECTOR_EXE);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2>&1";
-    ProcessResult r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return r;
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) r.output += buf;
-    const int status = pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return lucid::test::run_process(LUCID_INSPECTOR_EXE, args, cwd.string());
 }
 
 struct Box {

@@ -21,8 +21,10 @@ inline std::string shell_quote(const std::string& s) {
     return q + "'";
 }
 
-inline ProcessResult run_process(const std::string& executable, const std::vector<std::string>& args) {
-    std::string cmd = shell_quote(executable);
+// `working_dir`, when given, is where it runs (relative paths in `args` resolve there).
+inline ProcessResult run_process(const std::string& executable, const std::vector<std::string>& args,
+                                 const std::string& working_dir = {}) {
+    std::string cmd = (working_dir.empty() ? "" : "cd " + shell_quote(working_dir) + " && ") + shell_quote(executable);
     for (const auto& a : args) cmd += " " + shell_quote(a);
     cmd += " 2>&1";
     ProcessResult r{-1, {}};
