@@ -22,7 +22,7 @@
 
 #include <unistd.h>
 
-#include "text/glyph_raster.hpp"
+#include <lucid/text/glyph_raster.hpp>
 
 using namespace lucid;
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "text/glyph_cache.hpp"
+#include <lucid/text/glyph_cache.hpp>
 
 using namespace lucid;
 

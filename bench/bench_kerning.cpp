@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "text/font.hpp"
-#include "text/kerning.hpp"
-#include "text/line_layout.hpp"
+#include <lucid/text/font.hpp>
+#include <lucid/text/kerning.hpp>
+#include <lucid/text/line_layout.hpp>
 
 namespace {
 

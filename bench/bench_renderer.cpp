@@ -14,10 +14,10 @@
 
 #include <epoxy/gl.h>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/gl_context.hpp"
-#include "gfx/render_target.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/render_target.hpp>
+#include <lucid/gfx/renderer.hpp>
 
 using namespace lucid;
 

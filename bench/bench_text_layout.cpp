@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "text/text_layout.hpp"
+#include <lucid/text/text_layout.hpp>
 
 using namespace lucid;
 

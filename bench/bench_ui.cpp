@@ -26,13 +26,13 @@
 #include <optional>
 #include <string>
 
-#include "gfx/offscreen_render.hpp"
-#include "widgets/button.hpp"
-#include "widgets/checkbox.hpp"
-#include "widgets/context.hpp"
-#include "widgets/label.hpp"
-#include "widgets/slider.hpp"
-#include "widgets/text_field.hpp"
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/checkbox.hpp>
+#include <lucid/widgets/context.hpp>
+#include <lucid/widgets/label.hpp>
+#include <lucid/widgets/slider.hpp>
+#include <lucid/widgets/text_field.hpp>
 
 using namespace lucid;
 using namespace lucid::widgets;

@@ -5,7 +5,7 @@ function(lucid_missing what package)
   message(FATAL_ERROR
     "Lucid needs ${what}, which was not found. Install it with:\n"
     "    sudo apt-get install ${package}\n"
-    "or run ./lucid.sh deps, which installs everything Lucid needs.")
+    "or run bash tools/dev.sh deps, which installs everything Lucid needs.")
 endfunction()
 
 find_package(PkgConfig)
@@ -24,11 +24,6 @@ if(NOT glfw3_FOUND)
   lucid_missing("GLFW 3.3 or newer" "libglfw3-dev")
 endif()
 
-find_package(glm CONFIG QUIET)
-if(NOT glm_FOUND)
-  lucid_missing("GLM" "libglm-dev")
-endif()
-
 # stb is header-only here: Lucid compiles the implementations itself
 # (text/stb_truetype_impl.cpp, gfx/stb_image_impl.cpp) so sanitizers see them.
 find_path(LUCID_STB_INCLUDE_DIR stb/stb_truetype.h stb/stb_image_write.h)
@@ -36,16 +31,21 @@ if(NOT LUCID_STB_INCLUDE_DIR)
   lucid_missing("stb (stb_truetype.h, stb_image.h, stb_image_write.h)" "libstb-dev")
 endif()
 
-# JSON for lucid-render's scene files (and tinygltf's own parser).
-find_path(LUCID_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
-if(NOT LUCID_NLOHMANN_JSON_INCLUDE_DIR)
-  lucid_missing("nlohmann-json" "nlohmann-json3-dev")
-endif()
-
-find_package(TinyGLTF CONFIG QUIET)
-find_path(LUCID_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
-if(NOT LUCID_TINYGLTF_INCLUDE_DIR)
-  lucid_missing("tinygltf" "libtinygltf-dev")
+# What the tools and examples need beyond the libraries: JSON for
+# lucid-render's scene files, and the glTF scene host's tinygltf and GLM.
+if(LUCID_BUILD_TOOLS OR LUCID_BUILD_EXAMPLES)
+  find_path(LUCID_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
+  if(NOT LUCID_NLOHMANN_JSON_INCLUDE_DIR)
+    lucid_missing("nlohmann-json" "nlohmann-json3-dev")
+  endif()
+  find_package(glm CONFIG QUIET)
+  if(NOT glm_FOUND)
+    lucid_missing("GLM" "libglm-dev")
+  endif()
+  find_path(LUCID_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
+  if(NOT LUCID_TINYGLTF_INCLUDE_DIR)
+    lucid_missing("tinygltf" "libtinygltf-dev")
+  endif()
 endif()
 
 if(LUCID_BUILD_TESTS)
@@ -67,17 +67,19 @@ if(LUCID_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# Fonts used by tests, examples and the golden images (Debian's DejaVu and
-# Liberation packages; the golden images are tied to these exact files).
-find_file(LUCID_FONT_DEJAVU_SANS DejaVuSans.ttf
-  PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
-if(NOT LUCID_FONT_DEJAVU_SANS)
-  lucid_missing("the DejaVu fonts" "fonts-dejavu-core")
+if(LUCID_BUILD_TESTS OR LUCID_BUILD_EXAMPLES OR LUCID_BUILD_TOOLS OR LUCID_BUILD_BENCHMARKS)
+  # Fonts used by tests, examples and the golden images (Debian's DejaVu and
+  # Liberation packages; the golden images are tied to these exact files).
+  find_file(LUCID_FONT_DEJAVU_SANS DejaVuSans.ttf
+    PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH)
+  if(NOT LUCID_FONT_DEJAVU_SANS)
+    lucid_missing("the DejaVu fonts" "fonts-dejavu-core")
+  endif()
+  get_filename_component(LUCID_DEJAVU_DIR ${LUCID_FONT_DEJAVU_SANS} DIRECTORY)
+  find_file(LUCID_FONT_LIBERATION_SANS LiberationSans-Regular.ttf
+    PATHS /usr/share/fonts/truetype/liberation NO_DEFAULT_PATH)
+  if(NOT LUCID_FONT_LIBERATION_SANS)
+    lucid_missing("the Liberation fonts" "fonts-liberation")
+  endif()
+  get_filename_component(LUCID_LIBERATION_DIR ${LUCID_FONT_LIBERATION_SANS} DIRECTORY)
 endif()
-get_filename_component(LUCID_DEJAVU_DIR ${LUCID_FONT_DEJAVU_SANS} DIRECTORY)
-find_file(LUCID_FONT_LIBERATION_SANS LiberationSans-Regular.ttf
-  PATHS /usr/share/fonts/truetype/liberation NO_DEFAULT_PATH)
-if(NOT LUCID_FONT_LIBERATION_SANS)
-  lucid_missing("the Liberation fonts" "fonts-liberation")
-endif()
-get_filename_component(LUCID_LIBERATION_DIR ${LUCID_FONT_LIBERATION_SANS} DIRECTORY)

@@ -1,11 +1,14 @@
 # Runnable programs. lucid-showcase is the README's first command.
+# Programs and tests here include their own files from the source root
+# ("tools/...", "tests/...") and Lucid's private headers.
+include_directories(${PROJECT_SOURCE_DIR})
 add_executable(lucid-showcase showcase/main.cpp showcase/comparison_scene.cpp)
-target_link_libraries(lucid-showcase PRIVATE lucid::lucid glfw)
+target_link_libraries(lucid-showcase PRIVATE Lucid::lucid glfw)
 target_compile_definitions(lucid-showcase PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
 
 # The README's example, built so that it stays true.
 add_executable(hello-text hello_text/main.cpp)
-target_link_libraries(hello-text PRIVATE lucid::lucid)
+target_link_libraries(hello-text PRIVATE Lucid::lucid)
 target_compile_definitions(hello-text PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
 
 if(LUCID_BUILD_TESTS)
@@ -21,5 +24,6 @@ endif()
 add_executable(lucid-inspector
   inspector/main.cpp inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
   inspector/named_targets.cpp inspector/sample_content.cpp inspector/headless_run.cpp inspector/window_run.cpp)
-target_link_libraries(lucid-inspector PRIVATE lucid::lucid lucid::glfw)
+target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw)
 target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
+lucid_apply_build_flags()

@@ -5,7 +5,7 @@ lucid_embed_shaders(
   NAMESPACE lucid::shaders
   SOURCES ${PROJECT_SOURCE_DIR}/shaders/ui.vert ${PROJECT_SOURCE_DIR}/shaders/ui.frag)
 
-add_library(lucid_gfx STATIC
+lucid_library(lucid_gfx gfx
   color.cpp
   draw_list.cpp
   shading_model.cpp
@@ -20,5 +20,6 @@ add_library(lucid_gfx STATIC
   offscreen_render.cpp
   png_io.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
-add_library(lucid::gfx ALIAS lucid_gfx)
-target_link_libraries(lucid_gfx PUBLIC lucid_text PkgConfig::EPOXY)
+target_link_libraries(lucid_gfx PUBLIC lucid_text PRIVATE PkgConfig::EPOXY)
+target_include_directories(lucid_gfx SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
+lucid_apply_build_flags()

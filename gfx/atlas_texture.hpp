@@ -8,7 +8,7 @@
 #include <optional>
 #include <span>
 
-#include "text/glyph_atlas.hpp"
+#include <lucid/text/glyph_atlas.hpp>
 
 namespace lucid {
 

@@ -1,4 +1,4 @@
-#include "gfx/color.hpp"
+#include <lucid/gfx/color.hpp>
 
 #include <cmath>
 #include <string>

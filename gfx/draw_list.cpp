@@ -1,11 +1,11 @@
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 
-#include "gfx/image_atlas.hpp"
-#include "text/glyph_placement.hpp"
+#include <lucid/gfx/image_atlas.hpp>
+#include <lucid/text/glyph_placement.hpp>
 
 namespace lucid {
 

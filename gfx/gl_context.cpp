@@ -1,4 +1,4 @@
-#include "gfx/gl_context.hpp"
+#include <lucid/gfx/gl_context.hpp>
 
 #include <cstring>
 #include <mutex>

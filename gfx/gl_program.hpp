@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "text/error.hpp"
+#include <lucid/text/error.hpp>
 
 namespace lucid {
 

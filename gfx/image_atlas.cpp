@@ -1,4 +1,4 @@
-#include "gfx/image_atlas.hpp"
+#include <lucid/gfx/image_atlas.hpp>
 
 #include <algorithm>
 #include <cstring>

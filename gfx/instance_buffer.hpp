@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/renderer.hpp>
 
 namespace lucid {
 

@@ -1,4 +1,4 @@
-#include "gfx/offscreen_render.hpp"
+#include <lucid/gfx/offscreen_render.hpp>
 
 namespace lucid {
 

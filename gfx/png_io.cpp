@@ -1,4 +1,4 @@
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 
 #include <cstdio>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "gfx/render_target.hpp"
+#include <lucid/gfx/render_target.hpp>
 
 #include <cstring>
 #include <string>

@@ -1,4 +1,4 @@
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/renderer.hpp>
 
 #include <array>
 #include <cstring>

@@ -1,9 +1,9 @@
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/shading_model.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "gfx/image_atlas.hpp"
+#include <lucid/gfx/image_atlas.hpp>
 
 namespace lucid::shading {
 

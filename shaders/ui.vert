@@ -1,6 +1,6 @@
 #version 450 core
 // One instance = one quad (a 4-vertex triangle strip). Attribute layout
-// mirrors lucid::Instance in gfx/instance.hpp.
+// mirrors lucid::Instance in lucid/gfx/instance.hpp.
 
 layout(location = 0) in vec4 a_rect;        // x, y, width, height (pixels)
 layout(location = 1) in uvec4 a_atlas;      // atlas x, y, w, h (texels) or corner radii (1/16 px)

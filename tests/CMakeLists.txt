@@ -1,5 +1,8 @@
 # One test file mirrors one source file. Everything is headless: GL tests use
 # the EGL surfaceless context on Mesa llvmpipe.
+# Programs and tests here include their own files from the source root
+# ("tools/...", "tests/...") and Lucid's private headers.
+include_directories(${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 
 set(LUCID_TEST_DEFINITIONS
@@ -10,8 +13,9 @@ set(LUCID_TEST_DEFINITIONS
 
 function(lucid_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE lucid_render_lib lucid::lucid GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lucid_render_lib Lucid::lucid GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
   target_compile_definitions(${name} PRIVATE ${LUCID_TEST_DEFINITIONS})
   if(LUCID_SANITIZE)
     # One process per binary: under the sanitizers, starting a process per
@@ -64,7 +68,7 @@ add_dependencies(test_lucid_render_exe lucid-render)
 # Capability errors on a real Mesa context whose version or extensions are
 # overridden through Mesa's own environment variables.
 add_executable(test_gl_capabilities test_gl_capabilities.cpp)
-target_link_libraries(test_gl_capabilities PRIVATE lucid::lucid GTest::gtest GTest::gtest_main)
+target_link_libraries(test_gl_capabilities PRIVATE Lucid::lucid GTest::gtest GTest::gtest_main)
 add_test(NAME gl_capabilities.accepts_real_context COMMAND test_gl_capabilities --expect=ok)
 add_test(NAME gl_capabilities.rejects_gl_3_3 COMMAND test_gl_capabilities --expect=version)
 set_tests_properties(gl_capabilities.rejects_gl_3_3 PROPERTIES ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.3")
@@ -92,7 +96,7 @@ lucid_test(test_widget_context test_widget_context.cpp)
 lucid_test(test_widget_text_edit test_widget_text_edit.cpp)
 lucid_test(test_widget_event_script test_widget_event_script.cpp)
 lucid_test(test_widget_glfw_adapter test_widget_glfw_adapter.cpp)
-target_link_libraries(test_widget_glfw_adapter PRIVATE lucid::glfw)
+target_link_libraries(test_widget_glfw_adapter PRIVATE Lucid::glfw)
 lucid_test(test_widget_button test_widget_button.cpp)
 lucid_test(test_widget_scroll_area test_widget_scroll_area.cpp)
 lucid_test(test_widget_checkbox test_widget_checkbox.cpp)
@@ -137,3 +141,5 @@ target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TAR
 add_dependencies(test_inspector_exe lucid-inspector)
 lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
+lucid_apply_build_flags()
+

@@ -16,7 +16,7 @@
 #include <string>
 
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 
 using namespace lucid;

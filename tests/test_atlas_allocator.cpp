@@ -1,4 +1,4 @@
-#include "text/atlas_allocator.hpp"
+#include <lucid/text/atlas_allocator.hpp>
 
 #include <gtest/gtest.h>
 

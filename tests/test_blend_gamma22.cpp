@@ -6,12 +6,12 @@
 
 #include <cmath>
 
-#include "gfx/color.hpp"
-#include "gfx/image_atlas.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/color.hpp>
+#include <lucid/gfx/image_atlas.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 
 namespace lucid {

@@ -1,4 +1,4 @@
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 
 #include <gtest/gtest.h>
 

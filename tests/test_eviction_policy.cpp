@@ -7,7 +7,7 @@
 
 #include "support/atlas_read_back.hpp"
 #include "support/test_fonts.hpp"
-#include "text/glyph_cache.hpp"
+#include <lucid/text/glyph_cache.hpp>
 
 namespace lucid {
 namespace {

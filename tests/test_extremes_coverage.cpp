@@ -10,11 +10,11 @@
 #include <limits>
 #include <vector>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 namespace {

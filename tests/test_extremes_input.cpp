@@ -10,11 +10,11 @@
 #include <string>
 #include <string_view>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/glyph_raster.hpp"
-#include "text/text_layout.hpp"
+#include <lucid/text/glyph_raster.hpp>
+#include <lucid/text/text_layout.hpp>
 
 namespace lucid {
 namespace {

@@ -17,7 +17,7 @@
 #include <cmath>
 #include <string>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "tests/broken_fonts.hpp"
-#include "text/font_validation.hpp"
+#include <lucid/text/font_validation.hpp>
 #include "text/stb_diagnostics.hpp"
 
 namespace lucid {

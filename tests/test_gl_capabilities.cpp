@@ -6,8 +6,8 @@
 #include <cstring>
 #include <string>
 
-#include "gfx/gl_context.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/renderer.hpp>
 
 int main(int argc, char** argv) {
     const std::string expect = argc > 1 ? argv[1] : "";

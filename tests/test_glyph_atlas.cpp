@@ -1,4 +1,4 @@
-#include "text/glyph_atlas.hpp"
+#include <lucid/text/glyph_atlas.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "text/glyph_cache.hpp"
+#include <lucid/text/glyph_cache.hpp>
 
 #include <gtest/gtest.h>
 

@@ -20,7 +20,7 @@
 #include "reference/exact_outline.hpp"
 #include "support/test_fonts.hpp"
 #include "text/glyph_outline.hpp"
-#include "text/glyph_raster.hpp"
+#include <lucid/text/glyph_raster.hpp>
 
 using namespace lucid;
 

@@ -1,4 +1,4 @@
-#include "text/glyph_placement.hpp"
+#include <lucid/text/glyph_placement.hpp>
 
 #include <gtest/gtest.h>
 

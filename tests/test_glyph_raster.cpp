@@ -1,4 +1,4 @@
-#include "text/glyph_raster.hpp"
+#include <lucid/text/glyph_raster.hpp>
 
 #include <gtest/gtest.h>
 

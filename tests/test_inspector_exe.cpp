@@ -16,9 +16,9 @@
 #include <unistd.h>
 
 #include "examples/inspector/sample_content.hpp"
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 #include "support/run_process.hpp"
-#include "ui/theme.hpp"
+#include <lucid/ui/theme.hpp>
 
 namespace fs = std::filesystem;
 using lucid::Rgba8;

@@ -2,7 +2,7 @@
 // on the system fonts and on hand-made tables that exercise each rule the
 // reader follows; layout applies them; damaged tables are errors, never
 // garbage; a lookup allocates nothing.
-#include "text/kerning.hpp"
+#include <lucid/text/kerning.hpp>
 
 #include <gtest/gtest.h>
 #include <hb-ot.h>
@@ -24,7 +24,7 @@
 #include "support/allocation_counter.hpp"
 #include "support/test_fonts.hpp"
 #include "tests/broken_fonts.hpp"
-#include "text/line_layout.hpp"
+#include <lucid/text/line_layout.hpp>
 
 
 using namespace lucid;

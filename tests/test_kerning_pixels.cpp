@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 using namespace lucid;
 

@@ -1,4 +1,4 @@
-#include "text/lcd_filter.hpp"
+#include <lucid/text/lcd_filter.hpp>
 
 #include <gtest/gtest.h>
 

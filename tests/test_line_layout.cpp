@@ -1,4 +1,4 @@
-#include "text/line_layout.hpp"
+#include <lucid/text/line_layout.hpp>
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 #include "support/run_process.hpp"
 #include "support/test_fonts.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 #include "support/run_process.hpp"
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 
 #include "reference/exact_text_reference.hpp"
 #include "support/gl_fixture.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 
 namespace lucid {

@@ -1,6 +1,6 @@
 // GL pixels read back from a real OpenGL 4.5 context, held against the CPU
 // mirror of the shader math (gfx/shading_model) within one 8-bit level.
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/renderer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -8,11 +8,11 @@
 
 #include <cmath>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 using namespace lucid;
 

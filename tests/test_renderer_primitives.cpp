@@ -1,7 +1,7 @@
 // Every primitive against the CPU model of the shader math, read back from
 // a real GL 4.5 context: rounded and bordered rects, shadows, images, clips
 // (nested and rounded), layers, DPI scale, dirty uploads, timers, debug log.
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/renderer.hpp>
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/gl_fixture.hpp"
 
 using namespace lucid;

@@ -3,11 +3,11 @@
 // nothing on Lucid's side (the driver's own malloc is not counted).
 #include <gtest/gtest.h>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 #include "support/allocation_counter.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 using namespace lucid;
 

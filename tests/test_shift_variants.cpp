@@ -6,13 +6,13 @@
 #include <cmath>
 #include <string>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
-#include "text/glyph_cache.hpp"
-#include "text/glyph_placement.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/text/glyph_placement.hpp>
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 
 namespace lucid {

@@ -1,4 +1,4 @@
-#include "text/text_hit_test.hpp"
+#include <lucid/text/text_hit_test.hpp>
 
 #include <gtest/gtest.h>
 

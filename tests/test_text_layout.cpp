@@ -1,4 +1,4 @@
-#include "text/text_layout.hpp"
+#include <lucid/text/text_layout.hpp>
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include "support/generated_text.hpp"
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 using namespace lucid;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "ui/click_counter.hpp"
+#include <lucid/ui/click_counter.hpp>
 
 using namespace lucid::ui;
 

@@ -7,11 +7,11 @@
 
 #include <string>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/shading_model.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/shading_model.hpp>
 #include "support/test_fonts.hpp"
-#include "text/font_fallback.hpp"
-#include "ui/ui.hpp"
+#include <lucid/text/font_fallback.hpp>
+#include <lucid/ui/ui.hpp>
 
 namespace lucid::ui {
 namespace {

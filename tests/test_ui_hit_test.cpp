@@ -3,10 +3,10 @@
 // scroll offsets applied, hidden and pass-through nodes skipped.
 #include <gtest/gtest.h>
 
-#include "gfx/draw_list.hpp"
-#include "text/glyph_cache.hpp"
-#include "ui/hit_test.hpp"
-#include "ui/ui.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/ui/hit_test.hpp>
+#include <lucid/ui/ui.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "gfx/draw_list.hpp"
-#include "text/glyph_cache.hpp"
-#include "ui/input_router.hpp"
-#include "ui/ui.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/ui/input_router.hpp>
+#include <lucid/ui/ui.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

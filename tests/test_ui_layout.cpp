@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "support/test_fonts.hpp"
-#include "text/font_fallback.hpp"
-#include "text/text_layout.hpp"
-#include "ui/layout.hpp"
-#include "ui/node_tree.hpp"
+#include <lucid/text/font_fallback.hpp>
+#include <lucid/text/text_layout.hpp>
+#include <lucid/ui/layout.hpp>
+#include <lucid/ui/node_tree.hpp>
 
 namespace lucid::ui {
 namespace {

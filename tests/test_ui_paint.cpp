@@ -6,13 +6,13 @@
 
 #include <cstring>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 #include "support/allocation_counter.hpp"
 #include "support/test_fonts.hpp"
-#include "text/font_fallback.hpp"
-#include "text/glyph_atlas.hpp"
-#include "text/glyph_cache.hpp"
-#include "ui/ui.hpp"
+#include <lucid/text/font_fallback.hpp>
+#include <lucid/text/glyph_atlas.hpp>
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/ui/ui.hpp>
 
 namespace lucid::ui {
 namespace {
@@ -21,7 +21,7 @@ bool same_instances(const std::vector<Instance>& a, const std::vector<Instance>&
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Instance)) == 0;
 }
 
-// Slots a label of 5 glyphs reserves in the list (ui/paint.hpp): 1/8 + 2 spare.
+// Slots a label of 5 glyphs reserves in the list (lucid/ui/paint.hpp): 1/8 + 2 spare.
 constexpr std::size_t hello_slots = 5 + 5 / 8 + 2;
 
 bool is_empty_slot(const Instance& i) { return i.width == 0 && i.height == 0; }

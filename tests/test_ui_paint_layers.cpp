@@ -3,11 +3,11 @@
 // hidden subtrees, shadows and images; and the pixels they give.
 #include <gtest/gtest.h>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/image_atlas.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/image_atlas.hpp>
 #include "support/gl_fixture.hpp"
-#include "text/glyph_cache.hpp"
-#include "ui/ui.hpp"
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/ui/ui.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ui/layout.hpp"
-#include "ui/node_tree.hpp"
+#include <lucid/ui/layout.hpp>
+#include <lucid/ui/node_tree.hpp>
 
 namespace lucid::ui {
 namespace {

@@ -6,13 +6,13 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/button.hpp"
-#include "widgets/checkbox.hpp"
-#include "widgets/progress_bar.hpp"
-#include "widgets/radio_group.hpp"
-#include "widgets/separator.hpp"
-#include "widgets/slider.hpp"
-#include "widgets/toggle.hpp"
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/checkbox.hpp>
+#include <lucid/widgets/progress_bar.hpp>
+#include <lucid/widgets/radio_group.hpp>
+#include <lucid/widgets/separator.hpp>
+#include <lucid/widgets/slider.hpp>
+#include <lucid/widgets/toggle.hpp>
 
 namespace lucid::widgets {
 namespace {

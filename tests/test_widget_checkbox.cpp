@@ -9,7 +9,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/checkbox.hpp"
+#include <lucid/widgets/checkbox.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/collapsing_section.hpp"
+#include <lucid/widgets/collapsing_section.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/combo_box.hpp"
-#include "widgets/list_view.hpp"
+#include <lucid/widgets/combo_box.hpp>
+#include <lucid/widgets/list_view.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_harness.hpp"
-#include "ui/theme.hpp"
-#include "widgets/widget.hpp"
+#include <lucid/ui/theme.hpp>
+#include <lucid/widgets/widget.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

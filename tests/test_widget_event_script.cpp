@@ -10,8 +10,8 @@
 #include <unistd.h>
 
 #include "support/widget_harness.hpp"
-#include "widgets/checkbox.hpp"
-#include "widgets/event_script.hpp"
+#include <lucid/widgets/checkbox.hpp>
+#include <lucid/widgets/event_script.hpp>
 
 using namespace lucid;
 using namespace lucid::widgets;

@@ -6,8 +6,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "widgets/event_script.hpp"
-#include "widgets/glfw_adapter.hpp"
+#include <lucid/widgets/event_script.hpp>
+#include <lucid/widgets/glfw_adapter.hpp>
 
 using namespace lucid;
 using namespace lucid::widgets;

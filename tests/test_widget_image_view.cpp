@@ -7,10 +7,10 @@
 #include <limits>
 #include <vector>
 
-#include "gfx/image_atlas.hpp"
+#include <lucid/gfx/image_atlas.hpp>
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/image_view.hpp"
+#include <lucid/widgets/image_view.hpp>
 
 namespace lucid::widgets {
 namespace {

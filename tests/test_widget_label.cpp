@@ -11,7 +11,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/label.hpp"
+#include <lucid/widgets/label.hpp>
 
 namespace lucid {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "support/widget_gl.hpp"
-#include "widgets/list_view.hpp"
+#include <lucid/widgets/list_view.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "support/widget_gl.hpp"
-#include "widgets/menu_bar.hpp"
+#include <lucid/widgets/menu_bar.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

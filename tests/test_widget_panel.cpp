@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/panel.hpp"
+#include <lucid/widgets/panel.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

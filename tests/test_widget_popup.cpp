@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/popup.hpp"
+#include <lucid/widgets/popup.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

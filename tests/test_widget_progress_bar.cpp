@@ -7,7 +7,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/progress_bar.hpp"
+#include <lucid/widgets/progress_bar.hpp>
 
 namespace lucid::widgets {
 namespace {

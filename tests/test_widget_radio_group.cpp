@@ -10,8 +10,8 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/button.hpp"
-#include "widgets/radio_group.hpp"
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/radio_group.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "support/widget_gl.hpp"
-#include "ui/hit_test.hpp"
-#include "widgets/scroll_area.hpp"
+#include <lucid/ui/hit_test.hpp>
+#include <lucid/widgets/scroll_area.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

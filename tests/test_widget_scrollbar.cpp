@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "support/widget_gl.hpp"
-#include "widgets/scrollbar.hpp"
+#include <lucid/widgets/scrollbar.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -4,8 +4,8 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/button.hpp"
-#include "widgets/separator.hpp"
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/separator.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/slider.hpp"
+#include <lucid/widgets/slider.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/collapsing_section.hpp"
-#include "widgets/combo_box.hpp"
-#include "widgets/list_view.hpp"
-#include "widgets/tabs.hpp"
+#include <lucid/widgets/collapsing_section.hpp>
+#include <lucid/widgets/combo_box.hpp>
+#include <lucid/widgets/list_view.hpp>
+#include <lucid/widgets/tabs.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -9,7 +9,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/text_area.hpp"
+#include <lucid/widgets/text_area.hpp>
 
 namespace lucid {
 namespace {

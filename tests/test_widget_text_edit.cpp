@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <string>
 
-#include "text/text_layout.hpp"
-#include "ui/platform.hpp"
-#include "widgets/text_edit.hpp"
+#include <lucid/text/text_layout.hpp>
+#include <lucid/ui/platform.hpp>
+#include <lucid/widgets/text_edit.hpp>
 
 namespace lucid {
 namespace {
@@ -386,7 +386,7 @@ TEST(TextEditModel, RevisionCountsTextChangesOnly) {
     EXPECT_EQ(edit.revision(), r0 + 2);
 }
 
-// The raw-text cluster functions the model is built on (text/text_layout.hpp).
+// The raw-text cluster functions the model is built on (lucid/text/text_layout.hpp).
 TEST(TextEditModel, ClusterBoundariesOfRawText) {
     const std::string text = "x" + e_combining + "\r\n" + woman_technologist + " ";
     // 0 x 1 e+◌́ 4 \r\n 6 👩‍💻 17 ' ' 18

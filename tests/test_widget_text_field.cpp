@@ -10,7 +10,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/text_field.hpp"
+#include <lucid/widgets/text_field.hpp>
 
 namespace lucid {
 namespace {

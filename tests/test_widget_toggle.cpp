@@ -7,7 +7,7 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/toggle.hpp"
+#include <lucid/widgets/toggle.hpp>
 
 namespace lucid::widgets {
 namespace {

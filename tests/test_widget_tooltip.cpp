@@ -8,8 +8,8 @@
 
 #include "support/widget_gl.hpp"
 #include "support/widget_harness.hpp"
-#include "widgets/button.hpp"
-#include "widgets/tooltip.hpp"
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/tooltip.hpp>
 
 namespace lucid::widgets {
 namespace {

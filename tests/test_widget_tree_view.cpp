@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/widget_gl.hpp"
-#include "widgets/tree_view.hpp"
+#include <lucid/widgets/tree_view.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "support/widget_gl.hpp"
-#include "ui/hit_test.hpp"
-#include "widgets/window.hpp"
+#include <lucid/ui/hit_test.hpp>
+#include <lucid/widgets/window.hpp>
 
 using namespace lucid;
 using namespace lucid::ui;

@@ -1,5 +1,6 @@
 # lucid_text: fonts, UTF-8, rasterization, LCD filter, atlas, cache, layout. No GL.
-add_library(lucid_text STATIC
+lucid_library(lucid_text text
+  version.cpp
   error.cpp
   utf8.cpp
   font.cpp
@@ -16,8 +17,9 @@ add_library(lucid_text STATIC
   glyph_atlas.cpp
   glyph_cache.cpp
   glyph_placement.cpp
-  line_layout.cpp)
-add_library(lucid::text ALIAS lucid_text)
-target_include_directories(lucid_text PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(lucid_text SYSTEM PUBLIC ${LUCID_STB_INCLUDE_DIR})
-target_sources(lucid_text PRIVATE font_fallback.cpp text_layout.cpp text_hit_test.cpp)
+  line_layout.cpp
+  font_fallback.cpp
+  text_layout.cpp
+  text_hit_test.cpp)
+target_include_directories(lucid_text SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
+lucid_apply_build_flags()

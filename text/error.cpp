@@ -1,4 +1,4 @@
-#include "text/error.hpp"
+#include <lucid/text/error.hpp>
 
 namespace lucid {
 

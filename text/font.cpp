@@ -1,4 +1,4 @@
-#include "text/font.hpp"
+#include <lucid/text/font.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -10,8 +10,8 @@
 
 #include <stb/stb_truetype.h>
 
-#include "text/font_validation.hpp"
-#include "text/kerning.hpp"
+#include <lucid/text/font_validation.hpp>
+#include <lucid/text/kerning.hpp>
 
 namespace lucid {
 

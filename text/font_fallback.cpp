@@ -1,4 +1,4 @@
-#include "text/font_fallback.hpp"
+#include <lucid/text/font_fallback.hpp>
 
 #include <string>
 

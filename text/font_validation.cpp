@@ -14,7 +14,7 @@
 //  - pass only codepoints >= 0 (cmap format 0 indexes with a negative one);
 //  - do not call the name-table (GetFontNameString, FindMatchingFont) or SVG
 //    accessors, which read tables not validated here.
-#include "text/font_validation.hpp"
+#include <lucid/text/font_validation.hpp>
 
 #include <algorithm>
 #include <cstdint>

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "text/error.hpp"
+#include <lucid/text/error.hpp>
 
 namespace lucid::fontcheck {
 

@@ -18,7 +18,7 @@
 
 #include <stb/stb_truetype.h>
 
-#include "text/font.hpp"
+#include <lucid/text/font.hpp>
 
 namespace lucid {
 

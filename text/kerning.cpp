@@ -12,7 +12,7 @@
 //
 // Each table is read through fontcheck::Bytes (reads outside it yield 0),
 // and every offset and array is checked with has() before it is trusted.
-#include "text/kerning.hpp"
+#include <lucid/text/kerning.hpp>
 
 #include <algorithm>
 #include <bit>

@@ -1,10 +1,10 @@
-#include "text/text_hit_test.hpp"
+#include <lucid/text/text_hit_test.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <span>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 

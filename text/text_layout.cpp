@@ -6,7 +6,7 @@
 // [SECTION] Sinks
 // [SECTION] Engine: lines, then clusters within a line
 // [SECTION] Public API: validation, alignment
-#include "text/text_layout.hpp"
+#include <lucid/text/text_layout.hpp>
 
 #include <algorithm>
 #include <array>
@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 

@@ -1,4 +1,4 @@
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 

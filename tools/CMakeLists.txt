@@ -1,9 +1,12 @@
 # lucid-render and the library it is made of (the tests call the library).
+# Programs and tests here include their own files from the source root
+# ("tools/...", "tests/...") and Lucid's private headers.
+include_directories(${PROJECT_SOURCE_DIR})
 add_library(lucid_render_lib STATIC
   lucid_render/text_render_job.cpp
   lucid_render/command_line.cpp
   lucid_render/scene_file.cpp)
-target_link_libraries(lucid_render_lib PUBLIC lucid::lucid)
+target_link_libraries(lucid_render_lib PUBLIC Lucid::lucid)
 target_include_directories(lucid_render_lib SYSTEM PRIVATE ${LUCID_NLOHMANN_JSON_INCLUDE_DIR})
 
 add_executable(lucid-render lucid_render/main.cpp)
@@ -15,7 +18,7 @@ target_link_libraries(lucid-render PRIVATE lucid_render_lib)
 if(LUCID_BUILD_TESTS)
   # The accuracy instrument, shared with tests/test_accuracy.cpp.
   add_library(lucid_line_error STATIC lucid_report/line_error.cpp)
-  target_link_libraries(lucid_line_error PUBLIC lucid::lucid lucid_exact_reference)
+  target_link_libraries(lucid_line_error PUBLIC Lucid::lucid lucid_exact_reference)
 
   # Sections register themselves statically, so every file is compiled into
   # the executable itself (a static library would drop unreferenced ones).
@@ -28,3 +31,4 @@ if(LUCID_BUILD_TESTS)
     LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}" LUCID_LIBERATION_DIR="${LUCID_LIBERATION_DIR}"
     LUCID_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 endif()
+lucid_apply_build_flags()

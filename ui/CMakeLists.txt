@@ -1,6 +1,6 @@
 # lucid_ui: the retained node tree, layout, painting into a DrawList, hit
 # testing, input routing and themes. No GL.
-add_library(lucid_ui STATIC
+lucid_library(lucid_ui ui
   node_tree.cpp
   layout.cpp
   paint.cpp
@@ -10,5 +10,5 @@ add_library(lucid_ui STATIC
   theme.cpp
   click_counter.cpp
   key_chord.cpp)
-add_library(lucid::ui ALIAS lucid_ui)
 target_link_libraries(lucid_ui PUBLIC lucid_gfx)
+lucid_apply_build_flags()

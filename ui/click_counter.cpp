@@ -1,4 +1,4 @@
-#include "ui/click_counter.hpp"
+#include <lucid/ui/click_counter.hpp>
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // A pre-order walk keeps the last hit of the highest layer: pre-order is
-// paint order within a layer (ui/paint.hpp), so the last hit is the top one.
-#include "ui/hit_test.hpp"
+// paint order within a layer (lucid/ui/paint.hpp), so the last hit is the top one.
+#include <lucid/ui/hit_test.hpp>
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
-#include "ui/input_router.hpp"
+#include <lucid/ui/input_router.hpp>
 
 #include <algorithm>
 
-#include "ui/hit_test.hpp"
+#include <lucid/ui/hit_test.hpp>
 
 namespace lucid::ui {
 namespace {

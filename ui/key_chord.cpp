@@ -1,4 +1,4 @@
-#include "ui/key_chord.hpp"
+#include <lucid/ui/key_chord.hpp>
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // The whole algorithm is perform(): measure children loose, decide the main
 // size, flex each line, decide the cross size, stretch, place, then anchors.
 // Axes are written as main/cross so rows and columns share one path.
-#include "ui/layout.hpp"
+#include <lucid/ui/layout.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Slots are reused through a free list; bumping the generation on destroy is
 // what makes an old handle detectably stale.
-#include "ui/node_tree.hpp"
+#include <lucid/ui/node_tree.hpp>
 
 #include <cmath>
 

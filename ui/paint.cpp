@@ -1,6 +1,6 @@
 // Nodes paint through a scratch DrawList so that the DrawList's own rules
 // (scaling, validation, glyph placement) apply unchanged, then keep a copy.
-#include "ui/paint.hpp"
+#include <lucid/ui/paint.hpp>
 
 #include <algorithm>
 

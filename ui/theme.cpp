@@ -1,4 +1,4 @@
-#include "ui/theme.hpp"
+#include <lucid/ui/theme.hpp>
 
 namespace lucid::ui {
 namespace {

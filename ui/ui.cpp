@@ -1,4 +1,4 @@
-#include "ui/ui.hpp"
+#include <lucid/ui/ui.hpp>
 
 #include <cmath>
 #include <utility>

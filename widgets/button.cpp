@@ -1,4 +1,4 @@
-#include "widgets/button.hpp"
+#include <lucid/widgets/button.hpp>
 
 namespace lucid::widgets {
 

@@ -1,4 +1,4 @@
-#include "widgets/checkbox.hpp"
+#include <lucid/widgets/checkbox.hpp>
 
 #include <cmath>
 

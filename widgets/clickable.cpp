@@ -1,6 +1,6 @@
-#include "widgets/clickable.hpp"
+#include <lucid/widgets/clickable.hpp>
 
-#include "ui/hit_test.hpp"
+#include <lucid/ui/hit_test.hpp>
 
 namespace lucid::widgets {
 

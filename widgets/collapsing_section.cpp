@@ -1,4 +1,4 @@
-#include "widgets/collapsing_section.hpp"
+#include <lucid/widgets/collapsing_section.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -1,10 +1,10 @@
-#include "widgets/combo_box.hpp"
+#include <lucid/widgets/combo_box.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/popup.hpp"
-#include "widgets/list_view.hpp"
+#include <lucid/widgets/popup.hpp>
+#include <lucid/widgets/list_view.hpp>
 
 namespace lucid::widgets {
 

@@ -1,9 +1,9 @@
-#include "widgets/context.hpp"
+#include <lucid/widgets/context.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/widget.hpp"
+#include <lucid/widgets/widget.hpp>
 
 namespace lucid::widgets {
 

@@ -2,7 +2,7 @@
 // [SECTION] The view: own layout, caret, selection, scroll
 // [SECTION] Keys and text
 // [SECTION] Pointer
-#include "widgets/editable_text.hpp"
+#include <lucid/widgets/editable_text.hpp>
 
 #include <algorithm>
 #include <cmath>

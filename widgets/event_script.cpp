@@ -1,4 +1,4 @@
-#include "widgets/event_script.hpp"
+#include <lucid/widgets/event_script.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "text/utf8.hpp"
-#include "ui/key_chord.hpp"
+#include <lucid/text/utf8.hpp>
+#include <lucid/ui/key_chord.hpp>
 
 namespace lucid::widgets {
 
@@ -388,10 +388,10 @@ Result<EventScript> parse_event_script(std::string_view text, std::string_view s
                 if (!n) return n.error();
                 frame = *n;
             } else {
-                auto seconds = p.number("time in seconds");
-                if (!seconds) return seconds.error();
-                if (*seconds < 0) return p.error("the time must not be negative");
-                const double f = std::llround(static_cast<double>(*seconds) * fps);
+                auto at_seconds = p.number("time in seconds");
+                if (!at_seconds) return at_seconds.error();
+                if (*at_seconds < 0) return p.error("the time must not be negative");
+                const double f = std::llround(static_cast<double>(*at_seconds) * fps);
                 if (f > static_cast<double>(max_frame)) {
                     return p.error("the time is past frame " + std::to_string(max_frame));
                 }

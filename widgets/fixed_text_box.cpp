@@ -1,4 +1,4 @@
-#include "widgets/fixed_text_box.hpp"
+#include <lucid/widgets/fixed_text_box.hpp>
 
 #include <algorithm>
 #include <cmath>

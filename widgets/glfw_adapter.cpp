@@ -1,4 +1,4 @@
-#include "widgets/glfw_adapter.hpp"
+#include <lucid/widgets/glfw_adapter.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "widgets/image_view.hpp"
+#include <lucid/widgets/image_view.hpp>
 
 #include <cmath>
 

@@ -2,10 +2,10 @@
 // drawn), read after a frame: pointer events always follow a frame, and
 // after_layout() redraws the highlight when the text is laid out again
 // (a rewrap at a new width moves the selected glyphs).
-#include "widgets/label.hpp"
+#include <lucid/widgets/label.hpp>
 
-#include "text/text_hit_test.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/text_hit_test.hpp>
+#include <lucid/text/utf8.hpp>
 
 namespace lucid::widgets {
 

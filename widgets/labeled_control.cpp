@@ -1,4 +1,4 @@
-#include "widgets/labeled_control.hpp"
+#include <lucid/widgets/labeled_control.hpp>
 
 namespace lucid::widgets {
 

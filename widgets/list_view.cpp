@@ -4,7 +4,7 @@
 // paint-only; crossing a row boundary rebinds the slots' texts, each slot a
 // relayout boundary (fixed width and height), so the work per step is a
 // function of the slot count alone.
-#include "widgets/list_view.hpp"
+#include <lucid/widgets/list_view.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "widgets/menu_bar.hpp"
+#include <lucid/widgets/menu_bar.hpp>
 
-#include "ui/key_chord.hpp"  // shortcut labels
-#include "widgets/popup.hpp"
+#include <lucid/ui/key_chord.hpp>  // shortcut labels
+#include <lucid/widgets/popup.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "widgets/panel.hpp"
+#include <lucid/widgets/panel.hpp>
 
 namespace lucid::widgets {
 

@@ -1,9 +1,9 @@
-#include "widgets/popup.hpp"
+#include <lucid/widgets/popup.hpp>
 
 #include <algorithm>
 
-#include "ui/hit_test.hpp"
-#include "widgets/scrollbar.hpp"
+#include <lucid/ui/hit_test.hpp>
+#include <lucid/widgets/scrollbar.hpp>
 
 namespace lucid::widgets {
 

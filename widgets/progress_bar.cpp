@@ -1,6 +1,6 @@
-#include "widgets/progress_bar.hpp"
+#include <lucid/widgets/progress_bar.hpp>
 
-#include "widgets/fixed_text_box.hpp"
+#include <lucid/widgets/fixed_text_box.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "widgets/radio_group.hpp"
+#include <lucid/widgets/radio_group.hpp>
 
 #include <cmath>
 #include <string>

@@ -11,12 +11,12 @@
 // height, and holder_ (a row) lets content_ keep its natural width. Shrink 0
 // keeps the natural size where that axis scrolls; grow 1 and stretch make
 // small content fill the viewport.
-#include "widgets/scroll_area.hpp"
+#include <lucid/widgets/scroll_area.hpp>
 
 #include <algorithm>
 #include <cmath>
 
-#include "ui/hit_test.hpp"
+#include <lucid/ui/hit_test.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "widgets/scrollbar.hpp"
+#include <lucid/widgets/scrollbar.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "widgets/selection_highlight.hpp"
+#include <lucid/widgets/selection_highlight.hpp>
 
 namespace lucid::widgets {
 

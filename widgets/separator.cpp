@@ -1,4 +1,4 @@
-#include "widgets/separator.hpp"
+#include <lucid/widgets/separator.hpp>
 
 namespace lucid::widgets {
 

@@ -1,12 +1,12 @@
-#include "widgets/slider.hpp"
+#include <lucid/widgets/slider.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "ui/hit_test.hpp"
-#include "widgets/fixed_text_box.hpp"
+#include <lucid/ui/hit_test.hpp>
+#include <lucid/widgets/fixed_text_box.hpp>
 
 namespace lucid::widgets {
 namespace {

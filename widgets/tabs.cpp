@@ -1,7 +1,7 @@
 // Each tab is a column: a fixed-height label box (text centred in it) over
 // an accent underline that only the selected tab fills. Switching tabs
 // repaints labels and underlines and swaps which page is visible.
-#include "widgets/tabs.hpp"
+#include <lucid/widgets/tabs.hpp>
 
 namespace lucid::widgets {
 namespace {

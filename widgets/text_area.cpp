@@ -1,4 +1,4 @@
-#include "widgets/text_area.hpp"
+#include <lucid/widgets/text_area.hpp>
 
 #include <cmath>
 

@@ -2,14 +2,14 @@
 // is_word_code_point), the same rules the layout and the caret navigation
 // over a layout follow, so the model and what is drawn never disagree on
 // where a caret may stand.
-#include "widgets/text_edit.hpp"
+#include <lucid/widgets/text_edit.hpp>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "text/text_hit_test.hpp"
-#include "text/text_layout.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/text_hit_test.hpp>
+#include <lucid/text/text_layout.hpp>
+#include <lucid/text/utf8.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -1,4 +1,4 @@
-#include "widgets/text_field.hpp"
+#include <lucid/widgets/text_field.hpp>
 
 #include <algorithm>
 

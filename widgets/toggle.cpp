@@ -1,4 +1,4 @@
-#include "widgets/toggle.hpp"
+#include <lucid/widgets/toggle.hpp>
 
 #include <cmath>
 

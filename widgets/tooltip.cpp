@@ -1,4 +1,4 @@
-#include "widgets/tooltip.hpp"
+#include <lucid/widgets/tooltip.hpp>
 
 #include <algorithm>
 

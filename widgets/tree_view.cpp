@@ -1,4 +1,4 @@
-#include "widgets/tree_view.hpp"
+#include <lucid/widgets/tree_view.hpp>
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "widgets/widget.hpp"
+#include <lucid/widgets/widget.hpp>
 
 #include <cstdio>
 #include <cstdlib>

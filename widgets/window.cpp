@@ -1,13 +1,13 @@
 // The title bar, the close button and the grip are widgets of their own, so
 // the router tracks hover and capture for each part and asks the grip for
 // its cursor; they act on the Window that owns them.
-#include "widgets/window.hpp"
+#include <lucid/widgets/window.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "ui/hit_test.hpp"
+#include <lucid/ui/hit_test.hpp>
 
 namespace lucid::widgets {
 namespace {

@@ -2,11 +2,11 @@
 // rendered headlessly into hello_text.png. Keep the two in step.
 #include <cstdio>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/gl_context.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "gfx/renderer.hpp"
-#include "text/utf8.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/gfx/renderer.hpp>
+#include <lucid/text/utf8.hpp>
 
 using namespace lucid;
 

@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "examples/inspector/inspector_app.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "widgets/event_script.hpp"
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/widgets/event_script.hpp>
 
 namespace lucid::inspector {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "examples/inspector/inspector_options.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/renderer.hpp>
 
 namespace lucid::inspector {
 

@@ -7,10 +7,10 @@
 
 #include "examples/inspector/inspector_options.hpp"
 #include "examples/inspector/inspector_ui.hpp"
-#include "gfx/image_atlas.hpp"
-#include "text/font_fallback.hpp"
-#include "ui/platform.hpp"
-#include "widgets/context.hpp"
+#include <lucid/gfx/image_atlas.hpp>
+#include <lucid/text/font_fallback.hpp>
+#include <lucid/ui/platform.hpp>
+#include <lucid/widgets/context.hpp>
 
 namespace lucid::inspector {
 

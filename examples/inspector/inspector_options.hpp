@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "text/error.hpp"
+#include <lucid/text/error.hpp>
 
 namespace lucid::inspector {
 

@@ -5,27 +5,27 @@
 #include <cmath>
 
 #include "examples/inspector/inspector_app.hpp"
-#include "widgets/button.hpp"
-#include "widgets/checkbox.hpp"
-#include "widgets/collapsing_section.hpp"
-#include "widgets/combo_box.hpp"
-#include "widgets/image_view.hpp"
-#include "widgets/label.hpp"
-#include "widgets/list_view.hpp"
-#include "widgets/menu_bar.hpp"
-#include "widgets/panel.hpp"
-#include "widgets/progress_bar.hpp"
-#include "widgets/radio_group.hpp"
-#include "widgets/scroll_area.hpp"
-#include "widgets/separator.hpp"
-#include "widgets/slider.hpp"
-#include "widgets/tabs.hpp"
-#include "widgets/text_area.hpp"
-#include "widgets/text_field.hpp"
-#include "widgets/toggle.hpp"
-#include "widgets/tooltip.hpp"
-#include "widgets/tree_view.hpp"
-#include "widgets/window.hpp"
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/checkbox.hpp>
+#include <lucid/widgets/collapsing_section.hpp>
+#include <lucid/widgets/combo_box.hpp>
+#include <lucid/widgets/image_view.hpp>
+#include <lucid/widgets/label.hpp>
+#include <lucid/widgets/list_view.hpp>
+#include <lucid/widgets/menu_bar.hpp>
+#include <lucid/widgets/panel.hpp>
+#include <lucid/widgets/progress_bar.hpp>
+#include <lucid/widgets/radio_group.hpp>
+#include <lucid/widgets/scroll_area.hpp>
+#include <lucid/widgets/separator.hpp>
+#include <lucid/widgets/slider.hpp>
+#include <lucid/widgets/tabs.hpp>
+#include <lucid/widgets/text_area.hpp>
+#include <lucid/widgets/text_field.hpp>
+#include <lucid/widgets/toggle.hpp>
+#include <lucid/widgets/tooltip.hpp>
+#include <lucid/widgets/tree_view.hpp>
+#include <lucid/widgets/window.hpp>
 
 namespace lucid::inspector {
 

@@ -11,8 +11,8 @@
 #include "examples/inspector/inspector_options.hpp"
 #include "examples/inspector/named_targets.hpp"
 #include "examples/inspector/sample_content.hpp"
-#include "gfx/image_atlas.hpp"
-#include "widgets/context.hpp"
+#include <lucid/gfx/image_atlas.hpp>
+#include <lucid/widgets/context.hpp>
 
 namespace lucid::inspector {
 

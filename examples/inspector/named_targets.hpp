@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ui/node_tree.hpp"
+#include <lucid/ui/node_tree.hpp>
 
 namespace lucid::inspector {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "gfx/image_atlas.hpp"
-#include "text/error.hpp"
+#include <lucid/gfx/image_atlas.hpp>
+#include <lucid/text/error.hpp>
 
 namespace lucid::inspector {
 

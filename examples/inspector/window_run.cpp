@@ -8,9 +8,9 @@
 #include <GLFW/glfw3.h>
 
 #include "examples/inspector/inspector_app.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "widgets/event_script.hpp"
-#include "widgets/glfw_adapter.hpp"
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/widgets/event_script.hpp>
+#include <lucid/widgets/glfw_adapter.hpp>
 
 namespace lucid::inspector {
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 
 namespace lucid::showcase {
 

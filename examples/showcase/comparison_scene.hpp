@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "gfx/draw_list.hpp"
+#include <lucid/gfx/draw_list.hpp>
 
 namespace lucid::showcase {
 

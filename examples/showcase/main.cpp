@@ -14,10 +14,10 @@
 #include <GLFW/glfw3.h>
 
 #include "examples/showcase/comparison_scene.hpp"
-#include "gfx/gl_context.hpp"
-#include "gfx/png_io.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/png_io.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/gfx/renderer.hpp>
 
 #ifndef LUCID_FONT_DIR
 #error "LUCID_FONT_DIR must name the DejaVu font directory"

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "text/glyph_atlas.hpp"
+#include <lucid/text/glyph_atlas.hpp>
 
 namespace lucid::test {
 

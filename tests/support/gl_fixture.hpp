@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "gfx/gl_context.hpp"
-#include "gfx/render_target.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/render_target.hpp>
+#include <lucid/gfx/renderer.hpp>
 
 namespace lucid::test {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "text/font.hpp"
+#include <lucid/text/font.hpp>
 
 namespace lucid::test {
 

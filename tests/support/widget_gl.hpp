@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 #include "support/gl_fixture.hpp"
 #include "support/widget_harness.hpp"
 

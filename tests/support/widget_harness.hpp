@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "support/test_fonts.hpp"
-#include "text/utf8.hpp"
-#include "widgets/context.hpp"
+#include <lucid/text/utf8.hpp>
+#include <lucid/widgets/context.hpp>
 
 namespace lucid::test {
 

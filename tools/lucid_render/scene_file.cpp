@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gfx/gl_context.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "text/utf8.hpp"
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 

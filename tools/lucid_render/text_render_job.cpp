@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "gfx/gl_context.hpp"
-#include "gfx/offscreen_render.hpp"
-#include "text/utf8.hpp"
+#include <lucid/gfx/gl_context.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/text/utf8.hpp>
 
 namespace lucid {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/png_io.hpp"
-#include "gfx/renderer.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/png_io.hpp>
+#include <lucid/gfx/renderer.hpp>
 
 namespace lucid {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "gfx/draw_list.hpp"
-#include "text/utf8.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/text/utf8.hpp>
 
 namespace lucid::report {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "gfx/png_io.hpp"
+#include <lucid/gfx/png_io.hpp>
 #include "tools/lucid_report/report.hpp"
 
 namespace lucid::report {

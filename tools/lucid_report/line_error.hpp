@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/offscreen_render.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
 #include "reference/exact_text_reference.hpp"
-#include "text/line_layout.hpp"
+#include <lucid/text/line_layout.hpp>
 
 namespace lucid::report {
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "gfx/offscreen_render.hpp"
-#include "text/error.hpp"
+#include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/text/error.hpp>
 
 namespace lucid::report {
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 #include "tools/lucid_report/report.hpp"
 

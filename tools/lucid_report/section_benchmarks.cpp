@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gfx/instance.hpp"
-#include "text/glyph_raster.hpp"
+#include <lucid/gfx/instance.hpp>
+#include <lucid/text/glyph_raster.hpp>
 #include "tools/lucid_report/report.hpp"
 
 namespace lucid::report {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 #include "tools/lucid_report/report.hpp"
 #include "tools/lucid_report/trade_timing.hpp"

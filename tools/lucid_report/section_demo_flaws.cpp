@@ -4,7 +4,7 @@
 // bitmap at pen + lsb * scale instead of from the 3x raster's own box.
 #include <string>
 
-#include "text/utf8.hpp"
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 #include "tools/lucid_report/report.hpp"
 

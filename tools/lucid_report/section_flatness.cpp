@@ -24,8 +24,8 @@
 
 #include <stb/stb_truetype.h>
 
-#include "text/glyph_raster.hpp"
-#include "text/utf8.hpp"
+#include <lucid/text/glyph_raster.hpp>
+#include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
 #include "tools/lucid_report/report.hpp"
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "gfx/draw_list.hpp"
-#include "gfx/offscreen_render.hpp"
+#include <lucid/gfx/draw_list.hpp>
+#include <lucid/gfx/offscreen_render.hpp>
 
 namespace lucid::report {
 

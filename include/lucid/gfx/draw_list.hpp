@@ -1,0 +1,173 @@
+// DrawList: the CPU-side builder of one frame's instances. It is all the
+// renderer ever sees of the UI. No GL here.
+//
+// Instances live in layers (content, overlay, popup, tooltip) drawn in that
+// order, all in the same single draw call. The list remembers which
+// instance ranges changed since the renderer last uploaded it, so a frame
+// where one label changed uploads that label's bytes only.
+#pragma once
+
+#include <lucid/export.hpp>
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include <lucid/gfx/color.hpp>
+#include <lucid/gfx/instance.hpp>
+#include <lucid/text/glyph_cache.hpp>
+#include <lucid/text/line_layout.hpp>
+#include <lucid/text/text_layout.hpp>
+
+namespace lucid {
+
+enum class TextRender : std::uint8_t {
+    subpixel,      // per-subpixel coverage and blend weights (opaque targets)
+    grayscale,     // one coverage per pixel (transparent targets, rotated layouts)
+    single_alpha,  // per-subpixel colour, one weight per pixel: the pre-dual-source look
+};
+
+enum class CoverageCurve : std::uint8_t {
+    linear,  // coverage_adjust is a slope delta: > 0 bolder, < 0 thinner, 0 neutral
+    pow,     // coverage_adjust is an exponent: < 1 bolder, > 1 thinner, 1 neutral
+};
+
+// Accepted ranges; values outside are rejected with invalid_argument.
+inline constexpr float max_linear_coverage_adjust = 10.0f;  // |adjust| <= 10
+inline constexpr float min_pow_coverage_exponent = 0.1f;
+inline constexpr float max_pow_coverage_exponent = 10.0f;
+inline constexpr float max_corner_radius_px = 4095.0f;
+inline constexpr float max_shadow_blur_px = 256.0f;
+
+struct TextStyle {
+    Rgba8 color{0, 0, 0, 255};
+    TextRender render = TextRender::subpixel;
+    CoverageCurve curve = CoverageCurve::linear;
+    float coverage_adjust = 0.0f;
+    bool subpixel_positioning = true;
+    // Cached shift variants per glyph (1..max_shift_variants, see
+    // lucid/text/glyph_raster.hpp): the pen's fraction picks a raster offset and
+    // the shader shifts the rest. Here, not in RasterSettings, because it
+    // decides which raster a glyph at a given pen uses; RasterSettings say
+    // how one bitmap is made. Up to n atlas entries per glyph and size
+    // (docs/ACCURACY.md, "Subpixel positioning").
+    int shift_variants = 1;
+    ShiftSpacing shift_spacing = ShiftSpacing::subpixel;
+    RasterSettings raster{};
+};
+
+LUCID_API Status check_text_style(const TextStyle& style);
+
+struct CornerRadii {
+    float top_left = 0, top_right = 0, bottom_right = 0, bottom_left = 0;
+    static CornerRadii all(float r) { return {r, r, r, r}; }
+    bool operator==(const CornerRadii&) const = default;
+};
+
+struct RectStyle {
+    Rgba8 fill{0, 0, 0, 0};
+    CornerRadii radii{};
+    float border_width = 0;      // drawn inside the rect
+    Rgba8 border{0, 0, 0, 0};
+};
+
+struct ShadowStyle {
+    Rgba8 color{0, 0, 0, 96};
+    float blur = 8;              // Gaussian sigma, pixels
+    float spread = 0;            // grows (or, negative, shrinks) the caster
+    float offset_x = 0, offset_y = 4;
+    CornerRadii radii{};         // of the caster
+    bool operator==(const ShadowStyle&) const = default;
+};
+
+enum class Layer : std::uint8_t { content = 0, overlay = 1, popup = 2, tooltip = 3 };
+inline constexpr std::size_t layer_count = 4;
+
+// A range of instances of one layer, [first, first + count).
+struct InstanceRange {
+    std::size_t first = 0, count = 0;
+};
+
+struct ImageEntry;  // lucid/gfx/image_atlas.hpp
+
+class LUCID_API DrawList {
+public:
+    DrawList();
+
+    // Removes every instance and clip; everything is dirty afterwards.
+    void clear();
+
+    // Logical-to-target scale (the window's content scale). With pixel
+    // snapping, rect edges land on whole target pixels, so UIs stay crisp at
+    // 1.25x and 1.5x; text is always rasterized at size * scale. A scale
+    // that is not a positive finite number is taken as 1.
+    void set_scale(float scale, bool snap_rects);
+    float scale() const { return scale_; }
+    bool snaps_rects() const { return snap_rects_; }
+
+    void set_layer(Layer layer) { layer_ = layer; }
+    Layer layer() const { return layer_; }
+
+    // Clips: push a rounded rectangle (logical units); it nests inside the
+    // current clip. Instances added afterwards carry its index.
+    Status push_clip(double x, double y, double width, double height, CornerRadii radii = {});
+    void pop_clip();
+    std::span<const ClipRect> clips() const { return clips_; }
+
+    Status add_rect(double x, double y, double width, double height, Rgba8 color);
+    Status add_rect(double x, double y, double width, double height, const RectStyle& style);
+    Status add_shadow(double x, double y, double width, double height, const ShadowStyle& style);
+    Status add_image(double x, double y, double width, double height, const ImageEntry& image,
+                     Rgba8 tint = {255, 255, 255, 255});
+
+    // One line of laid-out text with its origin at (origin_x, baseline_y);
+    // the baseline is rounded to a whole target pixel (no vertical shift exists).
+    Status add_text(GlyphCache& cache, const Font& font, double size_px, const LineLayout& line,
+                    double origin_x, double baseline_y, const TextStyle& style);
+
+    // Multi-line text (lucid/text/text_layout.hpp) with its layout origin at
+    // (origin_x, origin_y): the top-left of the first line box. Each glyph
+    // comes from the fallback chain's font it was laid out with.
+    Status add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px, const TextLayout& layout,
+                           double origin_x, double origin_y, const TextStyle& style);
+
+    // Replaces one instance of a layer in place (retained UIs re-emit a node).
+    void set_instance(Layer layer, std::size_t index, const Instance& instance);
+
+    std::span<const Instance> layer_instances(Layer layer) const { return layers_[index(layer)].instances; }
+    std::size_t size() const;  // all layers
+    // All layers in draw order, copied (for tests and CPU rendering).
+    std::vector<Instance> flattened() const;
+
+    // Unique per DrawList object, so a renderer knows whose ranges it holds.
+    std::uint64_t id() const { return id_; }
+
+    // Dirty tracking for the renderer.
+    std::span<const InstanceRange> dirty_ranges(Layer layer) const { return layers_[index(layer)].dirty; }
+    bool clips_dirty() const { return clips_dirty_; }
+    void mark_uploaded();
+
+private:
+    struct LayerData {
+        std::vector<Instance> instances;
+        std::vector<InstanceRange> dirty;
+    };
+    static std::size_t index(Layer l) { return static_cast<std::size_t>(l); }
+    void push(const Instance& instance);
+    // One glyph at a pen position and baseline already in target pixels.
+    Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
+                      double baseline, const TextStyle& style, std::uint8_t flags);
+    static std::uint8_t glyph_flags(const TextStyle& style);
+    static void mark_dirty(LayerData& layer, std::size_t first, std::size_t count);
+
+    std::uint64_t id_;
+    std::array<LayerData, layer_count> layers_;
+    std::vector<ClipRect> clips_;          // [0] is "no clip"
+    std::vector<std::uint16_t> clip_stack_;
+    Layer layer_ = Layer::content;
+    float scale_ = 1.0f;
+    bool snap_rects_ = false;
+    bool clips_dirty_ = true;
+};
+
+}  // namespace lucid

@@ -1,0 +1,114 @@
+// The glyph cache: (font, size, glyph, raster settings, shift variant) -> atlas entry and
+// placement box. A hit is one hash lookup and allocates nothing. When the
+// atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
+// but never one used in the current frame (see begin_frame()).
+#pragma once
+
+#include <lucid/export.hpp>
+
+#include <cstdint>
+#include <unordered_map>
+
+#include <lucid/text/glyph_atlas.hpp>
+#include <lucid/text/glyph_raster.hpp>
+
+namespace lucid {
+
+// Sizes are quantized to 1/64 px for the key (as FreeType's 26.6), so
+// sizes closer than that share one entry; the glyph is rasterized at the
+// quantized size. Flatness is quantized to 1/1024 px, clamped to [0, 10].
+inline constexpr int glyph_size_steps_per_px = 64;
+// Every variant offset, index / count or index / (3 count) px with count <= 4,
+// is a whole number of these: variants at one offset share an entry.
+inline constexpr int shift_offset_units_per_px = 36;
+
+struct LUCID_API CachedGlyph {
+    AtlasRect rect;   // where the RGB bitmap lives; width 0 for empty glyphs
+    int left = 0;     // bitmap box relative to the glyph origin (see GlyphBitmap)
+    int top = 0;
+    bool empty() const { return rect.width == 0; }
+};
+
+struct GlyphCacheStats {
+    std::uint64_t hits = 0, misses = 0;
+    std::uint64_t evictions = 0;  // entries dropped to make room: their atlas rects are reused
+    std::uint64_t flushes = 0;    // EvictionPolicy::flush_stale: times the atlas was emptied of stale glyphs
+};
+
+// What a full atlas gives up. Measured on a scrolling workload in
+// docs/PERFORMANCE.md ("Atlas page size and eviction policy").
+enum class EvictionPolicy : std::uint8_t {
+    lru,          // the least recently used glyphs, one by one, until the new one fits (the default)
+    flush_stale,  // every glyph not used this frame at once, as simple renderers flush a full atlas
+};
+inline constexpr EvictionPolicy default_eviction_policy = EvictionPolicy::lru;
+
+class LUCID_API GlyphCache {
+public:
+    explicit GlyphCache(GlyphAtlas& atlas, EvictionPolicy eviction = default_eviction_policy)
+        : atlas_(atlas), eviction_(eviction) {}
+    GlyphCache(const GlyphCache&) = delete;
+    GlyphCache& operator=(const GlyphCache&) = delete;
+
+    // Starts a frame. Glyphs looked up since the previous call become
+    // evictable; glyphs looked up from now on are not evicted before the
+    // next call, so every rect handed out this frame stays valid. Without
+    // any call nothing is ever evicted (a full atlas is then atlas_full).
+    // A DrawList kept from an earlier frame must look its glyphs up again
+    // (or be rebuilt when stats().evictions changed) before it is drawn.
+    void begin_frame() { ++frame_; }
+    std::uint64_t frame() const { return frame_; }
+
+    // Errors: those of rasterize_glyph and GlyphAtlas::insert; atlas_full
+    // only once every glyph unused this frame has been evicted;
+    // invalid_argument for a variant outside its count or a count outside
+    // 1..max_shift_variants. Variants at the same offset share an entry
+    // (index 1 of 2 is index 2 of 4, at either spacing).
+    Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
+                                      const RasterSettings& settings = {}, ShiftVariant variant = {});
+
+    // Takes effect at the next eviction; cached glyphs stay.
+    void set_eviction(EvictionPolicy eviction) { eviction_ = eviction; }
+    EvictionPolicy eviction() const { return eviction_; }
+
+    std::size_t size() const { return entries_.size(); }  // cached glyphs, empty ones included
+    GlyphAtlas& atlas() { return atlas_; }
+    const GlyphCacheStats& stats() const { return stats_; }
+
+private:
+    struct Key {
+        std::uint32_t font_id;
+        std::uint32_t size_steps;
+        GlyphId glyph;
+        std::uint32_t mode_and_flatness;  // RasterMode in the low byte, flatness in 1/1024 px above
+        std::uint32_t offset_units;       // the variant's raster offset in 1/shift_offset_units_per_px px
+        bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(const Key& k) const;
+    };
+    // Map values never move, so the LRU list links them directly.
+    struct Entry {
+        CachedGlyph glyph;
+        AtlasAllocId atlas_id;
+        Key key;                  // to erase the entry when it is evicted
+        std::uint64_t last_frame = 0;
+        Entry* newer = nullptr;   // LRU neighbours; only glyphs with atlas texels are linked
+        Entry* older = nullptr;
+    };
+
+    Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
+    void link_newest(Entry& entry);
+    void unlink(Entry& entry);
+    void evict_oldest();
+
+    GlyphAtlas& atlas_;
+    EvictionPolicy eviction_;
+    std::unordered_map<Key, Entry, KeyHash> entries_;
+    Entry* newest_ = nullptr;
+    Entry* oldest_ = nullptr;
+    std::uint64_t frame_ = 0;
+    GlyphCacheStats stats_;
+};
+
+}  // namespace lucid

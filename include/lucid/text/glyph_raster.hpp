@@ -1,0 +1,97 @@
+// Glyph rasterization: stb_truetype at 3x horizontal resolution into a
+// padded bitmap, then the LCD filter into a second buffer. The result is one
+// RGB bitmap per (font, size, glyph, mode, shift variant); the rest of the
+// subpixel shift happens later, in the fragment shader.
+#pragma once
+
+#include <lucid/export.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include <lucid/text/font.hpp>
+#include <lucid/text/lcd_filter.hpp>
+
+namespace lucid {
+
+enum class RasterMode : std::uint8_t {
+    lcd,             // 3x horizontal, FreeType default filter (the normal mode)
+    lcd_light,       // 3x horizontal, FreeType light filter
+    lcd_unfiltered,  // 3x horizontal, no filter (colour fringes; for comparison)
+    pixel,           // 1x grayscale, replicated into R, G and B (for comparison)
+};
+
+struct RasterSettings {
+    RasterMode mode = RasterMode::lcd;
+    // Maximum distance between a curve and its flattened polygon, in pixels.
+    // stb_truetype's built-in 0.35 px is measured against its *smaller*
+    // (vertical) scale, i.e. 1.05 subpixels at 3x: the largest error in the
+    // demo's pipeline. 0.005 px is the cheapest value whose output cannot be
+    // told from 0.001 px (within 2 levels; docs/ACCURACY.md, "Curve
+    // flatness"), at 1.4x-2.2x stb's raster cost, paid on cache misses only.
+    double curve_flatness_px = 0.005;
+};
+
+// stb_truetype's own flatness, for comparisons.
+inline constexpr double stb_default_flatness_px = 0.35;
+
+// Whole-pixel padding around every glyph bitmap. Left: one pixel that the
+// shader shift reads as zero, and one for the filter's spill. Right: one for
+// the spill and one so that a shift of almost 1 px loses nothing.
+inline constexpr int glyph_pad_left_px = 2;
+inline constexpr int glyph_pad_right_px = 2;
+
+// Largest bitmap side accepted, in pixels (a 1024 px glyph is ~1100 px).
+inline constexpr int max_glyph_bitmap_px = 4096;
+
+struct LUCID_API GlyphBitmap {
+    int width = 0;    // pixels; 0 for glyphs without an outline (space)
+    int height = 0;
+    int left = 0;     // bitmap's left edge relative to the glyph origin, whole pixels
+    int top = 0;      // top row relative to the baseline, whole pixels, y down
+    std::vector<std::uint8_t> rgb;  // width * height * 3, top row first
+
+    bool empty() const { return width == 0 || height == 0; }
+};
+
+// Cached shift variants: a glyph may be rasterized at `count` evenly spaced
+// horizontal offsets; a shift is served by the variant at or below it, and
+// the shader shifts only the remainder. The shader's shift is exact at whole
+// subpixels (1/3 px) and interpolates in between, so variants spread across
+// one subpixel remove interpolation error, while variants spread across a
+// pixel (the classic 1/2, 1/4 px grids) only move it (measured in
+// docs/ACCURACY.md, "Subpixel positioning").
+inline constexpr int max_shift_variants = 4;
+
+enum class ShiftSpacing : std::uint8_t {
+    subpixel,  // offsets index / (3 count) px: a shift's phase within its subpixel picks the variant
+    pixel,     // offsets index / count px: the shift itself picks it (for comparison)
+};
+
+struct ShiftVariant {
+    int index = 0;  // 0 .. count - 1
+    int count = 1;  // 1 .. max_shift_variants; 1: one raster, the shader shifts everything
+    ShiftSpacing spacing = ShiftSpacing::subpixel;
+    bool operator==(const ShiftVariant&) const = default;
+};
+
+// The variant's raster offset in px: index / (3 count) or index / count.
+LUCID_API double shift_variant_offset_px(ShiftVariant variant);
+
+struct SplitShift {
+    ShiftVariant variant;
+    float remainder;  // what the shader still shifts: [0, 1) px, and below 1 / count px with pixel spacing
+};
+// shift in [0, 1) px (a GlyphPlacement's); variants in 1..max_shift_variants
+// (values outside are clamped; a shift that is not finite counts as 0). offset + remainder == shift up to float
+// rounding, so the glyph lands where its pen says.
+LUCID_API SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = ShiftSpacing::subpixel);
+
+// offset_px: draws the outline that much to the right of its origin, in
+// [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
+// box follows the shifted outline; `left` stays relative to the unshifted
+// origin. Cached shift variants (below) are such offsets.
+Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
+                                    const RasterSettings& settings = {}, double offset_px = 0.0);
+
+}  // namespace lucid

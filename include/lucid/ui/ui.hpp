@@ -1,0 +1,63 @@
+// Ui: one frame of the retained core, layout then paint (lucid/ui/node_tree.hpp
+// has the module overview).
+#pragma once
+
+#include <lucid/export.hpp>
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <lucid/ui/layout.hpp>
+#include <lucid/ui/node_tree.hpp>
+#include <lucid/ui/paint.hpp>
+
+namespace lucid::ui {
+
+struct FrameStats {
+    std::uint32_t layout_calls = 0;
+    std::uint32_t paint_calls = 0;
+    std::uint32_t instances_updated = 0;  // replaced in place
+    bool rebuilt = false;                 // the content layer was rebuilt
+};
+
+class LUCID_API Ui {
+public:
+    NodeTree& tree() { return tree_; }
+    const NodeTree& tree() const { return tree_; }
+
+    // The fonts text nodes use: one fallback chain per font role
+    // (TextOptions::font indexes them; role 0 is the default). They must
+    // outlive the Ui. Changing them relayouts everything on the next frame.
+    void set_font_roles(std::vector<FontFallback*> roles);
+    void set_fonts(FontFallback* fonts) { set_font_roles({fonts}); }  // one role for every node
+    std::span<FontFallback* const> font_roles() const { return fonts_; }
+    Status set_viewport(float width, float height);
+
+    // Called by frame() after a layout that did work, before paint: widgets
+    // that derive nodes from layout results (scroll ranges, how many rows
+    // fit) update them here, and what they change is laid out again in the
+    // same frame (up to max_after_layout_rounds times; stats add up).
+    void set_after_layout(std::function<void()> hook) { after_layout_ = std::move(hook); }
+    static constexpr int max_after_layout_rounds = 4;
+
+    // Layout alone (tests stop the pipeline here).
+    Status layout();
+    // Layout, then paint into `list`. false: nothing changed and `list` was
+    // not touched (the application may sleep until the next event).
+    Result<bool> frame(DrawList& list, GlyphCache& cache);
+
+    const FrameStats& stats() const { return stats_; }
+
+private:
+    NodeTree tree_;
+    LayoutPass layout_;
+    PaintPass paint_;
+    std::vector<FontFallback*> fonts_;
+    std::function<void()> after_layout_;
+    std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
+    float width_ = 0, height_ = 0;
+    FrameStats stats_;
+};
+
+}  // namespace lucid::ui
