@@ -143,3 +143,12 @@ lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_apply_build_flags()
 
+# Lucid used from other projects: install, find_package, add_subdirectory,
+# pkg-config and a shared build (tests/consumer/check_consumers.sh). Not
+# under the sanitizers: the consumers are built without them.
+if(NOT LUCID_SANITIZE)
+  add_test(NAME consumers
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/consumers ${LUCID_FONT_DEJAVU_SANS})
+  set_tests_properties(consumers PROPERTIES TIMEOUT 1800 PASS_REGULAR_EXPRESSION "consumers: 4 passed, 0 failed")
+endif()

@@ -91,7 +91,7 @@ LUCID_API SplitShift split_shift(float shift, int variants, ShiftSpacing spacing
 // [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
 // box follows the shifted outline; `left` stays relative to the unshifted
 // origin. Cached shift variants (below) are such offsets.
-Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
+LUCID_API Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
                                     const RasterSettings& settings = {}, double offset_px = 0.0);
 
 }  // namespace lucid

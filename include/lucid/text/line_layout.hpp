@@ -3,6 +3,8 @@
 // the pixel grid is glyph_placement's job.
 #pragma once
 
+#include <lucid/export.hpp>
+
 #include <string_view>
 #include <vector>
 
@@ -28,7 +30,7 @@ struct LineLayout {
 };
 
 // Lays out UTF-32 text. `size_px` must pass check_font_size().
-Result<LineLayout> layout_line(const Font& font, double size_px, std::u32string_view text,
+LUCID_API Result<LineLayout> layout_line(const Font& font, double size_px, std::u32string_view text,
                                const LineLayoutOptions& options = {});
 
 }  // namespace lucid

@@ -162,14 +162,14 @@ LUCID_API std::size_t line_break_at(std::string_view text, std::size_t pos);
 
 // Lays out `text` into `out`, reusing its vectors' storage (no allocation
 // once they are large enough). On error `out` is cleared (it has no lines).
-Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,
+LUCID_API Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,
                    const TextLayoutOptions& options = {});
-Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, double size_px,
+LUCID_API Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, double size_px,
                                const TextLayoutOptions& options = {});
 
 // The size layout_text() would produce, without storing glyphs or lines:
 // it allocates nothing beyond the fallback chain's cache.
-Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,
+LUCID_API Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,
                               const TextLayoutOptions& options = {});
 
 }  // namespace lucid
