@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <string>
+#include <utility>
 #include <cmath>
 
 #include <lucid/gfx/image_atlas.hpp>
@@ -78,6 +80,19 @@ Status check_text_style(const TextStyle& style) {
         (k < min_pow_coverage_exponent || k > max_pow_coverage_exponent)) {
         return make_error(ErrorCode::invalid_argument,
                           "pow coverage exponent must be within [0.1, 10] (1 is neutral)");
+    }
+    for (const auto& [halo, name] : {std::pair{&style.outline, "outline"}, std::pair{&style.shadow, "shadow"}}) {
+        if (!halo->enabled()) continue;
+        if (!(halo->radius > 0.0f && halo->radius <= max_text_halo_px)) {  // NaN fails too
+            return make_error(ErrorCode::invalid_argument,
+                              std::string("text ") + name + " radius must be within (0, 8] px, not " +
+                                  std::to_string(halo->radius));
+        }
+        if (!(std::fabs(halo->offset_x) <= max_text_halo_offset_px) ||
+            !(std::fabs(halo->offset_y) <= max_text_halo_offset_px)) {
+            return make_error(ErrorCode::invalid_argument,
+                              std::string("text ") + name + " offset must be finite and within 64 px");
+        }
     }
     return Ok{};
 }
@@ -281,8 +296,23 @@ std::uint8_t DrawList::glyph_flags(const TextStyle& style) {
     return flags;
 }
 
+std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) const {
+    std::size_t n = 0;
+    // Halos first, so that no glyph's halo covers its neighbour's glyph.
+    for (const auto& [halo, flags] : {std::pair{&style.shadow, std::uint8_t{flag_halo_soft}},
+                                      std::pair{&style.outline, std::uint8_t{0}}}) {
+        if (!halo->enabled()) continue;
+        passes[n++] = {InstanceKind::glyph_halo, flags, halo->radius * scale_, halo->color,
+                       static_cast<double>(halo->offset_x) * scale_, static_cast<double>(halo->offset_y) * scale_};
+    }
+    passes[n++] = {InstanceKind::glyph, glyph_flags(style), style.coverage_adjust, style.color, 0, 0};
+    return n;
+}
+
 Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
-                            double baseline, const TextStyle& style, std::uint8_t flags) {
+                            double baseline, const TextStyle& style, const GlyphPass& pass) {
+    pen_x += pass.dx;
+    baseline += std::round(pass.dy);  // halos keep the glyphs' whole-pixel rows
     // The pen's whole pixel and fraction first: the fraction picks the variant,
     // whose own box then places the bitmap.
     const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
@@ -303,11 +333,11 @@ Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_s
     inst.atlas_y = cached->rect.y;
     inst.atlas_w = cached->rect.width;
     inst.atlas_h = cached->rect.height;
-    inst.color = pack_rgba8(style.color);
+    inst.color = pack_rgba8(pass.color);
     inst.param0 = split.remainder;
-    inst.param1 = style.coverage_adjust;
-    inst.kind = static_cast<std::uint8_t>(InstanceKind::glyph);
-    inst.flags = flags;
+    inst.param1 = pass.param1;
+    inst.kind = static_cast<std::uint8_t>(pass.kind);
+    inst.flags = pass.flags;
     push(inst);
     return Ok{};
 }
@@ -320,12 +350,14 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     if (auto ok = check_text_style(style); !ok) return ok;
     const double target_size = size_px * scale_;
     if (auto ok = check_font_size(target_size); !ok) return ok;
-    const std::uint8_t flags = glyph_flags(style);
+    GlyphPasses passes;
+    const std::size_t pass_count = glyph_passes(style, passes);
     const double baseline = std::floor(baseline_y * scale_ + 0.5);
     const double origin = origin_x * scale_;
-    for (const PositionedGlyph& g : line.glyphs) {
-        if (auto ok = push_glyph(cache, font, target_size, g.glyph, origin + g.x * scale_, baseline, style, flags); !ok) {
-            return ok;
+    for (std::size_t p = 0; p < pass_count; ++p) {
+        for (const PositionedGlyph& g : line.glyphs) {
+            const double pen = origin + g.x * scale_;
+            if (auto ok = push_glyph(cache, font, target_size, g.glyph, pen, baseline, style, passes[p]); !ok) return ok;
         }
     }
     return Ok{};
@@ -339,15 +371,21 @@ Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, d
     if (auto ok = check_text_style(style); !ok) return ok;
     const double target_size = size_px * scale_;
     if (auto ok = check_font_size(target_size); !ok) return ok;
-    const std::uint8_t flags = glyph_flags(style);
+    GlyphPasses passes;
+    const std::size_t pass_count = glyph_passes(style, passes);
     // Glyph positions (alignment included) are relative to the layout
     // origin; baselines snap to whole target pixels, pens keep their fractions.
-    for (const TextGlyph& g : layout.glyphs) {
-        if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
-        const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
-        const double pen = (origin_x + g.x) * scale_;
-        if (auto ok = push_glyph(cache, fonts.font(g.font), target_size, g.glyph, pen, baseline, style, flags); !ok) {
-            return ok;
+    for (std::size_t p = 0; p < pass_count; ++p) {
+        for (const TextGlyph& g : layout.glyphs) {
+            if (g.font >= fonts.size()) {
+                return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
+            }
+            const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
+            const double pen = (origin_x + g.x) * scale_;
+            if (auto ok = push_glyph(cache, fonts.font(g.font), target_size, g.glyph, pen, baseline, style, passes[p]);
+                !ok) {
+                return ok;
+            }
         }
     }
     return Ok{};

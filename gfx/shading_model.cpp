@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <lucid/gfx/image_atlas.hpp>
 
@@ -23,6 +24,23 @@ float corner_radius(Vec2 q, Vec2 half_size, const Vec4& radii) {
     const float r = q[0] < 0 ? (q[1] < 0 ? radii[0] : radii[3]) : (q[1] < 0 ? radii[1] : radii[2]);
     return std::min(r, std::min(half_size[0], half_size[1]));
 }
+
+// A glyph instance's atlas entry; texels outside it read as zero, as in ui.frag.
+struct GlyphEntryView {
+    const Instance* in;
+    const GlyphAtlas* atlas;
+    Vec3 rgb(int tx, int ty) const {
+        if (tx < 0 || ty < 0 || tx >= in->atlas_w || ty >= in->atlas_h) return {0, 0, 0};
+        const auto pixels = atlas->pixels();
+        const std::size_t at = (static_cast<std::size_t>(in->atlas_y + ty) * atlas->width() + in->atlas_x + tx) * 3;
+        return {pixels[at] / 255.0f, pixels[at + 1] / 255.0f, pixels[at + 2] / 255.0f};
+    }
+    static float grey(const void* self, int tx, int ty) {
+        const Vec3 c = static_cast<const GlyphEntryView*>(self)->rgb(tx, ty);
+        constexpr float third = 1.0f / 3.0f;
+        return c[0] * third + c[1] * third + c[2] * third;
+    }
+};
 
 }  // namespace
 
@@ -131,11 +149,61 @@ Vec4 blend(const BlendSources& s, const Vec4& dst) {
     return out;
 }
 
+float glyph_grey(Vec2 q, GreyTexel texel, const void* entry) {
+    const float ux = q[0] - 0.5f, uy = q[1] - 0.5f;
+    const int ix = static_cast<int>(std::floor(ux)), iy = static_cast<int>(std::floor(uy));
+    const float fx = ux - static_cast<float>(ix), fy = uy - static_cast<float>(iy);
+    const float a = texel(entry, ix, iy), b = texel(entry, ix + 1, iy);
+    const float c = texel(entry, ix, iy + 1), d = texel(entry, ix + 1, iy + 1);
+    return mix(mix(a, b, fx), mix(c, d, fx), fy);
+}
+
+namespace {
+constexpr std::array<Vec2, 12> halo_directions{{{1.0f, 0.0f}, {0.8660254f, 0.5f}, {0.5f, 0.8660254f}, {0.0f, 1.0f},
+                                                {-0.5f, 0.8660254f}, {-0.8660254f, 0.5f}, {-1.0f, 0.0f},
+                                                {-0.8660254f, -0.5f}, {-0.5f, -0.8660254f}, {0.0f, -1.0f},
+                                                {0.5f, -0.8660254f}, {0.8660254f, -0.5f}}};
+}  // namespace
+
+float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void* entry) {
+    if (soft) {
+        float sum = 0.0f, weights = 0.0f;
+        for (int j = -2; j <= 2; ++j) {
+            for (int i = -2; i <= 2; ++i) {
+                const float w = std::exp(-0.5f * static_cast<float>(i * i + j * j));
+                sum += w * glyph_grey({q[0] + static_cast<float>(i) * radius, q[1] + static_cast<float>(j) * radius},
+                                      texel, entry);
+                weights += w;
+            }
+        }
+        return sum / weights;
+    }
+    float m = glyph_grey(q, texel, entry);
+    for (const Vec2& d : halo_directions) {
+        m = std::max(m, glyph_grey({q[0] + d[0] * radius, q[1] + d[1] * radius}, texel, entry));
+        m = std::max(m, glyph_grey({q[0] + d[0] * (0.5f * radius), q[1] + d[1] * (0.5f * radius)}, texel, entry));
+    }
+    return m;
+}
+
+float instance_reach(const Instance& in) {
+    switch (static_cast<InstanceKind>(in.kind)) {
+        case InstanceKind::shadow: return 3.0f * in.param0;
+        case InstanceKind::glyph_halo: return ((in.flags & flag_halo_soft) ? 2.0f : 1.0f) * in.param1 + 2.0f;
+        default: return 0.0f;
+    }
+}
+
 CpuFramebuffer::CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace space)
     : width_(width), height_(height), space_(space), rgba_(static_cast<std::size_t>(width) * height * 4) {
     for (std::size_t i = 0; i < rgba_.size(); i += 4) {
         rgba_[i] = clear.r; rgba_[i + 1] = clear.g; rgba_[i + 2] = clear.b; rgba_[i + 3] = clear.a;
     }
+}
+
+CpuFramebuffer::CpuFramebuffer(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space)
+    : width_(width), height_(height), space_(space), rgba_(std::move(rgba)) {
+    rgba_.resize(static_cast<std::size_t>(width) * height * 4);  // a short frame reads as transparent black
 }
 
 void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {
@@ -170,13 +238,16 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
     const float clip = clip_coverage(p, in.clip, clips);
     const Vec2 lo{in.x, in.y}, hi{in.x + in.width, in.y + in.height};
     switch (static_cast<InstanceKind>(in.kind)) {
+        case InstanceKind::glyph_halo: {
+            const GlyphEntryView entry{&in, &glyphs};
+            const Vec2 q{p[0] - in.x - in.param0, p[1] - in.y};
+            const float k = std::clamp(halo_coverage(q, in.param1, (in.flags & flag_halo_soft) != 0,
+                                                     &GlyphEntryView::grey, &entry), 0.0f, 1.0f) * clip;
+            return {scaled(P, k), splat(P[3] * k)};
+        }
         case InstanceKind::glyph: {
-            const auto pixels = glyphs.pixels();
-            auto texel = [&](int tx, int ty) -> Vec3 {
-                if (tx < 0 || ty < 0 || tx >= in.atlas_w || ty >= in.atlas_h) return {0, 0, 0};
-                const std::size_t at = (static_cast<std::size_t>(in.atlas_y + ty) * glyphs.width() + in.atlas_x + tx) * 3;
-                return {pixels[at] / 255.0f, pixels[at + 1] / 255.0f, pixels[at + 2] / 255.0f};
-            };
+            const GlyphEntryView entry{&in, &glyphs};
+            auto texel = [&](int tx, int ty) { return entry.rgb(tx, ty); };
             const int lx = static_cast<int>(std::floor(p[0] - in.x)), ly = static_cast<int>(std::floor(p[1] - in.y));
             Vec3 c = shifted_coverage(texel(lx - 1, ly), texel(lx, ly), in.param0);
             c = adjust_coverage(c, in.param1, (in.flags & flag_coverage_pow) != 0);
@@ -231,7 +302,7 @@ void CpuFramebuffer::draw(std::span<const Instance> instances, const GlyphAtlas&
         // whole pixels (shadows by 3 sigma), then cut to the clip's box.
         float x0 = in.x, y0 = in.y, x1 = in.x + in.width, y1 = in.y + in.height;
         if (in.kind != static_cast<std::uint8_t>(InstanceKind::glyph)) {
-            const float reach = in.kind == static_cast<std::uint8_t>(InstanceKind::shadow) ? 3.0f * in.param0 : 0.0f;
+            const float reach = instance_reach(in);
             x0 = std::floor(x0 - reach); y0 = std::floor(y0 - reach);
             x1 = std::ceil(x1 + reach); y1 = std::ceil(y1 + reach);
         }

@@ -33,9 +33,11 @@ const uint KIND_RECT = 0u;
 const uint KIND_GLYPH = 1u;
 const uint KIND_IMAGE = 2u;
 const uint KIND_SHADOW = 3u;
+const uint KIND_GLYPH_HALO = 4u;
 const uint FLAG_GRAYSCALE = 1u;
 const uint FLAG_COVERAGE_POW = 2u;
 const uint FLAG_SINGLE_ALPHA = 4u;
+const uint FLAG_HALO_SOFT = 8u;
 const int MAX_CLIP_DEPTH = 16;
 const float RADIUS_UNITS_PER_PX = 16.0;
 
@@ -68,6 +70,49 @@ vec3 adjust_coverage(vec3 c, float adjust, bool use_pow) {
     if (use_pow) return pow(c, vec3(adjust));  // exponent > 0; 1 is neutral
     if (adjust >= 0.0) return min(c * (1.0 + adjust), 1.0);
     return max(1.0 - (1.0 - c) * (1.0 - adjust), 0.0);
+}
+
+// ---- text halos (outline, soft shadow) -----------------------------------
+
+// Grey coverage of the glyph's entry at q (entry pixels, texel centres at
+// i + 0.5), bilinear between texels; zero outside the entry.
+float glyph_grey(vec2 q) {
+    vec2 u = q - 0.5;
+    ivec2 i = ivec2(floor(u));
+    vec2 f = u - vec2(i);
+    const vec3 third = vec3(1.0 / 3.0);
+    float a = dot(glyph_texel(i), third), b = dot(glyph_texel(i + ivec2(1, 0)), third);
+    float c = dot(glyph_texel(i + ivec2(0, 1)), third), d = dot(glyph_texel(i + ivec2(1, 1)), third);
+    return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+
+// Twelve directions, 30 degrees apart (gfx/shading_model.cpp has the same table).
+const vec2 HALO_DIRECTIONS[12] = vec2[](
+    vec2(1.0, 0.0), vec2(0.8660254, 0.5), vec2(0.5, 0.8660254), vec2(0.0, 1.0),
+    vec2(-0.5, 0.8660254), vec2(-0.8660254, 0.5), vec2(-1.0, 0.0), vec2(-0.8660254, -0.5),
+    vec2(-0.5, -0.8660254), vec2(0.0, -1.0), vec2(0.5, -0.8660254), vec2(0.8660254, -0.5));
+
+// Outline: the coverage dilated by `radius`, the largest of 25 taps (the
+// centre and two rings). Soft: a Gaussian of sigma `radius` sampled on a
+// 5x5 grid one sigma apart.
+float halo_coverage(vec2 q, float radius, bool soft) {
+    if (soft) {
+        float sum = 0.0, weights = 0.0;
+        for (int j = -2; j <= 2; ++j) {
+            for (int i = -2; i <= 2; ++i) {
+                float w = exp(-0.5 * float(i * i + j * j));
+                sum += w * glyph_grey(q + vec2(float(i), float(j)) * radius);
+                weights += w;
+            }
+        }
+        return sum / weights;
+    }
+    float m = glyph_grey(q);
+    for (int k = 0; k < 12; ++k) {
+        m = max(m, glyph_grey(q + HALO_DIRECTIONS[k] * radius));
+        m = max(m, glyph_grey(q + HALO_DIRECTIONS[k] * (0.5 * radius)));
+    }
+    return m;
 }
 
 // ---- rounded rectangles ---------------------------------------------------
@@ -164,6 +209,12 @@ void main() {
             o_color = vec4(P.rgb * c, P.a * mean);
             o_weight = vec4(P.a * c, P.a * mean);
         }
+    } else if (kind == KIND_GLYPH_HALO) {
+        // The glyph is drawn `shift` px right of its entry's pixel grid.
+        vec2 q = v_pixel - v_rect.xy - vec2(v_params.x, 0.0);
+        float k = clamp(halo_coverage(q, v_params.y, (flags & FLAG_HALO_SOFT) != 0u), 0.0, 1.0) * clip;
+        o_color = P * k;
+        o_weight = vec4(P.a * k);
     } else if (kind == KIND_IMAGE) {
         // Bilinear inside the entry only: the sample point stays half a texel in.
         vec2 size = vec2(textureSize(u_image_atlas, 0));

@@ -33,6 +33,17 @@ flat out uvec2 v_kind_flags;
 
 const uint KIND_GLYPH = 1u;
 const uint KIND_SHADOW = 3u;
+const uint KIND_GLYPH_HALO = 4u;
+const uint FLAG_HALO_SOFT = 8u;
+
+// How far an instance's pixels reach past its rect.
+float reach(uint kind, uint flags, vec2 params) {
+    if (kind == KIND_SHADOW) return 3.0 * params.x;
+    // The halo's taps reach its radius (soft: 2 sigma), plus the shift and
+    // the bilinear footprint.
+    if (kind == KIND_GLYPH_HALO) return ((flags & FLAG_HALO_SOFT) != 0u ? 2.0 : 1.0) * params.y + 2.0;
+    return 0.0;
+}
 
 vec3 srgb_to_linear(vec3 c) {
     // IEC 61966-2-1, matching GL's own sRGB decode.
@@ -58,9 +69,9 @@ void main() {
     // kinds grow to the pixels they touch (shadows by their blur reach).
     vec2 lo = a_rect.xy, hi = a_rect.xy + a_rect.zw;
     if (a_kind_flags.x != KIND_GLYPH) {
-        float reach = a_kind_flags.x == KIND_SHADOW ? 3.0 * a_params.x : 0.0;
-        lo = floor(lo - reach);
-        hi = ceil(hi + reach);
+        float r = reach(a_kind_flags.x, a_kind_flags.y, a_params);
+        lo = floor(lo - r);
+        hi = ceil(hi + r);
     }
     if (a_clip != 0u) {  // no fragment outside the clip's box is ever shaded
         vec4 box = clips[a_clip].box;

@@ -141,6 +141,7 @@ target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TAR
 add_dependencies(test_inspector_exe lucid-inspector)
 lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
+lucid_test(test_text_halo test_text_halo.cpp)
 lucid_apply_build_flags()
 
 # Lucid used from other projects: install, find_package, add_subdirectory,

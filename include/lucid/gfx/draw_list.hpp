@@ -38,6 +38,21 @@ inline constexpr float min_pow_coverage_exponent = 0.1f;
 inline constexpr float max_pow_coverage_exponent = 10.0f;
 inline constexpr float max_corner_radius_px = 4095.0f;
 inline constexpr float max_shadow_blur_px = 256.0f;
+inline constexpr float max_text_halo_px = 8.0f;         // outline radius or shadow sigma
+inline constexpr float max_text_halo_offset_px = 64.0f;
+
+// An outline or a soft shadow under text, for HUD text that must stay
+// legible over a bright sky and a dark sea alike. Drawn in the same draw
+// call as the text, from the same atlas entries (no extra raster): the
+// glyph's grey coverage dilated by `radius` (outline) or blurred with a
+// Gaussian of sigma `radius` (shadow), composited "over" before the sharp
+// subpixel glyphs, which stay on top.
+struct TextHalo {
+    Rgba8 color{0, 0, 0, 0};   // straight-alpha sRGB; alpha 0: no halo
+    float radius = 0;          // px, (0, max_text_halo_px]
+    float offset_x = 0, offset_y = 0;  // px, |offset| <= max_text_halo_offset_px (shadows)
+    bool enabled() const { return color.a > 0; }
+};
 
 struct TextStyle {
     Rgba8 color{0, 0, 0, 255};
@@ -54,6 +69,8 @@ struct TextStyle {
     int shift_variants = 1;
     ShiftSpacing shift_spacing = ShiftSpacing::subpixel;
     RasterSettings raster{};
+    TextHalo outline{};  // drawn under the glyphs...
+    TextHalo shadow{};   // ...and this under the outline
 };
 
 LUCID_API Status check_text_style(const TextStyle& style);
@@ -154,9 +171,20 @@ private:
     };
     static std::size_t index(Layer l) { return static_cast<std::size_t>(l); }
     void push(const Instance& instance);
+    // What one pass over a text emits: its shadow, its outline, its glyphs.
+    struct GlyphPass {
+        InstanceKind kind = InstanceKind::glyph;
+        std::uint8_t flags = 0;
+        float param1 = 0;          // coverage adjustment, or the halo's radius in target px
+        Rgba8 color{};
+        double dx = 0, dy = 0;     // target px
+    };
+    using GlyphPasses = std::array<GlyphPass, 3>;
+    // The passes of `style`, back to front; returns how many.
+    std::size_t glyph_passes(const TextStyle& style, GlyphPasses& passes) const;
     // One glyph at a pen position and baseline already in target pixels.
     Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
-                      double baseline, const TextStyle& style, std::uint8_t flags);
+                      double baseline, const TextStyle& style, const GlyphPass& pass);
     static std::uint8_t glyph_flags(const TextStyle& style);
     static void mark_dirty(LayerData& layer, std::size_t first, std::size_t count);
 

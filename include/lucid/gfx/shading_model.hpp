@@ -37,6 +37,14 @@ LUCID_API float shadow_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii, float sigm
 LUCID_API float erf_approx(float x);
 LUCID_API float clip_coverage(Vec2 p, std::uint16_t clip, std::span<const ClipRect> clips);
 
+// ui.frag, text halos: a glyph entry's grey coverage at q (entry pixels),
+// bilinear; then dilated by `radius` (outline) or blurred (soft, sigma).
+using GreyTexel = float (*)(const void* entry, int x, int y);
+LUCID_API float glyph_grey(Vec2 q, GreyTexel texel, const void* entry);
+LUCID_API float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void* entry);
+// ui.vert: how far an instance's quad reaches past its rect, px.
+LUCID_API float instance_reach(const Instance& instance);
+
 struct BlendSources {
     Vec4 color;   // src0
     Vec4 weight;  // src1
@@ -55,6 +63,9 @@ LUCID_API Vec4 blend(const BlendSources& s, const Vec4& destination);
 class LUCID_API CpuFramebuffer {
 public:
     CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace space);
+    // Over an existing frame (RGBA8, top row first, width * height * 4
+    // bytes): the HUD over a game's 3D frame read back before the HUD.
+    CpuFramebuffer(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space);
     // Images are sampled at texel centres only (1:1 image instances).
     void draw(std::span<const Instance> instances, const GlyphAtlas& glyphs,
               std::span<const ClipRect> clips = {}, const ImageAtlas* images = nullptr);
