@@ -2,6 +2,7 @@
 # Programs and tests here include their own files from the source root
 # ("tools/...", "tests/...") and Lucid's private headers.
 include_directories(${PROJECT_SOURCE_DIR})
+add_subdirectory(scene_host)
 add_executable(lucid-showcase showcase/main.cpp showcase/comparison_scene.cpp)
 target_link_libraries(lucid-showcase PRIVATE Lucid::lucid glfw)
 target_compile_definitions(lucid-showcase PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")

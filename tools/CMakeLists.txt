@@ -12,6 +12,8 @@ target_include_directories(lucid_render_lib SYSTEM PRIVATE ${LUCID_NLOHMANN_JSON
 add_executable(lucid-render lucid_render/main.cpp)
 target_link_libraries(lucid-render PRIVATE lucid_render_lib)
 
+add_subdirectory(make_harbour)
+
 # lucid-report: docs/ACCURACY.md and docs/PERFORMANCE.md, measured and
 # written in one run (tools/make_docs.sh). It measures against the exact
 # reference, which is defined in tests/ (resolved at generate time).
