@@ -143,3 +143,32 @@ lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_apply_build_flags()
 
+# The glTF scene host (examples/scene_host): Debian's assimp glTF 2.0 test
+# models (assimp-testmodels, installed by tools/dev.sh; without it the tests
+# fail naming the package), the generated harbour, and mutated files.
+if(LUCID_BUILD_EXAMPLES)
+  find_path(LUCID_ASSIMP_GLTF2_DIR BoxTextured-glTF/BoxTextured.gltf
+    PATHS /usr/share/assimp/models/glTF2 NO_DEFAULT_PATH)
+  if(NOT LUCID_ASSIMP_GLTF2_DIR)
+    set(LUCID_ASSIMP_GLTF2_DIR "")
+  endif()
+  lucid_test(test_scene_loader test_scene_loader.cpp fuzz/fuzz_scene_loader.cpp
+    ${PROJECT_SOURCE_DIR}/tools/make_harbour/gltf_builder.cpp)
+  lucid_test(test_scene_renderer test_scene_renderer.cpp)
+  foreach(t test_scene_loader test_scene_renderer)
+    target_link_libraries(${t} PRIVATE lucid_scene_host)
+    target_compile_definitions(${t} PRIVATE LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}"
+      LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}" LUCID_SCENE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/scene_host")
+    add_dependencies(${t} lucid_harbour_glb)
+  endforeach()
+  target_link_libraries(test_scene_renderer PRIVATE PkgConfig::EPOXY)
+  # With clang, the same entry point as a libFuzzer target (not run by ctest).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(fuzz_scene_loader fuzz/fuzz_scene_loader.cpp)
+    target_link_libraries(fuzz_scene_loader PRIVATE lucid_scene_host)
+    target_compile_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
+    target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
+  endif()
+  lucid_target_build_flags(test_scene_loader)
+  lucid_target_build_flags(test_scene_renderer)
+endif()

@@ -12,7 +12,7 @@ packages=(
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libglm-dev
   libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev
   fonts-dejavu-core fonts-liberation fonts-urw-base35
-  libharfbuzz-dev nlohmann-json3-dev
+  libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
 )
 

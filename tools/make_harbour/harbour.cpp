@@ -84,7 +84,7 @@ tinygltf::Model make_harbour() {
         const int light = b.add_node(name + " Lamp", lantern, {0, 1.5f, 0});
         roots.push_back(b.add_node(name, post, {-12.0f + 7.0f * static_cast<float>(i), 2.7f, -6.6f}, 0.0f, {light}));
     }
-    roots.push_back(b.add_camera_node("Harbour Camera", {0.0f, 9.0f, 26.0f}, {0.0f, 2.0f, -4.0f}, 0.8));
+    roots.push_back(b.add_camera_node("Harbour Camera", {2.0f, 9.0f, 26.0f}, {4.0f, 3.0f, -6.0f}, 0.8));
     b.set_scene("Harbour", roots);
     return b.model();
 }
