@@ -84,6 +84,7 @@ public:
     }
 
     void finish() {
+        if (!model_.animations.empty()) unmodelled_.add("animations (the rest pose drawn)");
         for (const auto& ext : model_.extensionsUsed) unmodelled_.add(ext);
         out_.warning = unmodelled_.line();
         auto& s = out_.stats;
