@@ -105,8 +105,12 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
     describe_instance_layout(r.vao, 0);  // the buffer is attached per frame
     glCreateBuffers(1, &r.clip_buffer);
     glCreateQueries(GL_TIME_ELAPSED, 2, r.queries.data());
-    const std::uint8_t transparent[4] = {0, 0, 0, 0};
-    r.empty_image.update(GlyphAtlas::Dirty{{0, 0, 1, 1}, true}, transparent, 1, 1);
+    {
+        GlStateGuard guard;  // the upload's unpack state is the application's
+        guard.prepare_upload();
+        const std::uint8_t transparent[4] = {0, 0, 0, 0};
+        r.empty_image.update(GlyphAtlas::Dirty{{0, 0, 1, 1}, true}, transparent, 1, 1);
+    }
     if (r.desc.debug_log) {
         glEnable(GL_DEBUG_OUTPUT);
         glDebugMessageCallback(forward_debug_message, &r.desc.debug_log);
@@ -120,7 +124,12 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
 std::uint64_t Renderer::wait_for_gpu_time_ns() {
     if (!impl_ || impl_->query_frame == 0) return 0;
     GLuint64 ns = 0;
+    // A bound query buffer would receive the result instead of `ns`.
+    GLint query_buffer = 0;
+    glGetIntegerv(GL_QUERY_BUFFER_BINDING, &query_buffer);
+    if (query_buffer) glBindBuffer(GL_QUERY_BUFFER, 0);
     glGetQueryObjectui64v(impl_->queries[(impl_->query_frame - 1) % 2], GL_QUERY_RESULT, &ns);
+    if (query_buffer) glBindBuffer(GL_QUERY_BUFFER, static_cast<GLuint>(query_buffer));
     return ns;
 }
 
@@ -157,6 +166,7 @@ public:
     FrameScope(Renderer::Impl& r, FrameStats& stats, GlyphAtlas& glyphs, ImageAtlas* images)
         : r_(r), stats_(stats) {
         stats_ = FrameStats{};
+        guard_.prepare_upload();
         stats_.atlas_bytes_uploaded += r_.glyph_texture.update(glyphs.take_dirty(), glyphs.pixels(), glyphs.width(), glyphs.height());
         if (images) {
             stats_.atlas_bytes_uploaded +=
@@ -179,17 +189,7 @@ public:
             stats_.gpu_time_ns = ns;
         }
         if (count == 0) return;
-        glViewport(0, 0, frame.width, frame.height);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_STENCIL_TEST);
-        glDisable(GL_CULL_FACE);
-        glDisable(GL_SCISSOR_TEST);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glEnable(GL_BLEND);
-        glBlendEquation(GL_FUNC_ADD);
-        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR);
-        if (blends_in_linear_light(frame.blend)) glEnable(GL_FRAMEBUFFER_SRGB);
-        else glDisable(GL_FRAMEBUFFER_SRGB);
+        guard_.draw_state(frame.width, frame.height, blends_in_linear_light(frame.blend));
 
         glUseProgram(r_.program);
         glProgramUniform2f(r_.program, r_.u_target_size, static_cast<float>(frame.width), static_cast<float>(frame.height));
@@ -201,10 +201,15 @@ public:
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, r_.clip_buffer);
         glVertexArrayVertexBuffer(r_.vao, 0, r_.instances.id(), 0, sizeof(Instance));
         glBindVertexArray(r_.vao);
-        glBeginQuery(GL_TIME_ELAPSED, r_.queries[r_.query_frame % 2]);
+        // GL runs one GL_TIME_ELAPSED query at a time: while the
+        // application's runs, this frame goes untimed (ending ours would end its).
+        const bool timed = !guard_.application_timer_running();
+        if (timed) glBeginQuery(GL_TIME_ELAPSED, r_.queries[r_.query_frame % 2]);
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
-        glEndQuery(GL_TIME_ELAPSED);
-        ++r_.query_frame;
+        if (timed) {
+            glEndQuery(GL_TIME_ELAPSED);
+            ++r_.query_frame;
+        }
         ++stats_.draw_calls;
         r_.instances.end_frame();
     }
