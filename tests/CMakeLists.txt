@@ -144,3 +144,4 @@ target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_apply_build_flags()
 
 lucid_test(test_gl_guest_state test_gl_guest_state.cpp)
+lucid_test(test_widget_input_capture test_widget_input_capture.cpp)

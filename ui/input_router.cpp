@@ -115,26 +115,74 @@ void InputRouter::release_capture() {
     if (EventHandler* h = handler(was)) h->on_press(false);
 }
 
-void InputRouter::on_button(const PointerButtonEvent& e) {
+bool InputRouter::opaque(NodeId node) const {
+    const Node* n = tree_.get(node);
+    if (!n) return false;
+    const BoxStyle& b = n->box;
+    return b.fill.a > 0 || (b.border_width > 0 && b.border.a > 0) || b.has_image;
+}
+
+bool InputRouter::ui_at(float x, float y) const {
+    NodeId n = target_at(x, y);
+    while (tree_.valid(n) && n != tree_.root()) {
+        if (handler(n) || opaque(n)) return true;
+        const auto parent = tree_.parent(n);
+        if (!parent) break;
+        n = *parent;
+    }
+    return false;
+}
+
+bool InputRouter::wants_mouse() const {
+    if (owner_ != Owner::none) return owner_ == Owner::ui;
+    return !popups_.empty() || ui_at(pointer_x_, pointer_y_);
+}
+
+bool InputRouter::wants_keyboard() const {
+    if (!popups_.empty()) return true;
+    const EventHandler* h = handler(focused_);
+    return h && h->takes_keyboard();
+}
+
+bool InputRouter::on_button(const PointerButtonEvent& e) {
     pointer_x_ = e.x;
     pointer_y_ = e.y;
+    const auto bit = static_cast<std::uint8_t>(1u << static_cast<unsigned>(e.button));
     if (!e.pressed) {
-        if (EventHandler* h = handler(captured_)) {
-            h->on_pointer_button(e);
-            release_capture();
+        // A release whose press was never seen (it came before a focus
+        // loss) belongs to nobody: the UI still ends its capture.
+        const Owner owner = (buttons_down_ & bit) ? owner_ : Owner::none;
+        buttons_down_ = static_cast<std::uint8_t>(buttons_down_ & ~bit);
+        if (buttons_down_ == 0) owner_ = Owner::none;
+        if (owner == Owner::game) return false;
+        if (e.button == PointerButton::left) {
+            if (EventHandler* h = handler(captured_)) {
+                h->on_pointer_button(e);
+                release_capture();
+            }
+            captured_ = {};
         }
-        captured_ = {};
-        set_hovered(handler_node_at_or_above(target_at(e.x, e.y)));
-        return;
+        if (owner_ != Owner::game) set_hovered(handler_node_at_or_above(target_at(e.x, e.y)));
+        return owner == Owner::ui;
     }
+    const bool first = buttons_down_ == 0;
+    buttons_down_ = static_cast<std::uint8_t>(buttons_down_ | bit);
+    if (!first && owner_ == Owner::game) return false;  // the game's drag: the UI sees none of it
     const NodeId hit = target_at(e.x, e.y);
     if (!popups_.empty() && !is_in_subtree(tree_, hit, popups_.back().root)) {
         const Popup top = popups_.back();
         popups_.pop_back();
         if (tree_.valid(focused_) && is_in_subtree(tree_, focused_, top.root)) clear_focus();
         if (top.owner) top.owner->on_dismiss();
-        return;  // the press only closed the popup
+        if (first) owner_ = Owner::ui;
+        return true;  // the press only closed the popup
     }
+    if (first) owner_ = ui_at(e.x, e.y) ? Owner::ui : Owner::game;
+    deliver_press(e, hit);  // a press on the game's space still clears focus ("click away")
+    return owner_ == Owner::ui;
+}
+
+void InputRouter::deliver_press(const PointerButtonEvent& e, NodeId hit) {
     // Focus goes to the nearest focusable handler above the pressed node.
     NodeId focus_target{};
     for (NodeId n = handler_node_at_or_above(hit); tree_.valid(n); n = parent_handler_node(n)) {
@@ -156,21 +204,25 @@ void InputRouter::on_button(const PointerButtonEvent& e) {
     }
 }
 
-void InputRouter::on_move(const PointerMove& e) {
+bool InputRouter::on_move(const PointerMove& e) {
     pointer_x_ = e.x;
     pointer_y_ = e.y;
+    if (owner_ == Owner::game) return false;
     if (EventHandler* h = handler(captured_)) {
         h->on_pointer_move(e);
-        return;
+        return true;
     }
     set_hovered(handler_node_at_or_above(target_at(e.x, e.y)));
     if (EventHandler* h = handler(hovered_)) h->on_pointer_move(e);
+    return wants_mouse();
 }
 
-void InputRouter::on_scroll(const Scroll& e) {
+bool InputRouter::on_scroll(const Scroll& e) {
+    if (owner_ == Owner::game) return false;
     for (NodeId n = handler_node_at_or_above(target_at(e.x, e.y)); tree_.valid(n); n = parent_handler_node(n)) {
-        if (handler(n)->on_scroll(e)) return;
+        if (handler(n)->on_scroll(e)) return true;
     }
+    return ui_at(e.x, e.y);  // a scroll over a panel is not the game's zoom
 }
 
 bool InputRouter::deliver_key(const KeyEvent& e) {
@@ -201,26 +253,60 @@ bool InputRouter::has_shortcut(Key key, Modifiers mods) const {
                        [&](const Shortcut& s) { return s.key == key && s.mods == mods; });
 }
 
-void InputRouter::on_key(const KeyEvent& e) {
-    if (deliver_key(e) || !e.pressed) return;
+bool InputRouter::on_key(const KeyEvent& e) {
+    const auto k = static_cast<std::size_t>(e.key);
+    if (!e.pressed) {
+        (void)deliver_key(e);
+        const bool consumed = ui_keys_[k];
+        ui_keys_[k] = false;
+        return consumed;
+    }
+    const bool wanted = wants_keyboard();
+    const bool consumed = act_on_key_press(e) || wanted;
+    // Only a first press decides who gets the release: repeats of a key
+    // the game holds stay the game's release even if a text field took focus.
+    if (!e.repeat) ui_keys_[k] = consumed;
+    return consumed;
+}
+
+bool InputRouter::act_on_key_press(const KeyEvent& e) {
+    if (deliver_key(e)) return true;
     for (const Shortcut& s : shortcuts_) {
         if (s.key != e.key || s.mods != e.mods) continue;
-        if (e.repeat) return;
+        if (e.repeat) return true;
         const std::function<void()> action = s.action;  // it may add or remove shortcuts
         action();
-        return;
+        return true;
     }
     if (e.key == Key::tab && !(e.mods & (mod_control | mod_alt | mod_super))) {
+        const NodeId before = focused_;
         focus_next((e.mods & mod_shift) != 0);
-    } else if (e.key == Key::escape && !popups_.empty()) {
+        return focused_ != before;
+    }
+    if (e.key == Key::escape && !popups_.empty()) {
         const Popup top = popups_.back();
         close_popup(top.root);
         if (top.owner) top.owner->on_dismiss();
+        return true;
     }
+    // Escape leaves a text field, giving the keyboard back to the game.
+    if (e.key == Key::escape && wants_keyboard()) {
+        clear_focus();
+        return true;
+    }
+    return false;
 }
 
-void InputRouter::on_gamepad(const GamepadEvent& e) {
-    auto key = [&](Key k) { on_key(KeyEvent{k, e.pressed, false, mod_none}); };
+bool InputRouter::on_text(const TextInput& e) {
+    const bool wanted = wants_keyboard();
+    EventHandler* h = handler(focused_);
+    return (h && h->on_text(e)) || wanted;
+}
+
+bool InputRouter::on_gamepad(const GamepadEvent& e) {
+    const NodeId before = focused_;
+    bool acted = false;
+    auto key = [&](Key k) { acted = on_key(KeyEvent{k, e.pressed, false, mod_none}); };
     switch (e.button) {
         case GamepadButton::dpad_up:
         case GamepadButton::tab_prev:
@@ -235,19 +321,25 @@ void InputRouter::on_gamepad(const GamepadEvent& e) {
         case GamepadButton::accept: key(Key::enter); break;
         case GamepadButton::back: key(Key::escape); break;
     }
+    return acted || focused_ != before;
 }
 
-void InputRouter::handle(const Event& event) {
-    if (auto* e = std::get_if<PointerMove>(&event)) on_move(*e);
-    else if (auto* b = std::get_if<PointerButtonEvent>(&event)) on_button(*b);
-    else if (auto* s = std::get_if<Scroll>(&event)) on_scroll(*s);
-    else if (auto* k = std::get_if<KeyEvent>(&event)) on_key(*k);
-    else if (auto* t = std::get_if<TextInput>(&event)) {
-        if (EventHandler* h = handler(focused_)) h->on_text(*t);
-    } else if (auto* f = std::get_if<WindowFocus>(&event); f && !f->focused) {
+bool InputRouter::handle(const Event& event) {
+    if (auto* e = std::get_if<PointerMove>(&event)) return on_move(*e);
+    if (auto* b = std::get_if<PointerButtonEvent>(&event)) return on_button(*b);
+    if (auto* s = std::get_if<Scroll>(&event)) return on_scroll(*s);
+    if (auto* k = std::get_if<KeyEvent>(&event)) return on_key(*k);
+    if (auto* t = std::get_if<TextInput>(&event)) return on_text(*t);
+    if (auto* g = std::get_if<GamepadEvent>(&event)) return on_gamepad(*g);
+    if (auto* f = std::get_if<WindowFocus>(&event); f && !f->focused) {
+        // Releases may never arrive: nothing stays held or captured.
         release_capture();
         set_hovered({});
-    } else if (auto* g = std::get_if<GamepadEvent>(&event)) on_gamepad(*g);
+        owner_ = Owner::none;
+        buttons_down_ = 0;
+        ui_keys_.reset();
+    }
+    return false;
 }
 
 }  // namespace lucid::ui

@@ -30,14 +30,16 @@ void Context::set_theme(const ui::Theme& theme) {
 
 Status Context::set_viewport(float width, float height) { return ui_.set_viewport(width, height); }
 
-void Context::handle(const ui::Event& event) {
+bool Context::handle(const ui::Event& event) {
     if (auto* r = std::get_if<ui::Resize>(&event)) {
         (void)ui_.set_viewport(r->width, r->height);  // a bad size keeps the old one
-    } else if (auto* s = std::get_if<ui::ContentScale>(&event)) {
-        if (std::isfinite(s->scale) && s->scale > 0) scale_ = s->scale;
-    } else {
-        input_.handle(event);
+        return false;
     }
+    if (auto* s = std::get_if<ui::ContentScale>(&event)) {
+        if (std::isfinite(s->scale) && s->scale > 0) scale_ = s->scale;
+        return false;
+    }
+    return input_.handle(event);
 }
 
 Result<bool> Context::frame(DrawList& list, GlyphCache& cache) {

@@ -14,10 +14,37 @@
 // Pointer, scroll and key events bubble from the target up the tree to the
 // first handler that returns true. Events are delivered in absolute logical
 // coordinates, as they arrive; positions come from the last painted frame.
+//
+// Sharing input with a game (Dear ImGui's WantCaptureMouse/Keyboard):
+//  - the pointer is over the UI where hit testing finds a node that, or an
+//    ancestor of which below the root, carries a handler or paints an opaque
+//    box (a fill or border with alpha, an image): a window, panel, button.
+//    Bare text or a transparent layout box over the game is not UI;
+//  - the first button pressed decides who owns the pointer until every
+//    button is up again: the UI when the press is over the UI or closes a
+//    popup, the game otherwise. While the game owns it (its camera orbit),
+//    the UI sees no pointer event at all, not even hover over a widget the
+//    drag passes; while the UI owns it, every pointer event is the UI's,
+//    wherever the pointer goes (a slider dragged off itself);
+//  - wants_mouse(): the UI owns the pointer, or no button is down and the
+//    pointer is over the UI or a popup is open (the next press closes it);
+//  - wants_keyboard(): a popup is open, or the focused handler takes the
+//    keyboard (EventHandler::takes_keyboard: the text widgets);
+//  - handle() returns whether the UI consumed the event, which the game must
+//    then ignore: pointer buttons and moves when the UI owns the pointer (or,
+//    for a move with no button down, when wants_mouse() is true after it);
+//    scrolls a handler took or that are over the UI; key presses a handler or
+//    shortcut took, that moved focus (Tab), closed a popup or left a text
+//    field (Escape), or that came while wants_keyboard() was true; a key
+//    release exactly when its press was consumed (the game sees the release
+//    of every key whose press it saw); text while wants_keyboard() or taken;
+//    gamepad buttons that moved focus or acted. WindowFocus is never
+//    consumed; losing it ends any capture and forgets held buttons and keys.
 #pragma once
 
 #include <lucid/export.hpp>
 
+#include <bitset>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -42,6 +69,10 @@ public:
     virtual void on_dismiss() {}  // an open popup of this handler was closed from outside
     virtual bool focusable() const { return false; }
     virtual Cursor cursor() const { return Cursor::arrow; }
+    // While focused, this handler takes the keyboard from the application
+    // (InputRouter::wants_keyboard). By default the handlers that show the
+    // text cursor, which are the ones that edit or select text.
+    virtual bool takes_keyboard() const { return cursor() == Cursor::text; }
 };
 
 class LUCID_API InputRouter {
@@ -58,7 +89,14 @@ public:
     void detach(NodeId node);
     EventHandler* handler(NodeId node) const;
 
-    void handle(const Event& event);  // Resize and ContentScale are the application's (widgets::Context)
+    // Returns whether the UI consumed the event (see the top of this file).
+    // Resize and ContentScale are the application's (widgets::Context).
+    bool handle(const Event& event);
+
+    bool wants_mouse() const;
+    bool wants_keyboard() const;
+    // Whether (x, y) is over the UI in the last frame (see the top).
+    bool ui_at(float x, float y) const;
 
     NodeId hovered() const { return hovered_; }
     NodeId pressed() const { return captured_; }  // the capturing handler's node while a button is held
@@ -104,12 +142,18 @@ private:
     NodeId target_at(float x, float y) const;
     void set_hovered(NodeId node);
     void set_focused(NodeId node);
-    void on_button(const PointerButtonEvent& e);
-    void on_move(const PointerMove& e);
-    void on_scroll(const Scroll& e);
-    void on_key(const KeyEvent& e);
-    void on_gamepad(const GamepadEvent& e);
+    enum class Owner : std::uint8_t { none, ui, game };  // of the pointer while a button is down
+
+    bool on_button(const PointerButtonEvent& e);
+    void deliver_press(const PointerButtonEvent& e, NodeId hit);
+    bool on_move(const PointerMove& e);
+    bool on_scroll(const Scroll& e);
+    bool on_key(const KeyEvent& e);
+    bool act_on_key_press(const KeyEvent& e);
+    bool on_text(const TextInput& e);
+    bool on_gamepad(const GamepadEvent& e);
     bool deliver_key(const KeyEvent& e);
+    bool opaque(NodeId node) const;
     void release_capture();
     void collect_focusable(std::uint32_t i, std::vector<NodeId>& out) const;
 
@@ -121,6 +165,9 @@ private:
     ShortcutId next_shortcut_ = 1;
     NodeId hovered_{}, captured_{}, focused_{};
     float pointer_x_ = -1, pointer_y_ = -1;
+    Owner owner_ = Owner::none;
+    std::uint8_t buttons_down_ = 0;            // bit per PointerButton
+    std::bitset<256> ui_keys_;                 // keys whose press the UI consumed, by Key value
     Cursor cursor_ = Cursor::arrow;
     mutable std::vector<NodeId> scratch_;
 };

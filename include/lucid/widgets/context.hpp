@@ -6,7 +6,7 @@
 //   widgets::Context ctx({ui::Theme::dark(), {&ui_fonts, &code_fonts}, &platform});
 //   auto& ok = ctx.make<widgets::Button>(ctx.root(), "OK");
 //   ok.on_click = [] { ... };
-//   for (;;) { glfwWaitEvents(); /* adapter calls ctx.handle(e) */
+//   for (;;) { glfwWaitEvents(); /* adapter calls ctx.handle(e): true = the UI's */
 //              if (*ctx.frame(list, cache)) renderer.draw(...); }
 #pragma once
 
@@ -50,9 +50,20 @@ public:
     const ui::Theme& theme() const { return theme_; }
     void set_theme(const ui::Theme& theme);  // restyles every widget (paint only, unless sizes changed)
 
-    // Resize sets the viewport, ContentScale the DrawList's scale; the rest
-    // goes to the InputRouter.
-    void handle(const ui::Event& event);
+    // Resize sets the viewport, ContentScale the DrawList's scale (neither
+    // is consumed: the game needs them too); the rest goes to the
+    // InputRouter. Returns whether the UI consumed the event: the game
+    // ignores a consumed event (lucid/ui/input_router.hpp says exactly which).
+    bool handle(const ui::Event& event);
+    // Dear ImGui's WantCaptureMouse / WantCaptureKeyboard, asked once per
+    // frame by a game that polls its input rather than reading handle():
+    // wants_mouse while the pointer is over a window, panel or widget (not
+    // over bare root space), while a press that started on the UI is held
+    // (a slider dragged off itself), or while a popup is open; never during
+    // a drag that started on the game's space. wants_keyboard while a text
+    // widget has focus or a popup or menu is open.
+    bool wants_mouse() const { return input_.wants_mouse(); }
+    bool wants_keyboard() const { return input_.wants_keyboard(); }
     float content_scale() const { return scale_; }
     Status set_viewport(float width, float height);
 
