@@ -1,6 +1,7 @@
 // The GLFW adapter's translations: keys, modifiers, buttons, coordinates and
 // gamepad edges. They are pure functions of GLFW's codes, tested without a
-// window (the callbacks themselves only call them and Context::handle).
+// window; then the adapter on a real window (Xvfb): callbacks chained to the
+// application's, consumption reported, user pointer untouched, uninstall.
 #include <gtest/gtest.h>
 
 #define GLFW_INCLUDE_NONE
@@ -8,6 +9,19 @@
 
 #include <lucid/widgets/event_script.hpp>
 #include <lucid/widgets/glfw_adapter.hpp>
+#include <lucid/widgets/button.hpp>
+#include <lucid/widgets/text_field.hpp>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "support/widget_harness.hpp"
 
 using namespace lucid;
 using namespace lucid::widgets;
@@ -146,4 +160,299 @@ TEST(GlfwAdapterGamepad, EdgesOfTheButtonsLucidUses) {
     EXPECT_EQ(events[1].button, ui::GamepadButton::dpad_right);
     EXPECT_EQ(events[2].button, ui::GamepadButton::dpad_down);
     EXPECT_EQ(events[3].button, ui::GamepadButton::dpad_left);
+}
+
+// ---- The adapter on a real window -------------------------------------------
+// Needs an X server: the one in DISPLAY, or an Xvfb the suite starts itself
+// (tools/dev.sh installs xvfb). The tests call the callbacks GLFW holds for
+// the window as GLFW's event loop would, with the window's real metrics and
+// (warped) cursor position.
+
+namespace {
+
+// An Xvfb on a display number it picks itself (-displayfd), for this process.
+class Xvfb {
+public:
+    bool start(std::string& error) {
+        int fds[2];
+        if (pipe(fds) != 0) return fail(error, "pipe failed");
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addclose(&actions, fds[0]);
+        const std::string fd = std::to_string(fds[1]);
+        std::vector<std::string> args = {"Xvfb", "-displayfd", fd, "-nolisten", "tcp", "-screen", "0", "800x600x24"};
+        std::vector<char*> argv;
+        for (auto& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const int spawned = posix_spawnp(&pid_, "Xvfb", &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        close(fds[1]);
+        if (spawned != 0) {
+            close(fds[0]);
+            pid_ = -1;
+            return fail(error, "Xvfb could not be started (is the xvfb package installed?)");
+        }
+        std::string display;
+        char c = 0;
+        while (read(fds[0], &c, 1) == 1 && c != '\n') display += c;
+        close(fds[0]);
+        if (display.empty()) return fail(error, "Xvfb reported no display number");
+        setenv("DISPLAY", (":" + display).c_str(), 1);
+        return true;
+    }
+    ~Xvfb() {
+        if (pid_ > 0) {
+            kill(pid_, SIGTERM);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+
+private:
+    static bool fail(std::string& error, const char* why) {
+        error = why;
+        return false;
+    }
+    pid_t pid_ = -1;
+};
+
+// What the application's own callbacks saw, found through the window's user
+// pointer (which must stay the application's).
+struct AppState {
+    GlfwAdapter* adapter = nullptr;
+    std::vector<std::string> calls;  // "name args consumed"
+    void log(const std::string& what) {
+        calls.push_back(what + (adapter && adapter->consumed() ? " consumed" : " passed"));
+    }
+};
+AppState& app(GLFWwindow* w) { return *static_cast<AppState*>(glfwGetWindowUserPointer(w)); }
+
+void app_cursor_pos(GLFWwindow* w, double x, double y) {
+    app(w).log("move " + std::to_string(int(x)) + "," + std::to_string(int(y)));
+}
+void app_mouse_button(GLFWwindow* w, int b, int action, int) {
+    app(w).log(std::string(action == GLFW_PRESS ? "press " : "release ") + std::to_string(b));
+}
+void app_scroll(GLFWwindow* w, double, double dy) { app(w).log("scroll " + std::to_string(int(dy))); }
+void app_key(GLFWwindow* w, int key, int, int action, int) {
+    app(w).log(std::string(action == GLFW_RELEASE ? "key up " : "key down ") + std::to_string(key));
+}
+void app_char(GLFWwindow* w, unsigned int c) { app(w).log("char " + std::to_string(c)); }
+void app_focus(GLFWwindow* w, int focused) { app(w).log("focus " + std::to_string(focused)); }
+void app_framebuffer_size(GLFWwindow* w, int width, int) { app(w).log("framebuffer " + std::to_string(width)); }
+void app_content_scale(GLFWwindow* w, float, float) { app(w).log("scale"); }
+void app_refresh(GLFWwindow* w) { app(w).log("refresh"); }
+void app_key_replacement(GLFWwindow* w, int, int, int, int) { app(w).log("replacement key"); }
+
+void install_app_callbacks(GLFWwindow* w) {
+    glfwSetCursorPosCallback(w, app_cursor_pos);
+    glfwSetMouseButtonCallback(w, app_mouse_button);
+    glfwSetScrollCallback(w, app_scroll);
+    glfwSetKeyCallback(w, app_key);
+    glfwSetCharCallback(w, app_char);
+    glfwSetWindowFocusCallback(w, app_focus);
+    glfwSetFramebufferSizeCallback(w, app_framebuffer_size);
+    glfwSetWindowContentScaleCallback(w, app_content_scale);
+    glfwSetWindowRefreshCallback(w, app_refresh);
+}
+
+// The callback GLFW holds now, of each kind (read by swapping it out and back).
+template <typename Fn>
+Fn current(GLFWwindow* w, Fn (*set)(GLFWwindow*, Fn)) {
+    const Fn fn = set(w, nullptr);
+    set(w, fn);
+    return fn;
+}
+
+class GlfwAdapterWindow : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        glfwSetErrorCallback(nullptr);
+        if (glfwInit()) return;
+        xvfb_ = new Xvfb;
+        std::string error;
+        if (!xvfb_->start(error)) {
+            init_error_ = new std::string("no X display and " + error);
+            return;
+        }
+        if (!glfwInit()) init_error_ = new std::string("glfwInit failed on the Xvfb display");
+    }
+    static void TearDownTestSuite() {
+        glfwTerminate();
+        delete xvfb_;
+        delete init_error_;
+        xvfb_ = nullptr;
+        init_error_ = nullptr;
+    }
+    void SetUp() override {
+        ASSERT_EQ(init_error_, nullptr) << *init_error_;
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);  // mapped, so that the cursor can be placed in it
+        window = glfwCreateWindow(400, 300, "lucid adapter test", nullptr, nullptr);
+        ASSERT_NE(window, nullptr);
+        glfwSetWindowUserPointer(window, &state);
+        // Wait until the server has mapped the window: cursor positions are relative to it.
+        for (int i = 0; i < 100 && !glfwGetWindowAttrib(window, GLFW_VISIBLE); ++i) glfwPollEvents();
+        glfwPollEvents();
+    }
+    void TearDown() override {
+        if (window) glfwDestroyWindow(window);
+    }
+    // Places the cursor (the adapter reads it for button and scroll events)
+    // and sends the move GLFW would report.
+    void pointer_to(double x, double y) {
+        glfwSetCursorPos(window, x, y);
+        current(window, glfwSetCursorPosCallback)(window, x, y);
+    }
+
+    static inline Xvfb* xvfb_ = nullptr;
+    static inline std::string* init_error_ = nullptr;
+    GLFWwindow* window = nullptr;
+    AppState state;
+};
+
+}  // namespace
+
+TEST_F(GlfwAdapterWindow, CallbacksChainToTheApplicationsWithWhatTheUiConsumed) {
+    install_app_callbacks(window);
+    test::WidgetHarness h(400, 300);
+    Button& button = h.ctx.make<Button>(h.ctx.root(), "Fire");
+    TextField& field = h.ctx.make<TextField>(h.ctx.root(), "", "name");
+    {
+        GlfwAdapter adapter(window);
+        ASSERT_TRUE(adapter.active());
+        state.adapter = &adapter;
+        adapter.install(h.ctx);
+        ASSERT_TRUE(adapter.installed());
+        EXPECT_EQ(glfwGetWindowUserPointer(window), &state);  // still the application's
+        h.frame();
+        // Over the button: the UI's. The application's callback runs after
+        // Lucid's, with GLFW's own arguments.
+        const auto [bx, by] = h.center(button.node());
+        state.calls.clear();
+        pointer_to(bx, by);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+        current(window, glfwSetScrollCallback)(window, 0, 1);
+        const std::string over_button = "move " + std::to_string(int(bx)) + "," + std::to_string(int(by));
+        EXPECT_EQ(state.calls, (std::vector<std::string>{over_button + " consumed", "press 0 consumed",
+                                                         "release 0 consumed", "scroll 1 consumed"}));
+        // Empty space: the game's.
+        state.calls.clear();
+        pointer_to(350, 250);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_5, GLFW_PRESS, 0);  // not Lucid's
+        current(window, glfwSetKeyCallback)(window, GLFW_KEY_W, glfwGetKeyScancode(GLFW_KEY_W), GLFW_PRESS, 0);
+        current(window, glfwSetKeyCallback)(window, GLFW_KEY_W, glfwGetKeyScancode(GLFW_KEY_W), GLFW_RELEASE, 0);
+        current(window, glfwSetKeyCallback)(window, GLFW_KEY_LEFT_SHIFT, glfwGetKeyScancode(GLFW_KEY_LEFT_SHIFT),
+                                            GLFW_PRESS, 0);  // a key Lucid does not know
+        current(window, glfwSetCharCallback)(window, 'w');
+        EXPECT_EQ(state.calls, (std::vector<std::string>{
+                                   "move 350,250 passed", "press 0 passed", "release 0 passed", "press 4 passed",
+                                   "key down 87 passed", "key up 87 passed", "key down 340 passed", "char 119 passed"}));
+        EXPECT_FALSE(h.ctx.wants_mouse());
+        // Typing into the text field: the UI's.
+        const auto [fx, fy] = h.center(field.node());
+        pointer_to(fx, fy);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 0);
+        current(window, glfwSetMouseButtonCallback)(window, GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 0);
+        ASSERT_TRUE(h.ctx.wants_keyboard());
+        state.calls.clear();
+        current(window, glfwSetKeyCallback)(window, GLFW_KEY_W, glfwGetKeyScancode(GLFW_KEY_W), GLFW_PRESS, 0);
+        current(window, glfwSetCharCallback)(window, 'w');
+        current(window, glfwSetKeyCallback)(window, GLFW_KEY_W, glfwGetKeyScancode(GLFW_KEY_W), GLFW_RELEASE, 0);
+        EXPECT_EQ(state.calls, (std::vector<std::string>{"key down 87 consumed", "char 119 consumed", "key up 87 consumed"}));
+        h.frame();
+        EXPECT_EQ(field.text(), "w");
+        // Window events reach both and are never consumed.
+        state.calls.clear();
+        current(window, glfwSetWindowFocusCallback)(window, GLFW_FALSE);
+        current(window, glfwSetFramebufferSizeCallback)(window, 400, 300);
+        current(window, glfwSetWindowContentScaleCallback)(window, 1, 1);
+        current(window, glfwSetWindowRefreshCallback)(window);
+        EXPECT_EQ(state.calls, (std::vector<std::string>{"focus 0 passed", "framebuffer 400 passed", "scale passed",
+                                                         "refresh passed"}));
+        EXPECT_TRUE(adapter.take_redraw_request());
+        state.adapter = nullptr;
+    }
+    EXPECT_EQ(glfwGetWindowUserPointer(window), &state);
+}
+
+TEST_F(GlfwAdapterWindow, UninstallAndDestructionPutTheApplicationsCallbacksBack) {
+    install_app_callbacks(window);
+    test::WidgetHarness h(400, 300);
+    auto expect_app_callbacks = [&](const char* when) {
+        EXPECT_EQ(current(window, glfwSetCursorPosCallback), &app_cursor_pos) << when;
+        EXPECT_EQ(current(window, glfwSetMouseButtonCallback), &app_mouse_button) << when;
+        EXPECT_EQ(current(window, glfwSetScrollCallback), &app_scroll) << when;
+        EXPECT_EQ(current(window, glfwSetKeyCallback), &app_key) << when;
+        EXPECT_EQ(current(window, glfwSetCharCallback), &app_char) << when;
+        EXPECT_EQ(current(window, glfwSetWindowFocusCallback), &app_focus) << when;
+        EXPECT_EQ(current(window, glfwSetFramebufferSizeCallback), &app_framebuffer_size) << when;
+        EXPECT_EQ(current(window, glfwSetWindowContentScaleCallback), &app_content_scale) << when;
+        EXPECT_EQ(current(window, glfwSetWindowRefreshCallback), &app_refresh) << when;
+    };
+    {
+        GlfwAdapter adapter(window);
+        adapter.install(h.ctx);
+        EXPECT_NE(current(window, glfwSetCursorPosCallback), &app_cursor_pos);  // Lucid's is in front
+        EXPECT_NE(current(window, glfwSetKeyCallback), &app_key);
+        adapter.install(h.ctx);  // again: the chain does not loop onto itself
+        state.adapter = &adapter;
+        current(window, glfwSetCharCallback)(window, 'q');
+        EXPECT_EQ(state.calls, (std::vector<std::string>{"char 113 passed"}));
+        adapter.uninstall();
+        EXPECT_FALSE(adapter.installed());
+        expect_app_callbacks("after uninstall");
+        adapter.install(h.ctx);
+        state.adapter = nullptr;
+    }
+    expect_app_callbacks("after the adapter is destroyed");
+}
+
+TEST_F(GlfwAdapterWindow, ACallbackTheApplicationReplacedAfterInstallStays) {
+    install_app_callbacks(window);
+    test::WidgetHarness h(400, 300);
+    {
+        GlfwAdapter adapter(window);
+        adapter.install(h.ctx);
+        glfwSetKeyCallback(window, app_key_replacement);
+    }
+    EXPECT_EQ(current(window, glfwSetKeyCallback), &app_key_replacement);
+    EXPECT_EQ(current(window, glfwSetCharCallback), &app_char);
+}
+
+TEST_F(GlfwAdapterWindow, WithoutApplicationCallbacksNothingIsChainedOrLeftBehind) {
+    test::WidgetHarness h(400, 300);
+    {
+        GlfwAdapter adapter(window);
+        adapter.install(h.ctx);
+        const std::uint64_t before = adapter.events_sent();
+        current(window, glfwSetCursorPosCallback)(window, 10, 10);
+        current(window, glfwSetCharCallback)(window, 'a');
+        EXPECT_EQ(adapter.events_sent(), before + 2);
+    }
+    EXPECT_EQ(current(window, glfwSetCursorPosCallback), nullptr);
+    EXPECT_EQ(current(window, glfwSetKeyCallback), nullptr);
+    EXPECT_EQ(current(window, glfwSetWindowRefreshCallback), nullptr);
+}
+
+TEST_F(GlfwAdapterWindow, ASecondAdapterForTheSameWindowStaysInactive) {
+    install_app_callbacks(window);
+    test::WidgetHarness h(400, 300), other(400, 300);
+    GlfwAdapter first(window);
+    first.install(h.ctx);
+    const auto lucid_key = current(window, glfwSetKeyCallback);
+    {
+        GlfwAdapter second(window);
+        EXPECT_FALSE(second.active());
+        second.install(other.ctx);
+        EXPECT_FALSE(second.installed());
+        EXPECT_EQ(current(window, glfwSetKeyCallback), lucid_key);
+    }
+    // The first still routes (the second's destruction took nothing away).
+    const std::uint64_t before = first.events_sent();
+    current(window, glfwSetCharCallback)(window, 'z');
+    EXPECT_EQ(first.events_sent(), before + 1);
+    EXPECT_EQ(state.calls, (std::vector<std::string>{"char 122 passed"}));
 }

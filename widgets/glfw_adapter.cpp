@@ -119,37 +119,79 @@ void gamepad_edges(const GamepadButtons& before, const GamepadButtons& now, std:
 
 // ---- The adapter ------------------------------------------------------------
 
-GlfwAdapter::GlfwAdapter(GLFWwindow* window) : window_(window) { glfwSetWindowUserPointer(window_, this); }
+namespace {
+
+// Which adapter serves which window (the user pointer is the application's).
+struct Registration {
+    GLFWwindow* window;
+    GlfwAdapter* adapter;
+};
+std::vector<Registration>& registry() {
+    static std::vector<Registration> r;
+    return r;
+}
+
+// Puts `previous` back in place of `ours`; a callback the application set
+// over ours since stays.
+template <typename Fn>
+void put_back_unless_replaced(GLFWwindow* w, Fn (*set)(GLFWwindow*, Fn), Fn ours, Fn previous) {
+    const Fn current = set(w, previous);
+    if (current != ours) set(w, current);
+}
+
+}  // namespace
+
+GlfwAdapter::GlfwAdapter(GLFWwindow* window) : window_(window) {
+    auto& r = registry();
+    active_ = window_ && std::none_of(r.begin(), r.end(), [&](const Registration& e) { return e.window == window_; });
+    if (active_) r.push_back({window_, this});
+}
 
 GlfwAdapter::~GlfwAdapter() {
-    glfwSetCursorPosCallback(window_, nullptr);
-    glfwSetMouseButtonCallback(window_, nullptr);
-    glfwSetScrollCallback(window_, nullptr);
-    glfwSetKeyCallback(window_, nullptr);
-    glfwSetCharCallback(window_, nullptr);
-    glfwSetWindowFocusCallback(window_, nullptr);
-    glfwSetFramebufferSizeCallback(window_, nullptr);
-    glfwSetWindowContentScaleCallback(window_, nullptr);
-    glfwSetWindowRefreshCallback(window_, nullptr);
-    glfwSetCursor(window_, nullptr);
+    uninstall();
+    if (active_) {
+        std::erase_if(registry(), [&](const Registration& e) { return e.adapter == this; });
+        glfwSetCursor(window_, nullptr);
+    }
     for (GLFWcursor* c : cursors_) {
         if (c) glfwDestroyCursor(c);
     }
-    glfwSetWindowUserPointer(window_, nullptr);
 }
 
 void GlfwAdapter::install(Context& ctx) {
+    if (!active_) return;
     ctx_ = &ctx;
-    glfwSetCursorPosCallback(window_, on_cursor_pos);
-    glfwSetMouseButtonCallback(window_, on_mouse_button);
-    glfwSetScrollCallback(window_, on_scroll);
-    glfwSetKeyCallback(window_, on_key);
-    glfwSetCharCallback(window_, on_char);
-    glfwSetWindowFocusCallback(window_, on_focus);
-    glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
-    glfwSetWindowContentScaleCallback(window_, on_content_scale);
-    glfwSetWindowRefreshCallback(window_, on_refresh);
+    if (!installed_) {
+        // Each set returns the application's callback (or null), which ours then calls.
+        chained_.cursor_pos = glfwSetCursorPosCallback(window_, on_cursor_pos);
+        chained_.mouse_button = glfwSetMouseButtonCallback(window_, on_mouse_button);
+        chained_.scroll = glfwSetScrollCallback(window_, on_scroll);
+        chained_.key = glfwSetKeyCallback(window_, on_key);
+        chained_.character = glfwSetCharCallback(window_, on_char);
+        chained_.focus = glfwSetWindowFocusCallback(window_, on_focus);
+        chained_.framebuffer_size = glfwSetFramebufferSizeCallback(window_, on_framebuffer_size);
+        chained_.content_scale = glfwSetWindowContentScaleCallback(window_, on_content_scale);
+        chained_.refresh = glfwSetWindowRefreshCallback(window_, on_refresh);
+        installed_ = true;
+    }
     send_size();
+}
+
+void GlfwAdapter::uninstall() {
+    if (!installed_) return;
+    installed_ = false;
+    GLFWwindow* w = window_;
+    put_back_unless_replaced(w, glfwSetCursorPosCallback, &on_cursor_pos, chained_.cursor_pos);
+    put_back_unless_replaced(w, glfwSetMouseButtonCallback, &on_mouse_button, chained_.mouse_button);
+    put_back_unless_replaced(w, glfwSetScrollCallback, &on_scroll, chained_.scroll);
+    put_back_unless_replaced(w, glfwSetKeyCallback, &on_key, chained_.key);
+    put_back_unless_replaced(w, glfwSetCharCallback, &on_char, chained_.character);
+    put_back_unless_replaced(w, glfwSetWindowFocusCallback, &on_focus, chained_.focus);
+    put_back_unless_replaced(w, glfwSetFramebufferSizeCallback, &on_framebuffer_size, chained_.framebuffer_size);
+    put_back_unless_replaced(w, glfwSetWindowContentScaleCallback, &on_content_scale, chained_.content_scale);
+    put_back_unless_replaced(w, glfwSetWindowRefreshCallback, &on_refresh, chained_.refresh);
+    chained_ = {};
+    ctx_ = nullptr;
 }
 
 WindowMetrics GlfwAdapter::metrics() const {
@@ -162,12 +204,17 @@ WindowMetrics GlfwAdapter::metrics() const {
     return m;
 }
 
-GlfwAdapter* GlfwAdapter::from(GLFWwindow* window) { return static_cast<GlfwAdapter*>(glfwGetWindowUserPointer(window)); }
+GlfwAdapter* GlfwAdapter::from(GLFWwindow* window) {
+    for (const Registration& e : registry()) {
+        if (e.window == window) return e.adapter;
+    }
+    return nullptr;
+}
 
 void GlfwAdapter::send(const ui::Event& event) {
     if (!ctx_) return;
     ++events_sent_;
-    ctx_->handle(event);
+    consumed_ = ctx_->handle(event) || consumed_;  // consumed_ is cleared per callback
 }
 
 void GlfwAdapter::send_size() {
@@ -176,64 +223,89 @@ void GlfwAdapter::send_size() {
     send(logical_size(m));
 }
 
+// Every callback: Lucid first (consumed_ tells the application what the UI
+// did), then the application's callback with the same arguments.
+
 void GlfwAdapter::on_cursor_pos(GLFWwindow* w, double x, double y) {
     GlfwAdapter* a = from(w);
     if (!a) return;
+    a->consumed_ = false;
     const auto [lx, ly] = logical_position(a->metrics(), x, y);
     a->send(ui::PointerMove{lx, ly});
+    if (auto next = a->chained_.cursor_pos) next(w, x, y);
 }
 
 void GlfwAdapter::on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     GlfwAdapter* a = from(w);
-    const auto b = pointer_button_from_glfw(button);
-    if (!a || !b) return;
-    double x = 0, y = 0;
-    glfwGetCursorPos(w, &x, &y);
-    const auto [lx, ly] = logical_position(a->metrics(), x, y);
-    const bool pressed = action == GLFW_PRESS;
-    const std::uint8_t clicks = pressed ? a->clicks_.press(*b, lx, ly, glfwGetTime()) : a->clicks_.last();
-    a->send(ui::PointerButtonEvent{lx, ly, *b, pressed, modifiers_from_glfw(mods), clicks});
+    if (!a) return;
+    a->consumed_ = false;
+    if (const auto b = pointer_button_from_glfw(button)) {
+        double x = 0, y = 0;
+        glfwGetCursorPos(w, &x, &y);
+        const auto [lx, ly] = logical_position(a->metrics(), x, y);
+        const bool pressed = action == GLFW_PRESS;
+        const std::uint8_t clicks = pressed ? a->clicks_.press(*b, lx, ly, glfwGetTime()) : a->clicks_.last();
+        a->send(ui::PointerButtonEvent{lx, ly, *b, pressed, modifiers_from_glfw(mods), clicks});
+    }
+    if (auto next = a->chained_.mouse_button) next(w, button, action, mods);
 }
 
 void GlfwAdapter::on_scroll(GLFWwindow* w, double dx, double dy) {
     GlfwAdapter* a = from(w);
     if (!a) return;
+    a->consumed_ = false;
     double x = 0, y = 0;
     glfwGetCursorPos(w, &x, &y);
     const auto [lx, ly] = logical_position(a->metrics(), x, y);
     a->send(ui::Scroll{lx, ly, static_cast<float>(dx), static_cast<float>(dy)});
+    if (auto next = a->chained_.scroll) next(w, dx, dy);
 }
 
 void GlfwAdapter::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
     GlfwAdapter* a = from(w);
     if (!a) return;
+    a->consumed_ = false;
     // glfwGetKeyName answers for printable keys only (null otherwise).
     const char* name = key == GLFW_KEY_UNKNOWN ? nullptr : glfwGetKeyName(key, scancode);
     const Key k = key_from_glfw(key, name);
-    if (k == Key::unknown) return;
-    a->send(ui::KeyEvent{k, action != GLFW_RELEASE, action == GLFW_REPEAT, modifiers_from_glfw(mods)});
+    if (k != Key::unknown) {
+        a->send(ui::KeyEvent{k, action != GLFW_RELEASE, action == GLFW_REPEAT, modifiers_from_glfw(mods)});
+    }
+    if (auto next = a->chained_.key) next(w, key, scancode, action, mods);
 }
 
 void GlfwAdapter::on_char(GLFWwindow* w, unsigned int code_point) {
-    if (GlfwAdapter* a = from(w)) a->send(ui::TextInput{static_cast<char32_t>(code_point)});
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    a->consumed_ = false;
+    a->send(ui::TextInput{static_cast<char32_t>(code_point)});
+    if (auto next = a->chained_.character) next(w, code_point);
 }
 
 void GlfwAdapter::on_focus(GLFWwindow* w, int focused) {
     GlfwAdapter* a = from(w);
     if (!a) return;
+    a->consumed_ = false;
     if (focused != GLFW_TRUE) a->clicks_.reset();  // a click that refocuses the window starts afresh
     a->send(ui::WindowFocus{focused == GLFW_TRUE});
+    if (auto next = a->chained_.focus) next(w, focused);
 }
 
-void GlfwAdapter::on_framebuffer_size(GLFWwindow* w, int, int) {
+void GlfwAdapter::on_framebuffer_size(GLFWwindow* w, int width, int height) {
     GlfwAdapter* a = from(w);
     if (!a) return;
+    a->consumed_ = false;
     a->send_size();
     a->redraw_requested_ = true;
+    if (auto next = a->chained_.framebuffer_size) next(w, width, height);
 }
 
 void GlfwAdapter::on_refresh(GLFWwindow* w) {
-    if (GlfwAdapter* a = from(w)) a->redraw_requested_ = true;
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    a->consumed_ = false;
+    a->redraw_requested_ = true;
+    if (auto next = a->chained_.refresh) next(w);
 }
 
 bool GlfwAdapter::take_redraw_request() {
@@ -242,8 +314,12 @@ bool GlfwAdapter::take_redraw_request() {
     return requested;
 }
 
-void GlfwAdapter::on_content_scale(GLFWwindow* w, float, float) {
-    if (GlfwAdapter* a = from(w)) a->send_size();
+void GlfwAdapter::on_content_scale(GLFWwindow* w, float x, float y) {
+    GlfwAdapter* a = from(w);
+    if (!a) return;
+    a->consumed_ = false;
+    a->send_size();
+    if (auto next = a->chained_.content_scale) next(w, x, y);
 }
 
 void GlfwAdapter::poll_gamepad() {
@@ -260,6 +336,7 @@ void GlfwAdapter::poll_gamepad() {
     }
     gamepad_edges(gamepad_buttons_, now, gamepad_events_);
     gamepad_buttons_ = now;
+    consumed_ = false;
     for (const ui::GamepadEvent& e : gamepad_events_) send(e);
 }
 

@@ -14,6 +14,19 @@
 //   widgets::Context ctx({theme, fonts, &adapter});
 //   adapter.install(ctx);                               // sends Resize + ContentScale
 //   for (;;) { glfwWaitEvents(); adapter.poll_gamepad(); if (*ctx.frame(list, cache)) draw(); }
+//
+// A guest in a game's window: install() chains the callbacks the
+// application set before it (glfwSet*Callback returns them). Each GLFW
+// callback first feeds Lucid, then calls the application's with the same
+// arguments; inside it, consumed() says whether the UI took that event (the
+// game then ignores it), and ctx.wants_mouse() / wants_keyboard() answer for
+// input the game polls. The window's user pointer stays the application's:
+// adapters find themselves through a registry of windows (GLFW calls back on
+// the main thread only, so it needs no lock). One adapter per window: a
+// second one made for the same window stays inactive (active() is false)
+// and installs nothing. uninstall() (or the destructor) puts the
+// application's callbacks back; a callback the application replaced after
+// install() is left as the application set it.
 #pragma once
 
 #include <lucid/export.hpp>
@@ -70,16 +83,26 @@ LUCID_API void gamepad_edges(const GamepadButtons& before, const GamepadButtons&
 
 class LUCID_API GlfwAdapter final : public ui::Platform {
 public:
-    // Takes the window's user pointer (GLFW offers one per window). GLFW must
-    // be initialized and the window must outlive the adapter.
+    // GLFW must be initialized and the window must outlive the adapter.
     explicit GlfwAdapter(GLFWwindow* window);
-    ~GlfwAdapter() override;  // removes the callbacks, destroys the cursors
+    ~GlfwAdapter() override;  // uninstalls, destroys the cursors
     GlfwAdapter(const GlfwAdapter&) = delete;
     GlfwAdapter& operator=(const GlfwAdapter&) = delete;
 
-    // Installs the callbacks that feed `ctx`, and tells it the window's
-    // current logical size and content scale.
+    // False when another adapter already serves this window.
+    bool active() const { return active_; }
+
+    // Installs the callbacks that feed `ctx` in front of the application's,
+    // and tells `ctx` the window's current logical size and content scale.
+    // Again: feeds the new context, keeping the chain as it is.
     void install(Context& ctx);
+    // Puts back the callbacks the application had before install().
+    void uninstall();
+    bool installed() const { return installed_; }
+    // Whether the UI consumed the event Lucid handled last: what the
+    // application's chained callback asks. Callbacks that carry no UI event
+    // (an extra mouse button, a key Lucid does not know, a refresh) leave false.
+    bool consumed() const { return consumed_; }
 
     // Reads the first connected gamepad (GLFW has no gamepad callbacks) and
     // sends one GamepadEvent per button edge. Call once per loop iteration;
@@ -102,6 +125,19 @@ public:
     void set_cursor(ui::Cursor cursor) override;
 
 private:
+    // The application's callbacks, called after Lucid's handling.
+    struct Chained {
+        void (*cursor_pos)(GLFWwindow*, double, double) = nullptr;
+        void (*mouse_button)(GLFWwindow*, int, int, int) = nullptr;
+        void (*scroll)(GLFWwindow*, double, double) = nullptr;
+        void (*key)(GLFWwindow*, int, int, int, int) = nullptr;
+        void (*character)(GLFWwindow*, unsigned int) = nullptr;
+        void (*focus)(GLFWwindow*, int) = nullptr;
+        void (*framebuffer_size)(GLFWwindow*, int, int) = nullptr;
+        void (*content_scale)(GLFWwindow*, float, float) = nullptr;
+        void (*refresh)(GLFWwindow*) = nullptr;
+    };
+
     static GlfwAdapter* from(GLFWwindow* window);
     static void on_cursor_pos(GLFWwindow* w, double x, double y);
     static void on_mouse_button(GLFWwindow* w, int button, int action, int mods);
@@ -117,6 +153,8 @@ private:
 
     GLFWwindow* window_;
     Context* ctx_ = nullptr;
+    bool active_ = false, installed_ = false, consumed_ = false;
+    Chained chained_;
     std::array<GLFWcursor*, 6> cursors_{};  // by ui::Cursor; created on first use
     ui::Cursor cursor_ = ui::Cursor::arrow;
     int gamepad_ = -1;                      // GLFW joystick id of the pad being read
