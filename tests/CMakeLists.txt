@@ -142,6 +142,8 @@ add_dependencies(test_inspector_exe lucid-inspector)
 lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_test(test_text_halo test_text_halo.cpp)
+lucid_test(test_gl_guest_state test_gl_guest_state.cpp)
+lucid_test(test_widget_input_capture test_widget_input_capture.cpp)
 # The glTF scene host (examples/scene_host): Debian's assimp glTF 2.0 test
 # models (assimp-testmodels, installed by tools/dev.sh; without it the tests
 # fail naming the package), the generated harbour, and mutated files.
