@@ -143,3 +143,4 @@ lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_apply_build_flags()
 
+lucid_test(test_ui_translate test_ui_translate.cpp)

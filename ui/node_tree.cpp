@@ -57,7 +57,10 @@ Result<NodeId> NodeTree::create() {
         std::string text = std::move(n.text);
         TextLayout text_layout = std::move(n.text_layout);
         std::vector<Instance> instances = std::move(n.instances);
+        std::vector<GlyphSource> sources = std::move(n.glyph_sources);
         n = Node{};
+        n.glyph_sources = std::move(sources);
+        n.glyph_sources.clear();
         n.generation = generation;
         n.text = std::move(text);
         n.text.clear();
@@ -171,8 +174,8 @@ Result<std::pair<double, double>> NodeTree::absolute_position(NodeId id) const {
     double x = 0, y = 0;
     std::uint32_t i = id.index;
     for (; nodes_[i].parent != none; i = nodes_[i].parent) {
-        x += nodes_[i].rect.x;
-        y += nodes_[i].rect.y;
+        x += nodes_[i].rect.x + nodes_[i].translate_x;
+        y += nodes_[i].rect.y + nodes_[i].translate_y;
     }
     if (i != 0) return bad("absolute_position: the node is not attached to the root").error();
     return std::pair{origin_x_ + x, origin_y_ + y};
@@ -226,6 +229,16 @@ void NodeTree::mark_paint_subtree(std::uint32_t i) {
     // Absolute positions of the whole subtree moved.
     mark_paint(i);
     for (std::uint32_t c = nodes_[i].first_child; c != none; c = nodes_[c].next) mark_paint_subtree(c);
+}
+
+void NodeTree::mark_reposition(std::uint32_t i) {
+    // Paint visits the node and everything below it (their absolute places
+    // or opacity change), but nothing is flagged for repaint.
+    nodes_[i].needs_reposition = true;
+    paint_pending_ = true;
+    for (std::uint32_t a = i; a != none && !nodes_[a].subtree_needs_paint; a = nodes_[a].parent) {
+        nodes_[a].subtree_needs_paint = true;
+    }
 }
 
 // ---- setters ----------------------------------------------------------------
@@ -472,6 +485,31 @@ Status NodeTree::set_hit_testable(NodeId id, bool hit_testable) {
     Node* n = find(id);
     if (!n) return stale("set_hit_testable");
     n->hit_testable = hit_testable;
+    return Ok{};
+}
+
+Status NodeTree::set_translation(NodeId id, double x, double y) {
+    Node* n = find(id);
+    if (!n) return stale("set_translation");
+    // Past 2^24 px a float instance cannot hold whole pixels (DrawList's own limit).
+    constexpr double limit = 1 << 24;
+    if (!std::isfinite(x) || !std::isfinite(y) || std::fabs(x) > limit || std::fabs(y) > limit) {
+        return bad("set_translation: the translation must be finite and within +-2^24 px");
+    }
+    if (n->translate_x == x && n->translate_y == y) return Ok{};
+    n->translate_x = x;
+    n->translate_y = y;
+    mark_reposition(id.index);
+    return Ok{};
+}
+
+Status NodeTree::set_opacity(NodeId id, float opacity) {
+    Node* n = find(id);
+    if (!n) return stale("set_opacity");
+    if (!(opacity >= 0 && opacity <= 1)) return bad("set_opacity: the opacity must be within [0, 1]");
+    if (n->opacity == opacity) return Ok{};
+    n->opacity = opacity;
+    mark_reposition(id.index);
     return Ok{};
 }
 

@@ -3,14 +3,37 @@
 #include <lucid/ui/paint.hpp>
 
 #include <algorithm>
+#include <cmath>
+
+#include <lucid/text/glyph_placement.hpp>
+#include <lucid/text/glyph_raster.hpp>
 
 namespace lucid::ui {
 namespace {
 constexpr std::uint32_t none = Node::no_node;
+
+// DrawList culls glyphs whose place is past 2^24 px (its float grid). A glyph
+// that made no instance this close to that limit may have been culled rather
+// than blank, and could reappear once moved: such a node repaints on a move.
+constexpr double grid_limit = 1 << 24;
+constexpr double cull_margin = 1 << 20;  // far larger than any glyph bitmap's offset
+bool on_grid(double v) { return std::fabs(v) < grid_limit; }
+bool near_cull(double v) { return !(std::fabs(v) < grid_limit - cull_margin); }
+
+TextStyle text_style(const Node& n) {
+    TextStyle style;
+    style.color = n.box.text_color;
+    style.coverage_adjust = n.box.coverage_adjust;
+    return style;
 }
 
-Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache) {
-    scratch_.clear();
+std::uint32_t with_opacity(std::uint32_t rgba, float opacity) {
+    const auto alpha = static_cast<std::uint32_t>(std::lround(static_cast<float>(rgba >> 24) * opacity));
+    return (rgba & 0x00ffffffu) | (std::min(alpha, 255u) << 24);
+}
+}  // namespace
+
+Status PaintPass::paint_box(const Node& n, double x, double y) {
     const BoxStyle& b = n.box;
     if (b.has_shadow) {
         ShadowStyle shadow = b.shadow;
@@ -27,17 +50,46 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         const double h = std::max(0.0f, n.rect.height - pad.top - pad.bottom);
         if (auto ok = scratch_.add_image(x + pad.left, y + pad.top, w, h, b.image, b.image_tint); !ok) return ok;
     }
+    return Ok{};
+}
+
+Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache) {
+    scratch_.clear();
+    if (auto ok = paint_box(n, x, y); !ok) return ok;
+    n.first_glyph_instance = static_cast<std::uint32_t>(scratch_.layer_instances(Layer::content).size());
+    n.glyph_sources.clear();
+    n.translatable = true;
     if (!n.text.empty()) {
         const std::uint8_t role = n.layout.text.font;
         FontFallback* chain = role < fonts.size() ? fonts[role] : nullptr;
         if (!chain) return make_error(ErrorCode::invalid_argument, "paint: a node has text in a font role without fonts");
-        TextStyle style;
-        style.color = b.text_color;
-        style.coverage_adjust = b.coverage_adjust;
-        if (auto ok = scratch_.add_text_layout(cache, *chain, n.layout.font_size, n.text_layout, x + pad.left,
-                                               y + pad.top, style);
-            !ok) {
-            return ok;
+        const TextStyle style = text_style(n);
+        const Edges pad = n.layout.padding;
+        const double ox = x + pad.left, oy = y + pad.top;
+        const float scale = scratch_.scale();
+        // One glyph at a time through the DrawList's own placement, so that
+        // each instance is known to come from its layout glyph (blank glyphs
+        // make none).
+        one_glyph_.glyphs.resize(1);
+        for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
+            const TextGlyph& g = n.text_layout.glyphs[j];
+            one_glyph_.glyphs[0] = g;
+            const std::size_t before = scratch_.layer_instances(Layer::content).size();
+            if (auto ok = scratch_.add_text_layout(cache, *chain, n.layout.font_size, one_glyph_, ox, oy, style); !ok) {
+                return ok;
+            }
+            // As DrawList::add_text_layout computes them.
+            const double baseline = std::floor((oy + g.y) * scale + 0.5);
+            const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
+            const auto emitted = scratch_.layer_instances(Layer::content);
+            if (emitted.size() == before) {
+                if (near_cull(at.pixel_x) || near_cull(baseline)) n.translatable = false;
+                continue;
+            }
+            const Instance& inst = emitted.back();
+            const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+            n.glyph_sources.push_back({static_cast<std::uint32_t>(j), static_cast<std::int32_t>(inst.x - at.pixel_x),
+                                       static_cast<std::int32_t>(inst.y - baseline), split.variant.index});
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);
@@ -45,6 +97,43 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
     n.instances.assign(emitted.begin(), emitted.end());  // keeps capacity
     ++n.paint_count;
     ++stats.paint_calls;
+    return Ok{};
+}
+
+Status PaintPass::translate_node(Node& n, double x, double y, std::span<FontFallback* const> fonts,
+                                 GlyphCache& cache) {
+    const bool consistent = n.first_glyph_instance + n.glyph_sources.size() == n.instances.size();
+    if (!n.translatable || !consistent) return paint_node(n, x, y, fonts, cache);
+    scratch_.clear();
+    // A box that cannot be drawn at the new place fails as painting it would.
+    if (auto ok = paint_box(n, x, y); !ok) return ok;
+    const auto box = scratch_.layer_instances(Layer::content);
+    if (box.size() != n.first_glyph_instance) return paint_node(n, x, y, fonts, cache);
+    std::copy(box.begin(), box.end(), n.instances.begin());
+    if (!n.glyph_sources.empty()) {
+        const TextStyle style = text_style(n);
+        const Edges pad = n.layout.padding;
+        const double ox = x + pad.left, oy = y + pad.top;
+        const float scale = scratch_.scale();
+        for (std::size_t k = 0; k < n.glyph_sources.size(); ++k) {
+            const GlyphSource& src = n.glyph_sources[k];
+            const TextGlyph& g = n.text_layout.glyphs[src.glyph];
+            const double baseline = std::floor((oy + g.y) * scale + 0.5);
+            const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
+            const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+            const double pixel_x = at.pixel_x + src.left, top = baseline + src.top;
+            // Another raster, or culled where a fresh paint would cull it: paint.
+            if (split.variant.index != src.variant || !on_grid(at.pixel_x) || !on_grid(pixel_x) || !on_grid(top)) {
+                return paint_node(n, x, y, fonts, cache);
+            }
+            Instance& inst = n.instances[n.first_glyph_instance + k];
+            inst.x = static_cast<float>(pixel_x);
+            inst.y = static_cast<float>(top);
+            inst.param0 = split.remainder;
+        }
+    }
+    ++n.translate_count;
+    ++stats.translated;
     return Ok{};
 }
 
@@ -56,24 +145,35 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
     // time still hold (anything that moves a node marks its subtree).
     if (!n.subtree_needs_paint && !parent.revisit) return Ok{};
     Frame f = parent;
+    if (n.needs_reposition) f.revisit = true;  // everything below moved or faded with it
     if (n.box.own_layer && i != 0) {  // above its ancestors, not clipped by them
         f.layer = n.box.layer;
         f.x0 = f.y0 = -unbounded;
         f.x1 = f.y1 = unbounded;
     }
-    const double x = parent.x + n.rect.x, y = parent.y + n.rect.y;  // composed in double
+    // Composed in double.
+    const double x = parent.x + n.rect.x + n.translate_x, y = parent.y + n.rect.y + n.translate_y;
+    const float opacity = parent.opacity * n.opacity;
+    const bool moved = x != n.abs_x || y != n.abs_y;
+    const bool faded = opacity != n.effective_opacity;
     n.abs_x = x;
     n.abs_y = y;
     n.clip_x0 = f.x0; n.clip_y0 = f.y0; n.clip_x1 = f.x1; n.clip_y1 = f.y1;
     n.effective_layer = f.layer;
-    if (n.needs_paint) {
-        if (auto ok = paint_node(n, x, y, fonts, cache); !ok) return ok;
+    n.effective_opacity = opacity;
+    f.opacity = opacity;
+    if (n.needs_paint || moved) {
+        auto ok = n.needs_paint ? paint_node(n, x, y, fonts, cache) : translate_node(n, x, y, fonts, cache);
+        if (!ok) return ok;
         n.needs_paint = false;
         repainted_.push_back(i);
         if (n.box.clip_children) {
             clip_moved_ = true;  // its clip rect may have moved or resized
             f.revisit = true;    // and with it the clip its descendants are hit under
         }
+    } else if (faded) {
+        repainted_.push_back(i);  // the same instances, written with another alpha
+        ++stats.recoloured;
     }
     if (n.box.clip_children) {
         f.x0 = std::max(f.x0, x);
@@ -87,6 +187,7 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
         if (auto ok = paint_tree(tree, c, f, fonts, cache); !ok) return ok;
     }
     tree.nodes()[i].subtree_needs_paint = false;  // only once all of it painted: a failure is tried again
+    tree.nodes()[i].needs_reposition = false;
     return Ok{};
 }
 
@@ -100,9 +201,14 @@ std::uint32_t PaintPass::reserved_slots(const Node& n) {
 
 void PaintPass::write_slots(const Node& n, DrawList& list) {
     const Instance empty{};
+    const float opacity = n.effective_opacity;
     for (std::uint32_t k = 0; k < n.slots; ++k) {
         Instance instance = k < n.instances.size() ? n.instances[k] : empty;
         instance.clip = n.clip_index;
+        if (opacity != 1) {
+            instance.color = with_opacity(instance.color, opacity);
+            instance.color2 = with_opacity(instance.color2, opacity);
+        }
         list.set_instance(n.effective_layer, n.first_instance + k, instance);
     }
 }

@@ -32,15 +32,51 @@ Status Ui::layout() {
     return ok;
 }
 
-Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
-    if (auto ok = layout(); !ok) return ok.error();
-    std::uint32_t layout_calls = stats_.layout_calls;
+std::uint64_t Ui::add_before_paint(BeforePaint hook) {
+    before_paint_.emplace_back(next_hook_, std::move(hook));
+    return next_hook_++;
+}
+
+void Ui::remove_before_paint(std::uint64_t token) {
+    std::erase_if(before_paint_, [&](const auto& h) { return h.first == token; });
+}
+
+Status Ui::run_layout_rounds(std::uint32_t& layout_calls) {
+    if (auto ok = layout(); !ok) return ok;
+    layout_calls += stats_.layout_calls;
     for (int round = 0; after_layout_ && stats_.layout_calls > 0 && round < max_after_layout_rounds; ++round) {
         after_layout_();
         if (!tree_.needs_layout()) break;
-        if (auto ok = layout(); !ok) return ok.error();
+        if (auto ok = layout(); !ok) return ok;
         layout_calls += stats_.layout_calls;
     }
+    return Ok{};
+}
+
+Status Ui::run_before_paint() {
+    // By index: a hook may add another.
+    for (std::size_t k = 0; k < before_paint_.size(); ++k) {
+        if (auto ok = before_paint_[k].second(); !ok) return ok;
+    }
+    return Ok{};
+}
+
+Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
+    std::uint32_t layout_calls = 0;
+    if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+    if (!before_paint_.empty()) {
+        if (auto ok = run_before_paint(); !ok) return ok.error();
+        // A hook that showed a widget or rescaled it: lay that out, then let
+        // the hooks place it from its new size.
+        if (tree_.needs_layout()) {
+            if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+            if (auto ok = run_before_paint(); !ok) return ok.error();
+            if (tree_.needs_layout()) {
+                if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+            }
+        }
+    }
+    stats_ = {};
     stats_.layout_calls = layout_calls;
     // Clean nodes keep instances that point into the glyph atlas. Once the
     // cache has evicted glyphs (between frames, or while this paint made
@@ -51,14 +87,19 @@ Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     evictions_seen_ = cache.stats().evictions;
     auto changed = paint_.run(tree_, fonts_, list, cache);
     std::uint32_t paint_calls = paint_.stats.paint_calls;
+    std::uint32_t translated = paint_.stats.translated, recoloured = paint_.stats.recoloured;
     if (changed && cache.stats().evictions != evictions_seen_) {
         tree_.mark_paint_subtree(0);
         changed = paint_.run(tree_, fonts_, list, cache);
         paint_calls += paint_.stats.paint_calls;
+        translated += paint_.stats.translated;
+        recoloured += paint_.stats.recoloured;
         if (changed) *changed = true;
     }
     evictions_seen_ = cache.stats().evictions;
     stats_.paint_calls = paint_calls;
+    stats_.translated = translated;
+    stats_.recoloured = recoloured;
     stats_.instances_updated = paint_.stats.instances_updated;
     stats_.rebuilt = paint_.stats.rebuilt;
     return changed;

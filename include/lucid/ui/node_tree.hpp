@@ -129,6 +129,15 @@ struct Constraints {
     friend bool operator==(const Constraints&, const Constraints&) = default;
 };
 
+// Where one glyph instance of a node came from, so that a translated node
+// can place the glyph again from its exact pen without a glyph lookup.
+struct GlyphSource {
+    std::uint32_t glyph = 0;   // index into Node::text_layout.glyphs
+    std::int32_t left = 0;     // the bitmap's box relative to the whole pen pixel and the baseline
+    std::int32_t top = 0;
+    std::int32_t variant = 0;  // the shift variant the pen chose (a new one needs a new raster)
+};
+
 struct LUCID_API Node {                               // internal to ui/: read through NodeTree
     std::uint32_t generation = 0;
     bool alive = false;
@@ -159,6 +168,18 @@ struct LUCID_API Node {                               // internal to ui/: read t
     std::uint32_t slots = 0;                // instances reserved there (>= instances.size())
     std::uint64_t layout_count = 0;         // performLayout calls, for tests
     std::uint64_t paint_count = 0;
+    // Paint-only placement (world anchors): the subtree is drawn this far
+    // from its laid-out place, and its alpha multiplied by `opacity`. Changing
+    // either moves or recolours the cached instances; nothing is laid out or
+    // painted again (lucid/ui/paint.hpp, "Translation").
+    double translate_x = 0, translate_y = 0;
+    float opacity = 1;
+    float effective_opacity = 1;            // the product from the root, at the last paint
+    bool needs_reposition = false;          // translation or opacity changed: revisit the subtree
+    bool translatable = true;               // false: some glyph was culled far off the grid; moves repaint
+    std::uint32_t first_glyph_instance = 0; // instances before it are the box (shadow, rect, image)
+    std::vector<GlyphSource> glyph_sources; // one per glyph instance, in order
+    std::uint64_t translate_count = 0;      // moves without a repaint, for tests
 
     static constexpr std::uint32_t no_node = std::numeric_limits<std::uint32_t>::max();
 };
@@ -209,12 +230,18 @@ public:
     Status set_scroll(NodeId node, float x, float y);        // finite; children move up/left by it
     Status set_layer(NodeId node, Layer layer);              // content: back into the parent's layer
     Status set_hit_testable(NodeId node, bool hit_testable); // no repaint: read by hit testing only
+    // Paint-only placement: no layout, no repaint. The translation (finite,
+    // within +-2^24 px) moves the subtree from its laid-out place; hit
+    // testing and absolute positions follow it. Opacity in [0, 1] multiplies
+    // the alpha of everything the subtree draws.
+    Status set_translation(NodeId node, double x, double y);
+    Status set_opacity(NodeId node, float opacity);
 
     // Reading back; null for a stale handle.
     const Node* get(NodeId node) const;
     Result<NodeRect> rect(NodeId node) const;             // relative to the parent
     // Top-left in root coordinates: the root's origin plus each ancestor's
-    // float offset, summed in double (so it stays exact far from 0).
+    // float offset and translation, summed in double (so it stays exact far from 0).
     Result<std::pair<double, double>> absolute_position(NodeId node) const;
     void set_origin(double x, double y);                  // the root's place (a document offset)
     double origin_x() const { return origin_x_; }
@@ -230,6 +257,7 @@ public:
     std::vector<std::uint32_t>& layout_roots() { return layout_roots_; }
     void mark_paint(std::uint32_t index);
     void mark_paint_subtree(std::uint32_t index);
+    void mark_reposition(std::uint32_t index);
     void clear_paint_flags() { paint_pending_ = false; structure_changed_ = false; }
     void mark_structure_changed() { structure_changed_ = true; paint_pending_ = true; }
     static bool is_relayout_boundary(const Node& n);

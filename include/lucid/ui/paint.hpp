@@ -13,6 +13,20 @@
 //    no clip from their ancestors; clip_children nodes push a clip (their
 //    box and radii) around their children.
 // Hidden subtrees are skipped. Scroll offsets move children, not the node.
+//
+// Translation: a node whose absolute place changed while it needs no repaint
+// (its own or an ancestor's NodeTree::set_translation) is translated, not
+// repainted: its box instances are rebuilt from the box style at the new
+// place (the same code as painting, so snapped edges match), and each glyph
+// instance is placed again from its exact double pen (whole pixel and
+// subpixel shift split as DrawList does), from the layout and the bitmap
+// offsets recorded when it was painted. No layout, no text shaping, no glyph
+// lookup; the result is bit-identical to a fresh paint at that place. A
+// glyph whose pen would choose another shift variant, or a node that had
+// glyphs culled far off the pixel grid, repaints instead. Opacity (the
+// product of NodeTree::set_opacity down the tree) is applied to the alpha of
+// every instance as it is written into the list, so a fade rewrites slots
+// and repaints nothing.
 // Absolute positions are the root's double origin plus float offsets summed
 // in double, converted to the DrawList's double API at the end.
 #pragma once
@@ -32,6 +46,8 @@ namespace lucid::ui {
 
 struct PaintStats {
     std::uint32_t paint_calls = 0;       // nodes repainted this pass
+    std::uint32_t translated = 0;        // nodes moved without a repaint
+    std::uint32_t recoloured = 0;        // nodes whose opacity alone changed
     std::uint32_t instances_updated = 0; // set in place (no rebuild)
     bool rebuilt = false;                // the content layer was rebuilt
 };
@@ -53,17 +69,21 @@ private:
         double x = 0, y = 0;
         double x0, y0, x1, y1;
         Layer layer = Layer::content;
-        bool revisit = false;  // an ancestor's clip changed: record every node's clip again
+        bool revisit = false;  // an ancestor's clip, place or opacity changed: visit every node below
+        float opacity = 1;
     };
     Status paint_tree(NodeTree& tree, std::uint32_t i, const Frame& parent, std::span<FontFallback* const> fonts,
                       GlyphCache& cache);
     Status paint_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache);
+    Status paint_box(const Node& n, double x, double y);  // shadow, fill/border, image into scratch_
+    Status translate_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache);
     Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
     Status rebuild(NodeTree& tree, DrawList& list);
     static std::uint32_t reserved_slots(const Node& n);
     void write_slots(const Node& n, DrawList& list);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
+    TextLayout one_glyph_;               // paint sends glyphs one by one, to learn which made an instance
     std::vector<std::uint32_t> repainted_;
     std::vector<std::uint32_t> deferred_;      // layer roots met while emitting
     std::vector<std::uint16_t> clip_stack_;    // clip indices while emitting

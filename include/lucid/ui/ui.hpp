@@ -4,8 +4,10 @@
 
 #include <lucid/export.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <lucid/ui/layout.hpp>
@@ -17,6 +19,8 @@ namespace lucid::ui {
 struct FrameStats {
     std::uint32_t layout_calls = 0;
     std::uint32_t paint_calls = 0;
+    std::uint32_t translated = 0;         // nodes moved without layout or repaint (NodeTree::set_translation)
+    std::uint32_t recoloured = 0;         // nodes whose opacity alone changed
     std::uint32_t instances_updated = 0;  // replaced in place
     bool rebuilt = false;                 // the content layer was rebuilt
 };
@@ -33,6 +37,8 @@ public:
     void set_fonts(FontFallback* fonts) { set_font_roles({fonts}); }  // one role for every node
     std::span<FontFallback* const> font_roles() const { return fonts_; }
     Status set_viewport(float width, float height);
+    float viewport_width() const { return width_; }
+    float viewport_height() const { return height_; }
 
     // Called by frame() after a layout that did work, before paint: widgets
     // that derive nodes from layout results (scroll ranges, how many rows
@@ -40,6 +46,15 @@ public:
     // same frame (up to max_after_layout_rounds times; stats add up).
     void set_after_layout(std::function<void()> hook) { after_layout_ = std::move(hook); }
     static constexpr int max_after_layout_rounds = 4;
+
+    // Called by frame() in every frame, after layout (and its after-layout
+    // rounds), before paint, in the order added: world anchors place their
+    // widgets from this frame's sizes. What a hook changes in layout is laid
+    // out in the same frame and the hooks run once more on the new sizes. An
+    // error ends the frame with it. remove_before_paint takes add's token.
+    using BeforePaint = std::function<Status()>;
+    std::uint64_t add_before_paint(BeforePaint hook);
+    void remove_before_paint(std::uint64_t token);
 
     // Layout alone (tests stop the pipeline here).
     Status layout();
@@ -55,6 +70,10 @@ private:
     PaintPass paint_;
     std::vector<FontFallback*> fonts_;
     std::function<void()> after_layout_;
+    std::vector<std::pair<std::uint64_t, BeforePaint>> before_paint_;
+    std::uint64_t next_hook_ = 1;
+    Status run_layout_rounds(std::uint32_t& layout_calls);
+    Status run_before_paint();
     std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
     float width_ = 0, height_ = 0;
     FrameStats stats_;
