@@ -31,16 +31,19 @@ if(NOT LUCID_STB_INCLUDE_DIR)
   lucid_missing("stb (stb_truetype.h, stb_image.h, stb_image_write.h)" "libstb-dev")
 endif()
 
+# GLM: world anchors (widgets/world_anchor) take GLM vectors and matrices in
+# their public header, so lucid_widgets links it publicly.
+find_package(glm CONFIG QUIET)
+if(NOT glm_FOUND)
+  lucid_missing("GLM" "libglm-dev")
+endif()
+
 # What the tools and examples need beyond the libraries: JSON for
-# lucid-render's scene files, and the glTF scene host's tinygltf and GLM.
+# lucid-render's scene files, and the glTF scene host's tinygltf.
 if(LUCID_BUILD_TOOLS OR LUCID_BUILD_EXAMPLES)
   find_path(LUCID_NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
   if(NOT LUCID_NLOHMANN_JSON_INCLUDE_DIR)
     lucid_missing("nlohmann-json" "nlohmann-json3-dev")
-  endif()
-  find_package(glm CONFIG QUIET)
-  if(NOT glm_FOUND)
-    lucid_missing("GLM" "libglm-dev")
   endif()
   find_path(LUCID_TINYGLTF_INCLUDE_DIR tiny_gltf.h)
   if(NOT LUCID_TINYGLTF_INCLUDE_DIR)

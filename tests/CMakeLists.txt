@@ -144,3 +144,4 @@ target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_apply_build_flags()
 
 lucid_test(test_ui_translate test_ui_translate.cpp)
+lucid_test(test_widget_world_anchor test_widget_world_anchor.cpp)
