@@ -27,4 +27,7 @@ target_compile_definitions(bench_glyph_outline PRIVATE LUCID_DEJAVU_DIR="${LUCID
 add_executable(bench_text_halo bench_text_halo.cpp)
 target_link_libraries(bench_text_halo PRIVATE Lucid::lucid benchmark::benchmark)
 target_compile_definitions(bench_text_halo PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+add_executable(bench_world_anchor bench_world_anchor.cpp)
+target_link_libraries(bench_world_anchor PRIVATE Lucid::lucid benchmark::benchmark)
+target_compile_definitions(bench_world_anchor PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
 lucid_apply_build_flags()

@@ -144,6 +144,8 @@ target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_test(test_text_halo test_text_halo.cpp)
 lucid_test(test_gl_guest_state test_gl_guest_state.cpp)
 lucid_test(test_widget_input_capture test_widget_input_capture.cpp)
+lucid_test(test_ui_translate test_ui_translate.cpp)
+lucid_test(test_widget_world_anchor test_widget_world_anchor.cpp)
 # The glTF scene host (examples/scene_host): Debian's assimp glTF 2.0 test
 # models (assimp-testmodels, installed by tools/dev.sh; without it the tests
 # fail naming the package), the generated harbour, and mutated files.
