@@ -1,4 +1,9 @@
 # Runnable programs. lucid-showcase is the README's first command.
+
+# What several examples share: their fonts.
+add_library(lucid_example_common STATIC common/example_fonts.cpp)
+target_link_libraries(lucid_example_common PUBLIC Lucid::text)
+target_compile_definitions(lucid_example_common PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
 # Programs and tests here include their own files from the source root
 # ("tools/...", "tests/...") and Lucid's private headers.
 include_directories(${PROJECT_SOURCE_DIR})
@@ -25,6 +30,13 @@ endif()
 add_executable(lucid-inspector
   inspector/main.cpp inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
   inspector/named_targets.cpp inspector/sample_content.cpp inspector/headless_run.cpp inspector/window_run.cpp)
-target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw)
+target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw lucid_example_common)
 target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
+
+# lucid-hud: a game HUD over a glTF scene. The scene host draws the game's
+# 3D frame; Lucid draws the whole HUD over it in one call.
+add_executable(lucid-hud hud/main.cpp hud/hud_options.cpp hud/hud_app.cpp hud/hud_ui.cpp)
+target_link_libraries(lucid-hud PRIVATE Lucid::lucid Lucid::glfw lucid_scene_host lucid_example_common PkgConfig::EPOXY)
+target_compile_definitions(lucid-hud PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
+add_dependencies(lucid-hud lucid_harbour_glb)
 lucid_apply_build_flags()

@@ -201,9 +201,11 @@ CpuFramebuffer::CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace sp
     }
 }
 
-CpuFramebuffer::CpuFramebuffer(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space)
-    : width_(width), height_(height), space_(space), rgba_(std::move(rgba)) {
-    rgba_.resize(static_cast<std::size_t>(width) * height * 4);  // a short frame reads as transparent black
+CpuFramebuffer CpuFramebuffer::over(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space) {
+    CpuFramebuffer fb(width, height, Rgba8{0, 0, 0, 0}, space);
+    rgba.resize(fb.rgba_.size());  // a short frame reads as transparent black
+    fb.rgba_ = std::move(rgba);
+    return fb;
 }
 
 void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {

@@ -172,6 +172,17 @@ if(LUCID_BUILD_EXAMPLES)
     target_compile_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
     target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
   endif()
+
+  # Lucid's HUD over the scene host's 3D frame: pixels against the CPU model,
+  # and lucid-hud run as a program.
+  lucid_test(test_hud_over_scene test_hud_over_scene.cpp)
+  target_link_libraries(test_hud_over_scene PRIVATE lucid_scene_host PkgConfig::EPOXY)
+  target_compile_definitions(test_hud_over_scene PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
+  add_dependencies(test_hud_over_scene lucid_harbour_glb)
+  lucid_test(test_hud_exe test_hud_exe.cpp)
+  target_compile_definitions(test_hud_exe PRIVATE LUCID_HUD_EXE="$<TARGET_FILE:lucid-hud>"
+    LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}")
+  add_dependencies(test_hud_exe lucid-hud)
 endif()
 
 lucid_apply_build_flags()

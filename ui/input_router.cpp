@@ -320,6 +320,7 @@ bool InputRouter::on_gamepad(const GamepadEvent& e) {
         case GamepadButton::dpad_right: key(Key::right); break;
         case GamepadButton::accept: key(Key::enter); break;
         case GamepadButton::back: key(Key::escape); break;
+        case GamepadButton::start: break;  // no widget's: the application's pause menu
     }
     return acted || focused_ != before;
 }

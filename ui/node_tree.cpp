@@ -415,6 +415,20 @@ Status NodeTree::set_coverage_adjust(NodeId id, float adjust) {
     return Ok{};
 }
 
+Status NodeTree::set_text_halo(NodeId id, const TextHalo& outline, const TextHalo& shadow) {
+    Node* n = find(id);
+    if (!n) return stale("set_text_halo");
+    TextStyle check;
+    check.outline = outline;
+    check.shadow = shadow;
+    if (auto ok = check_text_style(check); !ok) return ok;
+    if (n->box.text_outline == outline && n->box.text_shadow == shadow) return Ok{};
+    n->box.text_outline = outline;
+    n->box.text_shadow = shadow;
+    mark_paint(id.index);
+    return Ok{};
+}
+
 Status NodeTree::set_shadow(NodeId id, const ShadowStyle* shadow) {
     Node* n = find(id);
     if (!n) return stale("set_shadow");

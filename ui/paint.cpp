@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <lucid/text/glyph_placement.hpp>
 #include <lucid/text/glyph_raster.hpp>
@@ -24,7 +25,23 @@ TextStyle text_style(const Node& n) {
     TextStyle style;
     style.color = n.box.text_color;
     style.coverage_adjust = n.box.coverage_adjust;
+    style.outline = n.box.text_outline;
+    style.shadow = n.box.text_shadow;
     return style;
+}
+
+// GlyphSource::pass of a text instance: its shadow, its outline, the glyph.
+std::uint8_t text_pass(const Instance& in) {
+    if (in.kind != static_cast<std::uint8_t>(InstanceKind::glyph_halo)) return 2;
+    return (in.flags & flag_halo_soft) ? 0 : 1;
+}
+
+// Where a pass draws relative to the glyph's pen and baseline, as
+// DrawList::glyph_passes offsets it (target px; rows stay whole).
+std::pair<double, double> pass_offset(const TextStyle& style, std::uint8_t pass, float scale) {
+    if (pass == 2) return {0.0, 0.0};
+    const TextHalo& halo = pass == 0 ? style.shadow : style.outline;
+    return {static_cast<double>(halo.offset_x) * scale, std::round(static_cast<double>(halo.offset_y) * scale)};
 }
 
 std::uint32_t with_opacity(std::uint32_t rgba, float opacity) {
@@ -59,6 +76,10 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
     n.first_glyph_instance = static_cast<std::uint32_t>(scratch_.layer_instances(Layer::content).size());
     n.glyph_sources.clear();
     n.translatable = true;
+    for (std::size_t p = 0; p < text_passes; ++p) {
+        pass_instances_[p].clear();
+        pass_sources_[p].clear();
+    }
     if (!n.text.empty()) {
         const std::uint8_t role = n.layout.text.font;
         FontFallback* chain = role < fonts.size() ? fonts[role] : nullptr;
@@ -69,7 +90,9 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         const float scale = scratch_.scale();
         // One glyph at a time through the DrawList's own placement, so that
         // each instance is known to come from its layout glyph (blank glyphs
-        // make none).
+        // make none). A glyph with halos makes up to three instances; they
+        // are regrouped by pass below, all shadows, then outlines, then
+        // glyphs, as DrawList orders a whole text.
         one_glyph_.glyphs.resize(1);
         for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
             const TextGlyph& g = n.text_layout.glyphs[j];
@@ -86,15 +109,31 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
                 if (near_cull(at.pixel_x) || near_cull(baseline)) n.translatable = false;
                 continue;
             }
-            const Instance& inst = emitted.back();
-            const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
-            n.glyph_sources.push_back({static_cast<std::uint32_t>(j), static_cast<std::int32_t>(inst.x - at.pixel_x),
-                                       static_cast<std::int32_t>(inst.y - baseline), split.variant.index});
+            for (std::size_t e = before; e < emitted.size(); ++e) {
+                const Instance& inst = emitted[e];
+                const std::uint8_t pass = text_pass(inst);
+                const auto [dx, dy] = pass_offset(style, pass, scale);
+                const GlyphPlacement pass_at = place_glyph((ox + g.x) * scale + dx, 0, style.subpixel_positioning);
+                const SplitShift split = split_shift(pass_at.shift, style.shift_variants, style.shift_spacing);
+                pass_instances_[pass].push_back(inst);
+                pass_sources_[pass].push_back({static_cast<std::uint32_t>(j),
+                                               static_cast<std::int32_t>(inst.x - pass_at.pixel_x),
+                                               static_cast<std::int32_t>(inst.y - (baseline + dy)),
+                                               split.variant.index, pass});
+            }
+            // A halo's instance can be culled where its glyph is not.
+            if (emitted.size() - before != (style.shadow.enabled() ? 1u : 0u) + (style.outline.enabled() ? 1u : 0u) + 1u) {
+                n.translatable = false;
+            }
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);
     if (emitted.size() > n.slots) counts_changed_ = true;  // outgrew its reserved range
-    n.instances.assign(emitted.begin(), emitted.end());  // keeps capacity
+    n.instances.assign(emitted.begin(), emitted.begin() + n.first_glyph_instance);  // the box; keeps capacity
+    for (std::size_t p = 0; p < text_passes; ++p) {
+        n.instances.insert(n.instances.end(), pass_instances_[p].begin(), pass_instances_[p].end());
+        n.glyph_sources.insert(n.glyph_sources.end(), pass_sources_[p].begin(), pass_sources_[p].end());
+    }
     ++n.paint_count;
     ++stats.paint_calls;
     return Ok{};
@@ -118,8 +157,9 @@ Status PaintPass::translate_node(Node& n, double x, double y, std::span<FontFall
         for (std::size_t k = 0; k < n.glyph_sources.size(); ++k) {
             const GlyphSource& src = n.glyph_sources[k];
             const TextGlyph& g = n.text_layout.glyphs[src.glyph];
-            const double baseline = std::floor((oy + g.y) * scale + 0.5);
-            const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
+            const auto [dx, dy] = pass_offset(style, src.pass, scale);
+            const double baseline = std::floor((oy + g.y) * scale + 0.5) + dy;
+            const GlyphPlacement at = place_glyph((ox + g.x) * scale + dx, 0, style.subpixel_positioning);
             const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
             const double pixel_x = at.pixel_x + src.left, top = baseline + src.top;
             // Another raster, or culled where a fresh paint would cull it: paint.

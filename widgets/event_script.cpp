@@ -29,6 +29,7 @@ constexpr NamedPad pad_names[] = {
     {"left", ui::GamepadButton::dpad_left},   {"right", ui::GamepadButton::dpad_right},
     {"accept", ui::GamepadButton::accept},    {"back", ui::GamepadButton::back},
     {"prev", ui::GamepadButton::tab_prev},    {"next", ui::GamepadButton::tab_next},
+    {"start", ui::GamepadButton::start},
 };
 
 struct NamedCommand {
@@ -330,7 +331,7 @@ Status parse_command(LineParser& p, ScriptCommand command, std::string_view name
                     return p.finish(name);
                 }
             }
-            return p.error("unknown gamepad button '" + *w + "' (up, down, left, right, accept, back, prev, next)");
+            return p.error("unknown gamepad button '" + *w + "' (up, down, left, right, accept, back, prev, next, start)");
         }
         case ScriptCommand::screenshot: {
             auto path = p.word("file name");

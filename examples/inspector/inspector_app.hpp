@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "examples/common/example_fonts.hpp"
 #include "examples/inspector/inspector_options.hpp"
 #include "examples/inspector/inspector_ui.hpp"
 #include <lucid/gfx/image_atlas.hpp>
@@ -14,11 +15,7 @@
 
 namespace lucid::inspector {
 
-struct InspectorFonts {
-    std::unique_ptr<Font> sans, mono;  // on the heap: the chains point at them
-    FontFallback ui, code;             // the theme's ui_font_chain and code_font_chain
-    static Result<std::unique_ptr<InspectorFonts>> load();  // DejaVu Sans and Sans Mono
-};
+using InspectorFonts = examples::ExampleFonts;
 
 class InspectorApp {
 public:

@@ -8,7 +8,8 @@ add_library(lucid_scene_host STATIC
   primitive_builder.cpp
   scene_loader.cpp
   orbit_camera.cpp
-  scene_renderer.cpp)
+  scene_renderer.cpp
+  scene_target.cpp)
 target_include_directories(lucid_scene_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(lucid_scene_host SYSTEM PUBLIC ${LUCID_TINYGLTF_INCLUDE_DIR}
   PRIVATE ${LUCID_STB_INCLUDE_DIR} ${LUCID_NLOHMANN_JSON_INCLUDE_DIR})

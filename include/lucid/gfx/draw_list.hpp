@@ -52,6 +52,7 @@ struct TextHalo {
     float radius = 0;          // px, (0, max_text_halo_px]
     float offset_x = 0, offset_y = 0;  // px, |offset| <= max_text_halo_offset_px (shadows)
     bool enabled() const { return color.a > 0; }
+    friend bool operator==(const TextHalo&, const TextHalo&) = default;
 };
 
 struct TextStyle {

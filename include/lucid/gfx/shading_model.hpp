@@ -65,7 +65,7 @@ public:
     CpuFramebuffer(int width, int height, Rgba8 clear, BlendSpace space);
     // Over an existing frame (RGBA8, top row first, width * height * 4
     // bytes): the HUD over a game's 3D frame read back before the HUD.
-    CpuFramebuffer(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space);
+    static CpuFramebuffer over(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space);
     // Images are sampled at texel centres only (1:1 image instances).
     void draw(std::span<const Instance> instances, const GlyphAtlas& glyphs,
               std::span<const ClipRect> clips = {}, const ImageAtlas* images = nullptr);

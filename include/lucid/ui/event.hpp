@@ -27,8 +27,11 @@ enum class Key : std::uint8_t {
     f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12,
 };
 
-// What a gamepad offers a HUD: focus navigation and two buttons.
-enum class GamepadButton : std::uint8_t { dpad_up, dpad_down, dpad_left, dpad_right, accept, back, tab_prev, tab_next };
+// What a gamepad offers a HUD: focus navigation, two buttons, and Start
+// (which no widget takes: games open their pause menu with it).
+enum class GamepadButton : std::uint8_t {
+    dpad_up, dpad_down, dpad_left, dpad_right, accept, back, tab_prev, tab_next, start
+};
 
 enum class Cursor : std::uint8_t { arrow, text, hand, resize_horizontal, resize_vertical, resize_all };
 

@@ -104,6 +104,8 @@ struct BoxStyle {
     Rgba8 border{0, 0, 0, 0};
     Rgba8 text_color{0, 0, 0, 255};
     float coverage_adjust = 0;              // TextStyle::coverage_adjust (linear curve)
+    TextHalo text_outline{};                // TextStyle::outline and ::shadow (HUD text)
+    TextHalo text_shadow{};
     bool has_shadow = false;
     ShadowStyle shadow{};                   // under the box
     bool has_image = false;
@@ -136,6 +138,7 @@ struct GlyphSource {
     std::int32_t left = 0;     // the bitmap's box relative to the whole pen pixel and the baseline
     std::int32_t top = 0;
     std::int32_t variant = 0;  // the shift variant the pen chose (a new one needs a new raster)
+    std::uint8_t pass = 2;     // 0: the text's shadow, 1: its outline, 2: the glyph itself
 };
 
 struct LUCID_API Node {                               // internal to ui/: read through NodeTree
@@ -178,7 +181,7 @@ struct LUCID_API Node {                               // internal to ui/: read t
     bool needs_reposition = false;          // translation or opacity changed: revisit the subtree
     bool translatable = true;               // false: some glyph was culled far off the grid; moves repaint
     std::uint32_t first_glyph_instance = 0; // instances before it are the box (shadow, rect, image)
-    std::vector<GlyphSource> glyph_sources; // one per glyph instance, in order
+    std::vector<GlyphSource> glyph_sources; // one per text instance (halos first), in order
     std::uint64_t translate_count = 0;      // moves without a repaint, for tests
 
     static constexpr std::uint32_t no_node = std::numeric_limits<std::uint32_t>::max();
@@ -224,6 +227,9 @@ public:
     Status set_border(NodeId node, float width, Rgba8 color);
     Status set_text_color(NodeId node, Rgba8 color);
     Status set_coverage_adjust(NodeId node, float adjust);   // within +-max_linear_coverage_adjust
+    // An outline and a soft shadow under the node's text (TextHalo); a
+    // transparent colour turns one off. Checked as TextStyle's are.
+    Status set_text_halo(NodeId node, const TextHalo& outline, const TextHalo& shadow);
     Status set_shadow(NodeId node, const ShadowStyle* shadow);  // null: none
     Status set_image(NodeId node, const ImageEntry* image, Rgba8 tint = {255, 255, 255, 255});  // null: none
     Status set_clip_children(NodeId node, bool clip);

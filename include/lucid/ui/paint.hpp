@@ -33,6 +33,7 @@
 
 #include <lucid/export.hpp>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -84,6 +85,9 @@ private:
 
     DrawList scratch_;                   // one node's paint, copied into its cache
     TextLayout one_glyph_;               // paint sends glyphs one by one, to learn which made an instance
+    static constexpr std::size_t text_passes = 3;  // shadow, outline, glyph (GlyphSource::pass)
+    std::array<std::vector<Instance>, text_passes> pass_instances_;    // one node's text, by pass
+    std::array<std::vector<GlyphSource>, text_passes> pass_sources_;
     std::vector<std::uint32_t> repainted_;
     std::vector<std::uint32_t> deferred_;      // layer roots met while emitting
     std::vector<std::uint16_t> clip_stack_;    // clip indices while emitting
