@@ -30,4 +30,8 @@ target_compile_definitions(bench_text_halo PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJ
 add_executable(bench_world_anchor bench_world_anchor.cpp)
 target_link_libraries(bench_world_anchor PRIVATE Lucid::lucid benchmark::benchmark)
 target_compile_definitions(bench_world_anchor PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+if(TARGET lucid_hud_app)
+  add_executable(bench_hud_frame bench_hud_frame.cpp)
+  target_link_libraries(bench_hud_frame PRIVATE lucid_hud_app benchmark::benchmark)
+endif()
 lucid_apply_build_flags()

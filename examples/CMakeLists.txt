@@ -35,8 +35,11 @@ target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAV
 
 # lucid-hud: a game HUD over a glTF scene. The scene host draws the game's
 # 3D frame; Lucid draws the whole HUD over it in one call.
-add_executable(lucid-hud hud/main.cpp hud/hud_options.cpp hud/hud_app.cpp hud/hud_ui.cpp)
-target_link_libraries(lucid-hud PRIVATE Lucid::lucid Lucid::glfw lucid_scene_host lucid_example_common PkgConfig::EPOXY)
-target_compile_definitions(lucid-hud PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
-add_dependencies(lucid-hud lucid_harbour_glb)
+# The HUD and its game loop are a library too, for bench/bench_hud_frame.
+add_library(lucid_hud_app STATIC hud/hud_options.cpp hud/hud_app.cpp hud/hud_ui.cpp)
+target_link_libraries(lucid_hud_app PUBLIC Lucid::lucid lucid_scene_host lucid_example_common PRIVATE PkgConfig::EPOXY)
+target_compile_definitions(lucid_hud_app PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
+add_dependencies(lucid_hud_app lucid_harbour_glb)
+add_executable(lucid-hud hud/main.cpp)
+target_link_libraries(lucid-hud PRIVATE lucid_hud_app Lucid::glfw PkgConfig::EPOXY)
 lucid_apply_build_flags()

@@ -167,21 +167,24 @@ constexpr std::array<Vec2, 12> halo_directions{{{1.0f, 0.0f}, {0.8660254f, 0.5f}
 
 float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void* entry) {
     if (soft) {
-        float sum = 0.0f, weights = 0.0f;
-        for (int j = -2; j <= 2; ++j) {
-            for (int i = -2; i <= 2; ++i) {
-                const float w = std::exp(-0.5f * static_cast<float>(i * i + j * j));
-                sum += w * glyph_grey({q[0] + static_cast<float>(i) * radius, q[1] + static_cast<float>(j) * radius},
-                                      texel, entry);
-                weights += w;
+        // exp(-1.125 * (i*i + j*j)) for i*i + j*j = 0, 1, 2, normalized over the 3x3 grid.
+        constexpr float weights[3] = {0.36761911f, 0.11934845f, 0.03874677f};
+        const float step = 1.5f * radius;
+        float sum = 0.0f;
+        for (int j = -1; j <= 1; ++j) {
+            for (int i = -1; i <= 1; ++i) {
+                sum += weights[i * i + j * j] *
+                       glyph_grey({q[0] + static_cast<float>(i) * step, q[1] + static_cast<float>(j) * step}, texel, entry);
             }
         }
-        return sum / weights;
+        return sum;
     }
     float m = glyph_grey(q, texel, entry);
-    for (const Vec2& d : halo_directions) {
-        m = std::max(m, glyph_grey({q[0] + d[0] * radius, q[1] + d[1] * radius}, texel, entry));
-        m = std::max(m, glyph_grey({q[0] + d[0] * (0.5f * radius), q[1] + d[1] * (0.5f * radius)}, texel, entry));
+    for (const Vec2& d : halo_directions) m = std::max(m, glyph_grey({q[0] + d[0] * radius, q[1] + d[1] * radius}, texel, entry));
+    if (radius > 1.5f) {
+        for (const Vec2& d : halo_directions) {
+            m = std::max(m, glyph_grey({q[0] + d[0] * (0.5f * radius), q[1] + d[1] * (0.5f * radius)}, texel, entry));
+        }
     }
     return m;
 }
@@ -189,7 +192,7 @@ float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void
 float instance_reach(const Instance& in) {
     switch (static_cast<InstanceKind>(in.kind)) {
         case InstanceKind::shadow: return 3.0f * in.param0;
-        case InstanceKind::glyph_halo: return ((in.flags & flag_halo_soft) ? 2.0f : 1.0f) * in.param1 + 2.0f;
+        case InstanceKind::glyph_halo: return ((in.flags & flag_halo_soft) ? 1.5f : 1.0f) * in.param1 + 2.0f;
         default: return 0.0f;
     }
 }

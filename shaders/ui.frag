@@ -13,6 +13,7 @@ flat in uvec4 v_atlas;
 flat in vec2 v_params;
 flat in uint v_clip;
 flat in uvec2 v_kind_flags;
+flat in int v_halo_taps;  // 0 unless a halo (ui.vert)
 
 struct Clip {
     vec4 box;
@@ -92,27 +93,32 @@ const vec2 HALO_DIRECTIONS[12] = vec2[](
     vec2(-0.5, 0.8660254), vec2(-0.8660254, 0.5), vec2(-1.0, 0.0), vec2(-0.8660254, -0.5),
     vec2(-0.5, -0.8660254), vec2(0.0, -1.0), vec2(0.5, -0.8660254), vec2(0.8660254, -0.5));
 
-// Outline: the coverage dilated by `radius`, the largest of 25 taps (the
-// centre and two rings). Soft: a Gaussian of sigma `radius` sampled on a
-// 5x5 grid one sigma apart.
-float halo_coverage(vec2 q, float radius, bool soft) {
-    if (soft) {
-        float sum = 0.0, weights = 0.0;
-        for (int j = -2; j <= 2; ++j) {
-            for (int i = -2; i <= 2; ++i) {
-                float w = exp(-0.5 * float(i * i + j * j));
-                sum += w * glyph_grey(q + vec2(float(i), float(j)) * radius);
-                weights += w;
-            }
+// Gaussian weights of a 3x3 grid 1.5 sigma apart: exp(-1.125 * (i*i + j*j)),
+// by i*i + j*j = 0, 1, 2, normalized (gfx/shading_model.cpp has the same).
+const float HALO_SOFT_WEIGHTS[3] = float[](0.36761911, 0.11934845, 0.03874677);
+
+// Outline: the coverage dilated by `radius`, the largest of the centre and
+// 12 taps on the circle (and 12 on the half circle past 1.5 px, where the
+// ring's taps lie more than a pixel apart). Soft: a Gaussian of sigma
+// `radius` sampled on a 3x3 grid 1.5 sigma apart.
+//
+// The tap count comes from the vertex shader, not a constant, on purpose: a
+// loop of known length is unrolled into straight code that a software
+// rasterizer (llvmpipe) runs, masked, for every fragment of every instance
+// kind (a frame of 100k rects took 15x as long); a loop of unknown length
+// is a real loop, left at once where no fragment of the vector is a halo.
+float halo_coverage(vec2 q, float radius, bool soft, int taps) {
+    float sum = 0.0, m = 0.0;
+    for (int t = 0; t < taps; ++t) {
+        if (soft) {
+            int i = t % 3 - 1, j = t / 3 - 1;
+            sum += HALO_SOFT_WEIGHTS[i * i + j * j] * glyph_grey(q + vec2(float(i), float(j)) * (1.5 * radius));
+        } else {
+            vec2 d = t == 0 ? vec2(0.0) : HALO_DIRECTIONS[(t - 1) % 12] * (t <= 12 ? radius : 0.5 * radius);
+            m = max(m, glyph_grey(q + d));
         }
-        return sum / weights;
     }
-    float m = glyph_grey(q);
-    for (int k = 0; k < 12; ++k) {
-        m = max(m, glyph_grey(q + HALO_DIRECTIONS[k] * radius));
-        m = max(m, glyph_grey(q + HALO_DIRECTIONS[k] * (0.5 * radius)));
-    }
-    return m;
+    return soft ? sum : m;
 }
 
 // ---- rounded rectangles ---------------------------------------------------
@@ -212,7 +218,7 @@ void main() {
     } else if (kind == KIND_GLYPH_HALO) {
         // The glyph is drawn `shift` px right of its entry's pixel grid.
         vec2 q = v_pixel - v_rect.xy - vec2(v_params.x, 0.0);
-        float k = clamp(halo_coverage(q, v_params.y, (flags & FLAG_HALO_SOFT) != 0u), 0.0, 1.0) * clip;
+        float k = clamp(halo_coverage(q, v_params.y, (flags & FLAG_HALO_SOFT) != 0u, v_halo_taps), 0.0, 1.0) * clip;
         o_color = P * k;
         o_weight = vec4(P.a * k);
     } else if (kind == KIND_IMAGE) {

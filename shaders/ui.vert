@@ -30,6 +30,7 @@ flat out uvec4 v_atlas;
 flat out vec2 v_params;
 flat out uint v_clip;
 flat out uvec2 v_kind_flags;
+flat out int v_halo_taps;           // ui.frag's halo loop count, 0 for other kinds
 
 const uint KIND_GLYPH = 1u;
 const uint KIND_SHADOW = 3u;
@@ -41,7 +42,7 @@ float reach(uint kind, uint flags, vec2 params) {
     if (kind == KIND_SHADOW) return 3.0 * params.x;
     // The halo's taps reach its radius (soft: 2 sigma), plus the shift and
     // the bilinear footprint.
-    if (kind == KIND_GLYPH_HALO) return ((flags & FLAG_HALO_SOFT) != 0u ? 2.0 : 1.0) * params.y + 2.0;
+    if (kind == KIND_GLYPH_HALO) return ((flags & FLAG_HALO_SOFT) != 0u ? 1.5 : 1.0) * params.y + 2.0;
     return 0.0;
 }
 
@@ -89,4 +90,8 @@ void main() {
     v_params = a_params;
     v_clip = a_clip;
     v_kind_flags = a_kind_flags;
+    // Soft: a 3x3 grid; outline: the centre and a ring of 12, and a second
+    // ring past 1.5 px (ui.frag's halo_coverage).
+    bool soft = (a_kind_flags.y & FLAG_HALO_SOFT) != 0u;
+    v_halo_taps = a_kind_flags.x != KIND_GLYPH_HALO ? 0 : soft ? 9 : a_params.y > 1.5 ? 25 : 13;
 }

@@ -63,7 +63,7 @@ HudApp::~HudApp() {
 std::pair<std::uint64_t, std::uint64_t> HudApp::wait_for_gpu_times() {
     GLuint64 scene_ns = 0;
     if (scene_query_) glGetQueryObjectui64v(scene_query_, GL_QUERY_RESULT, &scene_ns);
-    return {scene_ns, renderer_.wait_for_gpu_time_ns()};
+    return {scene_ns, hud_shown_ ? renderer_.wait_for_gpu_time_ns() : 0};
 }
 
 bool HudApp::handle(const ui::Event& event) {
@@ -94,6 +94,10 @@ Status HudApp::frame(double time, double frame_ms, int width_px, int height_px) 
     glEndQuery(GL_TIME_ELAPSED);
     if (!drawn) return drawn;
     stats_.scene_draw_calls = scene_renderer_.last_draw_calls();
+    if (!hud_shown_) {
+        stats_.hud = {};
+        return Ok{};
+    }
 
     // Lucid's HUD over it: the anchors take this frame's camera.
     HudFrame hud;

@@ -50,6 +50,8 @@ public:
     // GPU time of the last frame's scene and HUD, ns (timer queries; waits
     // for the GPU, so for --stats and benchmarks, not every frame).
     std::pair<std::uint64_t, std::uint64_t> wait_for_gpu_times();
+    // A game may hide its HUD (a photo mode); frame() then draws the scene alone.
+    void set_hud_shown(bool shown) { hud_shown_ = shown; }
     // The camera's yaw offset the game adds to the flight (mouse orbit).
     void orbit(double dyaw) { yaw_offset_ += dyaw; }
 
@@ -67,6 +69,7 @@ private:
     std::unique_ptr<HudUi> ui_;
     DrawList list_;
     double yaw_offset_ = 0;
+    bool hud_shown_ = true;
     std::uint32_t scene_query_ = 0;  // GL_TIME_ELAPSED around the scene's draw
     HudFrameStats stats_;
 };
