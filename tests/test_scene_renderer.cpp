@@ -18,6 +18,7 @@
 
 #include "examples/scene_host/orbit_camera.hpp"
 #include "examples/scene_host/scene_loader.hpp"
+#include "examples/scene_host/scene_target.hpp"
 
 using namespace lucid;
 using namespace lucid::scene;
@@ -34,19 +35,12 @@ protected:
         auto ctx = HeadlessGlContext::create();
         ASSERT_TRUE(ctx) << ctx.error().message;
         context_.emplace(std::move(ctx).value());
-        glCreateFramebuffers(1, &fbo_);
-        glCreateTextures(GL_TEXTURE_2D, 1, &color_);
-        glTextureStorage2D(color_, 1, GL_RGBA8, size, size);
-        glCreateRenderbuffers(1, &depth_);
-        glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, size, size);
-        glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, color_, 0);
-        glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-        ASSERT_EQ(glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+        auto target = SceneTarget::create(size, size);
+        ASSERT_TRUE(target) << target.error().message;
+        target_.emplace(std::move(target).value());
     }
     void TearDown() override {
-        glDeleteFramebuffers(1, &fbo_);
-        glDeleteTextures(1, &color_);
-        glDeleteRenderbuffers(1, &depth_);
+        target_.reset();
         context_.reset();
     }
 
@@ -55,7 +49,7 @@ protected:
         auto renderer = SceneRenderer::create(scene);
         EXPECT_TRUE(renderer) << renderer.error().message;
         if (!renderer) return {};
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+        target_->bind();
         glClearColor(background[0] / 255.0f, background[1] / 255.0f, background[2] / 255.0f, 1.0f);
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -67,11 +61,7 @@ protected:
         EXPECT_TRUE(ok) << ok.error().message;
         if (draw_calls) *draw_calls = renderer->last_draw_calls();
         EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-        std::vector<std::uint8_t> rows(size * size * 4), out(size * size * 4);
-        glReadPixels(0, 0, size, size, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-        for (int y = 0; y < size; ++y)
-            std::copy_n(rows.data() + (size - 1 - y) * size * 4, size * 4, out.data() + y * size * 4);
-        return out;
+        return target_->read_rgba();
     }
 
     static void save(const std::vector<std::uint8_t>& pixels, const std::string& name) {
@@ -82,7 +72,7 @@ protected:
     }
 
     std::optional<HeadlessGlContext> context_;
-    GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+    std::optional<SceneTarget> target_;
 };
 
 glm::ivec4 pixel(const std::vector<std::uint8_t>& p, int x, int y) {

@@ -1,8 +1,9 @@
 // The GL 4.5 renderer: uploads what changed (atlas rectangles, dirty
 // instance ranges, the clip table) and draws a whole frame with ONE
 // glDrawArraysInstanced under one blend state,
-// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR). It saves and restores the GL
-// state it touches, so it can run inside someone else's frame.
+// glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC1_COLOR). It runs inside someone
+// else's frame: it pins every state that could change its pixels, and
+// leaves each GL state as the host set it (docs/ARCHITECTURE.md).
 #pragma once
 
 #include <lucid/export.hpp>
