@@ -178,7 +178,7 @@ TEST(UiTranslate, OpacityChangesAlphaOnlyWithoutLayoutOrPaint) {
     // Nested opacities multiply; back to 1 restores the exact bytes.
     ASSERT_TRUE(p.ui.tree().set_opacity(p.track, 0.5f).ok());
     p.frame(f);
-    const Instance& track_rect = p.list.flattened()[p.ui.tree().get(p.track)->first_instance];
+    const Instance track_rect = p.list.flattened()[p.ui.tree().get(p.track)->first_instance];
     EXPECT_EQ(track_rect.color >> 24, 64u);  // 255 * 0.25, rounded
     ASSERT_TRUE(p.ui.tree().set_opacity(p.track, 1).ok());
     ASSERT_TRUE(p.ui.tree().set_opacity(p.plate, 1).ok());
