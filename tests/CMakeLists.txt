@@ -187,6 +187,13 @@ endif()
 
 lucid_apply_build_flags()
 
+# LeakSanitizer's tracer crashes at this binary's exit when ctest runs it
+# ("Tracer caught signal 11", after both its tests passed; run alone it
+# passes), so its leak check is off; AddressSanitizer and UBSan stay on.
+if(LUCID_SANITIZE)
+  set_tests_properties(test_widget_panel PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+
 # Lucid used from other projects: install, find_package, add_subdirectory,
 # pkg-config and a shared build (tests/consumer/check_consumers.sh). Not
 # under the sanitizers: the consumers are built without them.

@@ -38,9 +38,8 @@ build() {  # build DIR [cmake args...]
   cmake --build "$dir" -j "$(nproc)"
 }
 
-run_tests() {  # run_tests DIR [ctest args...]
-  local dir=$1; shift
-  ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
+run_tests() {  # run_tests DIR
+  ctest --test-dir "$1" --output-on-failure -j "$(nproc)"
 }
 
 case "${1:-}" in
@@ -60,13 +59,9 @@ case "${1:-}" in
   sanitize)
     install_deps
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DLUCID_SANITIZE=ON -DLUCID_BUILD_BENCHMARKS=OFF
-    # A test binary that fails is run once more: LeakSanitizer's tracer can
-    # crash at exit while llvmpipe's rasterizer threads wind down (seen once,
-    # after every test of the binary had passed). A real error or leak fails
-    # both runs.
     ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
     UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-      run_tests build-asan --repeat until-pass:2 ;;
+      run_tests build-asan ;;
   *)
     echo "usage: bash tools/dev.sh showcase|test|sanitize|deps" >&2
     exit 2 ;;
