@@ -35,9 +35,9 @@ void BM_HudFrame(benchmark::State& state) {
     (*app)->set_hud_shown(state.range(1) != 0);
     target->bind();
     double time = 0, scene_ns = 0, hud_ns = 0, bytes = 0;
-    for (int warm = 0; warm < 3; ++warm) (void)(*app)->frame(time += 1.0 / 60, 16.7, options.width, options.height);
+    for (int warm = 0; warm < 3; ++warm) (void)(*app)->frame(time += 1.0 / 60, 16.7, *target);
     for (auto _ : state) {
-        if (auto ok = (*app)->frame(time += 1.0 / 60, 16.7, options.width, options.height); !ok) {
+        if (auto ok = (*app)->frame(time += 1.0 / 60, 16.7, *target); !ok) {
             return state.SkipWithError(ok.error().message.c_str());
         }
         glFinish();

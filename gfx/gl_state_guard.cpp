@@ -37,7 +37,7 @@ GlStateGuard::GlStateGuard() {
     glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture_);
-    for (int unit = 0; unit < 2; ++unit) {
+    for (int unit = 0; unit < texture_units; ++unit) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture_2d_[unit]);
         glGetIntegerv(GL_SAMPLER_BINDING, &sampler_[unit]);
@@ -117,7 +117,7 @@ GlStateGuard::~GlStateGuard() {
     }
     glUseProgram(name(program_));
     glBindVertexArray(name(vao_));
-    for (GLuint unit = 0; unit < 2; ++unit) {
+    for (GLuint unit = 0; unit < static_cast<GLuint>(texture_units); ++unit) {
         // glBindTextureUnit(unit, 0) would clear every target of the unit.
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, name(texture_2d_[unit]));

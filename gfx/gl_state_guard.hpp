@@ -4,7 +4,8 @@
 //
 // What is saved and restored (the uploads and the draw change nothing else):
 //  - the program, the VAO (which holds the element buffer), GL_TEXTURE_2D
-//    and the sampler on units 0 and 1 (the active unit is left as it is),
+//    and the sampler on units 0, 1 and 2 (glyph atlas, image atlas, scene
+//    depth; the active unit is left as it is),
 //    shader-storage binding 0 (buffer, offset and size) and the generic
 //    shader-storage binding, the pixel-unpack and query buffer bindings
 //    (both must be 0 while Lucid uploads client memory or reads its timer);
@@ -49,10 +50,11 @@ public:
 
     // The capabilities draw_state() turns off (gl_state_guard.cpp).
     static constexpr std::size_t capability_count = 23;
+    static constexpr int texture_units = 3;  // the units Lucid binds
 
 private:
     // Bindings.
-    GLint program_ = 0, vao_ = 0, active_texture_ = GL_TEXTURE0, texture_2d_[2] = {}, sampler_[2] = {};
+    GLint program_ = 0, vao_ = 0, active_texture_ = GL_TEXTURE0, texture_2d_[texture_units] = {}, sampler_[texture_units] = {};
     GLint storage_buffer0_ = 0, storage_buffer_ = 0, unpack_buffer_ = 0, query_buffer_ = 0;
     GLint64 storage_start0_ = 0, storage_size0_ = 0;
     GLint application_timer_ = 0;

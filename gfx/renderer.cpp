@@ -1,6 +1,7 @@
 #include <lucid/gfx/renderer.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ void describe_instance_layout(GLuint vao, GLuint buffer) {
         {4, 2, GL_FLOAT, false, false, offsetof(Instance, param0)},
         {5, 1, GL_UNSIGNED_SHORT, true, false, offsetof(Instance, clip)},
         {6, 2, GL_UNSIGNED_BYTE, true, false, offsetof(Instance, kind)},
+        {7, 1, GL_UNSIGNED_INT, true, false, offsetof(Instance, occlusion)},
     };
     for (const Attribute& a : attributes) {
         glEnableVertexArrayAttrib(vao, a.location);
@@ -53,6 +55,7 @@ struct Renderer::Impl {
         if (program) glDeleteProgram(program);
         if (vao) glDeleteVertexArrays(1, &vao);
         if (clip_buffer) glDeleteBuffers(1, &clip_buffer);
+        if (depth_sampler) glDeleteSamplers(1, &depth_sampler);
         if (queries[0]) glDeleteQueries(2, queries.data());
         if (desc.debug_log && debug_installed) glDebugMessageCallback(nullptr, nullptr);
     }
@@ -72,8 +75,10 @@ struct Renderer::Impl {
 
     RendererDesc desc;
     GLuint program = 0, vao = 0, clip_buffer = 0;
+    GLuint depth_sampler = 0;  // texelFetch of the scene depth, whatever the texture's own compare mode
     std::size_t clip_capacity = 0;
     GLint u_target_size = -1, u_decode = -1;
+    GLint u_has_scene_depth = -1, u_scene_depth_origin = -1, u_scene_depth_size = -1;
     InstanceBuffer instances;
     AtlasTexture glyph_texture{3, false};
     AtlasTexture image_texture{4, true};
@@ -101,6 +106,13 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
     r.program = *program;
     r.u_target_size = glGetUniformLocation(r.program, "u_target_size");
     r.u_decode = glGetUniformLocation(r.program, "u_decode");
+    r.u_has_scene_depth = glGetUniformLocation(r.program, "u_has_scene_depth");
+    r.u_scene_depth_origin = glGetUniformLocation(r.program, "u_scene_depth_origin");
+    r.u_scene_depth_size = glGetUniformLocation(r.program, "u_scene_depth_size");
+    glCreateSamplers(1, &r.depth_sampler);
+    glSamplerParameteri(r.depth_sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    glSamplerParameteri(r.depth_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(r.depth_sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glCreateVertexArrays(1, &r.vao);
     describe_instance_layout(r.vao, 0);  // the buffer is attached per frame
     glCreateBuffers(1, &r.clip_buffer);
@@ -148,6 +160,69 @@ Status check_frame(const FrameDesc& frame) {
     return Ok{};
 }
 
+// The scene depth as ui.frag reads it: the texture, its size, and its
+// texel (0, 0) on the framebuffer in GL's y-up pixels.
+struct DepthBinding {
+    GLuint texture = 0;
+    GLint origin_x = 0, origin_y = 0, width = 0, height = 0;
+};
+
+bool is_depth_format(GLint format) {
+    switch (format) {
+        case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+        case GL_DEPTH_COMPONENT32F: case GL_DEPTH_STENCIL: case GL_DEPTH24_STENCIL8: case GL_DEPTH32F_STENCIL8:
+            return true;
+        default:
+            return false;
+    }
+}
+
+bool attached_to_draw_framebuffer(GLuint texture) {
+    GLint fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    if (fbo == 0) return false;  // the default framebuffer has no texture attachments
+    for (GLenum attachment : {GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT}) {
+        GLint type = GL_NONE, name = 0;
+        glGetNamedFramebufferAttachmentParameteriv(static_cast<GLuint>(fbo), attachment,
+                                                   GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+        if (type != GL_TEXTURE) continue;
+        glGetNamedFramebufferAttachmentParameteriv(static_cast<GLuint>(fbo), attachment,
+                                                   GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+        if (static_cast<GLuint>(name) == texture) return true;
+    }
+    return false;
+}
+
+Result<DepthBinding> resolve_scene_depth(const FrameDesc& frame) {
+    const SceneDepth& d = frame.scene_depth;
+    if (d.texture == 0) return DepthBinding{};
+    const std::string what = "frame scene depth: texture " + std::to_string(d.texture);
+    auto bad = [&](const std::string& why) { return make_error(ErrorCode::invalid_argument, what + why); };
+    if (!glIsTexture(d.texture)) return bad(" is not a texture");
+    GLint target = 0, format = 0, width = 0, height = 0;
+    glGetTextureParameteriv(d.texture, GL_TEXTURE_TARGET, &target);
+    if (target != GL_TEXTURE_2D) return bad(" is not a GL_TEXTURE_2D");
+    glGetTextureLevelParameteriv(d.texture, 0, GL_TEXTURE_INTERNAL_FORMAT, &format);
+    glGetTextureLevelParameteriv(d.texture, 0, GL_TEXTURE_WIDTH, &width);
+    glGetTextureLevelParameteriv(d.texture, 0, GL_TEXTURE_HEIGHT, &height);
+    if (width < 1 || height < 1) return bad(" has no level 0");
+    if (!is_depth_format(format)) return bad(" does not have a depth format");
+    if (format == GL_DEPTH_STENCIL || format == GL_DEPTH24_STENCIL8 || format == GL_DEPTH32F_STENCIL8) {
+        GLint mode = GL_DEPTH_COMPONENT;
+        glGetTextureParameteriv(d.texture, GL_DEPTH_STENCIL_TEXTURE_MODE, &mode);
+        if (mode != GL_DEPTH_COMPONENT) return bad(" reads stencil (GL_DEPTH_STENCIL_TEXTURE_MODE), not depth");
+    }
+    if (attached_to_draw_framebuffer(d.texture)) {
+        return bad(" is attached to the bound draw framebuffer; reading it while drawing there is undefined in GL");
+    }
+    // y down on the target to GL's y up: the texture's bottom row is its texel row 0.
+    const double origin_y = static_cast<double>(frame.height) - d.y - height;
+    if (std::abs(static_cast<double>(d.x)) > 1 << 24 || std::abs(origin_y) > 1 << 24) {
+        return bad(" is placed beyond 2^24 px");
+    }
+    return DepthBinding{d.texture, d.x, static_cast<GLint>(origin_y), width, height};
+}
+
 // ui.vert's and ui.frag's u_decode.
 GLint decode_uniform(BlendSpace space) {
     switch (space) {
@@ -177,7 +252,7 @@ public:
         r_.instances.begin_writes();
     }
 
-    void draw(std::size_t count, const FrameDesc& frame) {
+    void draw(std::size_t count, const FrameDesc& frame, const DepthBinding& depth) {
         stats_.instances = count;
         // The previous frame's GPU time, if the driver has it: never stall.
         if (r_.query_frame > 0) {
@@ -196,8 +271,16 @@ public:
         glProgramUniform1i(r_.program, r_.u_decode, decode_uniform(frame.blend));
         glBindTextureUnit(0, r_.glyph_texture.id());
         glBindTextureUnit(1, image_texture_);
+        // Without a depth texture unit 2 keeps the application's (never
+        // read: u_has_scene_depth is 0); glBindTextureUnit(2, 0) would
+        // unbind every target of the unit.
+        if (depth.texture) glBindTextureUnit(2, depth.texture);
         glBindSampler(0, 0);
         glBindSampler(1, 0);
+        glBindSampler(2, r_.depth_sampler);
+        glProgramUniform1i(r_.program, r_.u_has_scene_depth, depth.texture != 0 ? 1 : 0);
+        glProgramUniform2i(r_.program, r_.u_scene_depth_origin, depth.origin_x, depth.origin_y);
+        glProgramUniform2i(r_.program, r_.u_scene_depth_size, depth.width, depth.height);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, r_.clip_buffer);
         glVertexArrayVertexBuffer(r_.vao, 0, r_.instances.id(), 0, sizeof(Instance));
         glBindVertexArray(r_.vao);
@@ -224,6 +307,8 @@ private:
 Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs, const FrameDesc& frame,
                         std::span<const ClipRect> clips, ImageAtlas* images) {
     if (auto ok = check_frame(frame); !ok) return ok;
+    auto depth = resolve_scene_depth(frame);
+    if (!depth) return depth.error();
     Impl& r = *impl_;
     FrameScope scope(r, stats_, glyphs, images);
     r.instances.reserve(instances.size_bytes());
@@ -231,12 +316,14 @@ Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs,
     r.layers_valid = false;  // the buffer no longer holds a DrawList's layers
     stats_.instance_bytes_uploaded = instances.size_bytes();
     stats_.clip_bytes_uploaded = r.upload_clips(clips);
-    scope.draw(instances.size(), frame);
+    scope.draw(instances.size(), frame, *depth);
     return Ok{};
 }
 
 Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& frame, ImageAtlas* images) {
     if (auto ok = check_frame(frame); !ok) return ok;
+    auto depth = resolve_scene_depth(frame);
+    if (!depth) return depth.error();
     Impl& r = *impl_;
     FrameScope scope(r, stats_, glyphs, images);
     // Another list than last time: nothing on the GPU belongs to it yet.
@@ -266,7 +353,7 @@ Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& fra
     r.layers_valid = true;
     if (list.clips_dirty() || recreated) stats_.clip_bytes_uploaded = r.upload_clips(list.clips());
     list.mark_uploaded();
-    scope.draw(offset, frame);
+    scope.draw(offset, frame, *depth);
     return Ok{};
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <lucid/gfx/image_atlas.hpp>
@@ -237,10 +238,34 @@ void CpuFramebuffer::blend_pixel(int x, int y, const BlendSources& s) {
     }
 }
 
+Status CpuFramebuffer::set_scene_depth(std::vector<float> depth, int width, int height, int x, int y) {
+    if (width < 1 || height < 1 || depth.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+        return make_error(ErrorCode::invalid_argument, "scene depth: " + std::to_string(depth.size()) +
+                                                           " values do not fill " + std::to_string(width) + "x" +
+                                                           std::to_string(height));
+    }
+    depth_ = std::move(depth);
+    depth_width_ = width;
+    depth_height_ = height;
+    depth_x_ = x;
+    depth_y_ = y;
+    return Ok{};
+}
+
+// ui.frag's occlusion_factor: rows here are top first, the texture's bottom first.
+float CpuFramebuffer::occlusion_factor(std::uint32_t word, Vec2 p) const {
+    const std::uint32_t depth = word & occlusion_depth_max;
+    if (depth_.empty() || depth == 0) return 1.0f;
+    const int tx = static_cast<int>(std::floor(p[0])) - depth_x_, ty = static_cast<int>(std::floor(p[1])) - depth_y_;
+    if (tx < 0 || ty < 0 || tx >= depth_width_ || ty >= depth_height_) return 1.0f;
+    const float scene = depth_[static_cast<std::size_t>(ty) * depth_width_ + tx];
+    return scene < occlusion_depth(word) ? occluded_opacity(word) : 1.0f;
+}
+
 BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas& glyphs,
                                    std::span<const ClipRect> clips, const ImageAtlas* images) const {
     const Vec4 P = premultiplied_color(in.color, space_);
-    const float clip = clip_coverage(p, in.clip, clips);
+    const float clip = clip_coverage(p, in.clip, clips) * occlusion_factor(in.occlusion, p);
     const Vec2 lo{in.x, in.y}, hi{in.x + in.width, in.y + in.height};
     switch (static_cast<InstanceKind>(in.kind)) {
         case InstanceKind::glyph_halo: {

@@ -14,6 +14,7 @@ flat in vec2 v_params;
 flat in uint v_clip;
 flat in uvec2 v_kind_flags;
 flat in int v_halo_taps;  // 0 unless a halo (ui.vert)
+flat in uint v_occlusion; // lucid::pack_occlusion's word, 0 = not tested
 
 struct Clip {
     vec4 box;
@@ -25,6 +26,10 @@ layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 
 layout(binding = 0) uniform sampler2D u_glyph_atlas;
 layout(binding = 1) uniform sampler2D u_image_atlas;
+layout(binding = 2) uniform sampler2D u_scene_depth;  // FrameDesc::scene_depth, if any
+uniform int u_has_scene_depth;
+uniform ivec2 u_scene_depth_origin;  // the depth texture's texel (0, 0) on the framebuffer (y up)
+uniform ivec2 u_scene_depth_size;
 uniform int u_decode;  // as ui.vert: 0 none, 1 exact sRGB, 2 pow 2.2
 
 layout(location = 0, index = 0) out vec4 o_color;   // src0
@@ -158,6 +163,20 @@ float clip_coverage(vec2 p) {
     return coverage;
 }
 
+// ---- occlusion by the scene ---------------------------------------------
+
+// The instance's occluded opacity where the scene's depth at this pixel is
+// nearer than the instance's own depth, else 1. Pixels outside the depth
+// texture are never occluded.
+float occlusion_factor() {
+    uint depth = v_occlusion & 0xFFFFFFu;
+    if (u_has_scene_depth == 0 || depth == 0u) return 1.0;
+    ivec2 t = ivec2(gl_FragCoord.xy) - u_scene_depth_origin;
+    if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, u_scene_depth_size))) return 1.0;
+    float scene = texelFetch(u_scene_depth, t, 0).r;
+    return scene < float(depth) / 16777215.0 ? float(v_occlusion >> 24) / 255.0 : 1.0;
+}
+
 // ---- shadows --------------------------------------------------------------
 
 // erf with max error 1.2e-4 (a rational-exponential fit); GLSL has none.
@@ -198,7 +217,8 @@ float shadow_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii, float sigma) {
 void main() {
     vec4 P = v_color;
     uint kind = v_kind_flags.x, flags = v_kind_flags.y;
-    float clip = clip_coverage(v_pixel);
+    // Clip and occlusion scale every kind's coverage alike.
+    float clip = clip_coverage(v_pixel) * occlusion_factor();
     vec2 lo = v_rect.xy, hi = v_rect.xy + v_rect.zw;
     if (kind == KIND_GLYPH) {
         ivec2 p = ivec2(floor(v_pixel - v_rect.xy));

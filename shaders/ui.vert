@@ -9,6 +9,7 @@ layout(location = 3) in vec4 a_color2;      // border colour
 layout(location = 4) in vec2 a_params;      // kind-specific (see Instance)
 layout(location = 5) in uint a_clip;        // clip table index, 0 = none
 layout(location = 6) in uvec2 a_kind_flags; // InstanceKind, InstanceFlag bits
+layout(location = 7) in uint a_occlusion;   // scene-depth test word, 0 = none
 
 struct Clip {
     vec4 box;      // x0, y0, x1, y1
@@ -30,6 +31,7 @@ flat out uvec4 v_atlas;
 flat out vec2 v_params;
 flat out uint v_clip;
 flat out uvec2 v_kind_flags;
+flat out uint v_occlusion;
 flat out int v_halo_taps;           // ui.frag's halo loop count, 0 for other kinds
 
 const uint KIND_GLYPH = 1u;
@@ -90,6 +92,7 @@ void main() {
     v_params = a_params;
     v_clip = a_clip;
     v_kind_flags = a_kind_flags;
+    v_occlusion = a_occlusion;
     // Soft: a 3x3 grid; outline: the centre and a ring of 12, and a second
     // ring past 1.5 px (ui.frag's halo_coverage).
     bool soft = (a_kind_flags.y & FLAG_HALO_SOFT) != 0u;

@@ -26,7 +26,7 @@ using namespace lucid;
 namespace {
 
 constexpr int width = 96, height = 48;
-constexpr GLuint units_checked = 4;  // Lucid samples units 0 and 1; 2 and 3 prove it touches no other
+constexpr GLuint units_checked = 5;  // Lucid samples units 0, 1 and 2; 3 and 4 prove it touches no other
 
 // Every state the host sets, read back by name. Values are doubles so that
 // integers, enums, floats and booleans share one table.
@@ -512,6 +512,16 @@ TEST_F(GlGuestState, EveryHostStateSurvivesLucidFrames) {
 
     ASSERT_TRUE(renderer_->render(with_image, atlas, {width, height, BlendSpace::linear_light}, &images));
     expect_state_kept(hostile, "a linear-light frame");
+
+    // Occluded by a scene depth texture: unit 2, read through Lucid's own sampler.
+    GLuint depth = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &depth);
+    glTextureStorage2D(depth, 1, GL_DEPTH_COMPONENT24, width, height);
+    std::vector<Instance> occluded = list.flattened();
+    for (Instance& in : occluded) in.occlusion = pack_occlusion(0.5, 0.25f);
+    ASSERT_TRUE(renderer_->render(occluded, atlas, {width, height, BlendSpace::perceptual, {depth, 0, 0}}, list.clips()));
+    expect_state_kept(hostile, "a frame occluded by a scene depth texture");
+    glDeleteTextures(1, &depth);
 
     DrawList empty;
     ASSERT_TRUE(renderer_->render(empty, atlas, frame));

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <lucid/gfx/instance.hpp>
 #include <lucid/gfx/png_io.hpp>
 #include "support/run_process.hpp"
 
@@ -65,6 +66,28 @@ TEST_F(HudExe, HarbourDrawsTheHudInOneCallOverTheSceneAndReportsWhatItLoaded) {
     EXPECT_EQ(image->height, 540);
 }
 
+// A file with a mesh that no node of its scene reaches: --stats counts it
+// in the file and not in what was loaded.
+TEST_F(HudExe, StatsCountOnlyTheMeshesTheSceneReaches) {
+    const float triangles[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1};
+    std::ofstream(path("two.bin"), std::ios::binary).write(reinterpret_cast<const char*>(triangles), sizeof triangles);
+    std::ofstream(path("two.gltf")) << R"({
+      "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"name": "Used", "mesh": 0}, {"name": "Unused", "mesh": 1}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}, {"primitives": [{"attributes": {"POSITION": 1}}]}],
+      "accessors": [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 1], "max": [1, 1, 1]}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
+      "buffers": [{"byteLength": 72, "uri": "two.bin"}]
+    })";
+    const auto r = run({"--scene", path("two.gltf"), "--size", "320x180", "--stats"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("loaded: 1 of 2 meshes, 0 of 0 textures"), std::string::npos) << r.output;
+    EXPECT_EQ(stat_value(r.output, "scene draw calls"), 1) << r.output;
+    EXPECT_EQ(stat_value(r.output, "hud draw calls"), 1) << r.output;
+}
+
 TEST_F(HudExe, AnimatedFramesUploadOnlyWhatChanged) {
     const auto r = run({"--size", "640x360", "--frames", "30", "--stats"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -73,7 +96,7 @@ TEST_F(HudExe, AnimatedFramesUploadOnlyWhatChanged) {
     const int bytes = stat_value(r.output, "hud bytes uploaded");
     ASSERT_GT(instances, 100) << r.output;
     EXPECT_GT(bytes, 0) << r.output;
-    EXPECT_LT(bytes, instances * 44) << r.output;
+    EXPECT_LT(bytes, instances * static_cast<int>(sizeof(Instance))) << r.output;
 }
 
 TEST_F(HudExe, EscapeAndTheGamepadStartOpenThePausePanel) {

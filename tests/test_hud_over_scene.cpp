@@ -7,6 +7,7 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "examples/scene_host/orbit_camera.hpp"
@@ -112,6 +113,65 @@ TEST_F(HudOverScene, HudPixelsEqualTheCpuModelOverTheFrameReadBackBeforeIt) {
     EXPECT_GT(scene_colours, std::size_t{width * height / 4});
     EXPECT_GT(changed, 5000u);
     (void)write_png(::testing::TempDir() + "lucid_hud_over_scene.png", {width, height, after});
+}
+
+// Occlusion by the scene's own depth buffer, in the same single draw: a
+// panel and text tested at the median depth of the harbour's geometry are
+// faded where the geometry is nearer and untouched where it is farther.
+TEST_F(HudOverScene, OccludedHudPixelsEqualTheCpuModelOverTheScenesDepth) {
+    const auto before = draw_scene();
+    const std::vector<float> depth = target_->read_depth();
+    std::vector<float> geometry;
+    for (float d : depth) {
+        if (d < 1.0f) geometry.push_back(d);
+    }
+    ASSERT_GT(geometry.size(), depth.size() / 4) << "the harbour should fill much of the frame";
+    std::nth_element(geometry.begin(), geometry.begin() + geometry.size() / 2, geometry.end());
+    const double median = geometry[geometry.size() / 2];
+
+    DrawList list;
+    ASSERT_TRUE(list.add_rect(8, 8, width - 16, height - 16, RectStyle{{20, 24, 32, 200}, CornerRadii::all(8), 1, {255, 255, 255, 90}}));
+    auto line = layout_line(font_, 20, decode_utf8("Nameplates behind the lighthouse"));
+    ASSERT_TRUE(line);
+    TextStyle text;
+    text.color = {255, 250, 235, 255};
+    text.outline = {{0, 0, 0, 255}, 1.0f};
+    for (int row = 0; row < 8; ++row) ASSERT_TRUE(list.add_text(cache_, font_, 20, *line, 16.4, 40 + row * 28, text));
+
+    for (const float occluded : {0.3f, 0.0f}) {
+        std::vector<Instance> instances = list.flattened();
+        for (Instance& in : instances) in.occlusion = pack_occlusion(median, occluded);
+        (void)draw_scene();  // the same frame again: the last pass drew over its colour
+        target_->bind_overlay();
+        ASSERT_TRUE(renderer_->render(instances, atlas_, {width, height, BlendSpace::perceptual, {target_->depth_texture(), 0, 0}},
+                                      list.clips()));
+        EXPECT_EQ(renderer_->last_frame().draw_calls, 1u);
+        const auto after = target_->read_rgba();
+        auto cpu = shading::CpuFramebuffer::over(width, height, before, BlendSpace::perceptual);
+        ASSERT_TRUE(cpu.set_scene_depth(depth, width, height));
+        cpu.draw(instances, atlas_, list.clips());
+        EXPECT_LE(test::max_channel_difference(after, cpu.rgba()), 1) << "occluded opacity " << occluded;
+
+        // Inside the panel: where the scene is nearer, the panel is faded
+        // (hidden at 0: the scene's own pixel); where farther, drawn whole.
+        std::size_t nearer = 0, farther = 0, kept = 0;
+        for (int y = 12; y < height - 12; ++y) {
+            for (int x = 12; x < width - 12; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * width + x;
+                const bool occludes = depth[i] < occlusion_depth(pack_occlusion(median, occluded));
+                (occludes ? nearer : farther) += 1;
+                if (occludes && occluded == 0.0f) {
+                    kept += after[i * 4] == before[i * 4] && after[i * 4 + 1] == before[i * 4 + 1] &&
+                            after[i * 4 + 2] == before[i * 4 + 2];
+                }
+            }
+        }
+        EXPECT_GT(nearer, 2000u);
+        EXPECT_GT(farther, 2000u);
+        if (occluded == 0.0f) EXPECT_EQ(kept, nearer) << "hidden pixels must show the scene untouched";
+        (void)write_png(::testing::TempDir() + (occluded == 0.0f ? "lucid_hud_occluded_hidden.png" : "lucid_hud_occluded_faded.png"),
+                        {width, height, after});
+    }
 }
 
 }  // namespace

@@ -117,19 +117,19 @@ TEST_F(LucidReportExe, HoldsTheUiBenchmarkAgainstItsTargets) {
     std::ofstream(json / "bench_ui.json") << R"({"context": {}, "benchmarks": [)" +
                                                  run("BM_UiFullBuild", 10, "ms", 1064760, 5081, 4761) + "," +
                                                  run("BM_UiNothingChanged", 50, "ns", 0, 0, 0) + "," +
-                                                 run("BM_UiOneLabelChanged", 100, "us", 1760, 4, 1) + "," +
+                                                 run("BM_UiOneLabelChanged", 100, "us", 1920, 4, 1) + "," +
                                                  run("BM_UiResize", 3, "ms", 1064760, 41, 4166) + "]}";
     const ProcessResult r =
         report({"--only", "benchmarks", "--bench-json", json.string(), "--out-dir", (dir_ / "docs").string()});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string performance = read_all(dir_ / "docs" / "PERFORMANCE.md");
-    // CPU times; 100 us of 10 ms is 1.00 %; 1760 bytes are 40 instances of 44.
-    EXPECT_NE(performance.find("| one label's text changed | **100 us (1.00 % of a full build)** | 1760 | 4 | 1 |"),
+    // CPU times; 100 us of 10 ms is 1.00 %; 1920 bytes are 40 instances of 48.
+    EXPECT_NE(performance.find("| one label's text changed | **100 us (1.00 % of a full build)** | 1920 | 4 | 1 |"),
               std::string::npos)
         << performance;
     EXPECT_NE(performance.find("| nothing changed | **50.0 ns** | 0 | 0 | 0 |"), std::string::npos);
     EXPECT_NE(performance.find("Both targets of issue #5 hold"), std::string::npos);
-    EXPECT_NE(performance.find("(1760 bytes, 40 instances of 44 bytes)"), std::string::npos);
+    EXPECT_NE(performance.find("(1920 bytes, 40 instances of 48 bytes)"), std::string::npos);
 }
 
 TEST_F(LucidReportExe, RefusesBadArgumentsWithAMessage) {

@@ -402,6 +402,108 @@ TEST_F(WorldAnchorTest, RemovingAnAnchorRestoresTheWidget) {
     EXPECT_FALSE(world.remove(id).ok());
 }
 
+TEST_F(WorldAnchorTest, OcclusionTestsTheAnchorsBiasedDepthInEveryInstance) {
+    // exact_projection: the camera at the origin; (0, 0, -2) has clip z 1,
+    // w 2, so window depth (0.5 + 1) / 2 = 0.75.
+    Nameplate& other = h.ctx.make<Nameplate>(h.ctx.root(), "Ysolde", 0.3f);
+    WorldAnchorOptions o;
+    o.occlusion = true;
+    o.occluded_opacity = 0.3f;
+    const WorldAnchorId id = world.anchor(plate, {0, 0, -2}, o).value();
+    const WorldAnchorId plain = world.anchor(other, {0.5, 0, -2}, {}).value();
+    h.frame();
+    EXPECT_EQ(state(id).depth, 0.75);
+    EXPECT_EQ(state(plain).depth, 0);
+    auto words_of = [&](const Widget& w) {
+        std::vector<std::uint32_t> words;
+        const auto content = h.list.layer_instances(Layer::content);
+        std::vector<ui::NodeId> stack{w.node()}, children;
+        while (!stack.empty()) {
+            const ui::NodeId id = stack.back();
+            stack.pop_back();
+            const ui::Node& n = node(id);
+            for (std::size_t k = 0; k < n.instances.size(); ++k) words.push_back(content[n.first_instance + k].occlusion);
+            EXPECT_TRUE(h.ctx.tree().children(id, children).ok());
+            stack.insert(stack.end(), children.begin(), children.end());
+        }
+        return words;
+    };
+    const auto words = words_of(plate);
+    ASSERT_GT(words.size(), 3u);  // box, name, track, fill
+    for (std::uint32_t w : words) EXPECT_EQ(w, pack_occlusion(0.75, 0.3f));
+    for (std::uint32_t w : words_of(other)) EXPECT_EQ(w, 0u);
+
+    // Moving rewrites the words with the slots: no layout, no paint.
+    ASSERT_TRUE(world.move(id, {0.1, 0, -1.5}).ok());  // clip z 0: depth 0.5
+    h.frame();
+    EXPECT_EQ(state(id).depth, 0.5);
+    EXPECT_EQ(h.ctx.ui().stats().layout_calls, 0u);
+    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 0u);
+    for (std::uint32_t w : words_of(plate)) EXPECT_EQ(w, pack_occlusion(0.5, 0.3f));
+
+    // The bias moves the point towards the camera along its ray: (1, 0, -2)
+    // by a quarter of its distance is (0.75, 0, -1.5), depth 0.5 again.
+    o.occlusion_bias = std::sqrt(5.0) / 4;
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    ASSERT_TRUE(world.move(id, {1, 0, -2}).ok());
+    h.frame();
+    EXPECT_EQ(state(id).depth, 0.5);
+    // A bias past the camera: at the camera nothing is in front, no test.
+    o.occlusion_bias = 10;
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    h.frame();
+    EXPECT_EQ(state(id).depth, 0);
+    for (std::uint32_t w : words_of(plate)) EXPECT_EQ(w, 0u);
+
+    // Orthographic: the bias runs against the view direction. glm::ortho's
+    // z maps -1 -> near, -3 -> far: (0, 0, -2) is at depth 0.5, 0.5 nearer 0.25.
+    ASSERT_TRUE(world.set_view_projection(glm::ortho(-4.0, 4.0, -3.0, 3.0, 1.0, 3.0)).ok());
+    o.occlusion_bias = 0.5;
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    ASSERT_TRUE(world.move(id, {0, 0, -2}).ok());
+    h.frame();
+    EXPECT_NEAR(state(id).depth, 0.25, 1e-12);
+
+    // Turned off or removed: the words are cleared.
+    o.occlusion = false;
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    h.frame();
+    for (std::uint32_t w : words_of(plate)) EXPECT_EQ(w, 0u);
+    o.occlusion = true;
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    h.frame();
+    ASSERT_TRUE(world.remove(id).ok());
+    h.frame();
+    for (std::uint32_t w : words_of(plate)) EXPECT_EQ(w, 0u);
+}
+
+TEST_F(WorldAnchorTest, BadOcclusionOptionsAreRefused) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    WorldAnchorOptions o;
+    o.occlusion = true;
+    o.occluded_opacity = 1.5f;
+    auto r = world.anchor(plate, {0, 0, -2}, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("occluded_opacity"), std::string::npos) << r.error().message;
+    o.occluded_opacity = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_FALSE(world.anchor(plate, {0, 0, -2}, o).ok());
+    o.occluded_opacity = 0;
+    o.occlusion_bias = -1;
+    r = world.anchor(plate, {0, 0, -2}, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("occlusion_bias"), std::string::npos) << r.error().message;
+    o.occlusion_bias = nan;
+    EXPECT_FALSE(world.anchor(plate, {0, 0, -2}, o).ok());
+    // A degenerate projection with a bias: hidden, and no NaN in the words.
+    o.occlusion_bias = 1;
+    const WorldAnchorId id = world.anchor(plate, {0, 0, -2}, {}).value();
+    ASSERT_TRUE(world.set_options(id, o).ok());
+    ASSERT_TRUE(world.set_view_projection(glm::dmat4(0.0)).ok());
+    h.frame();
+    EXPECT_FALSE(state(id).visible);
+    EXPECT_EQ(state(id).depth, 0);
+}
+
 struct WorldAnchorPixels : test::WidgetGlTest {};
 
 // A nameplate rendered by the real renderer, moved by whole pixels: the

@@ -527,4 +527,13 @@ Status NodeTree::set_opacity(NodeId id, float opacity) {
     return Ok{};
 }
 
+Status NodeTree::set_occlusion(NodeId id, std::uint32_t occlusion) {
+    Node* n = find(id);
+    if (!n) return stale("set_occlusion");
+    if (n->occlusion == occlusion) return Ok{};
+    n->occlusion = occlusion;
+    mark_reposition(id.index);
+    return Ok{};
+}
+
 }  // namespace lucid::ui

@@ -194,14 +194,17 @@ Status PaintPass::paint_tree(NodeTree& tree, std::uint32_t i, const Frame& paren
     // Composed in double.
     const double x = parent.x + n.rect.x + n.translate_x, y = parent.y + n.rect.y + n.translate_y;
     const float opacity = parent.opacity * n.opacity;
+    const std::uint32_t occlusion = n.occlusion != 0 ? n.occlusion : parent.occlusion;
     const bool moved = x != n.abs_x || y != n.abs_y;
-    const bool faded = opacity != n.effective_opacity;
+    const bool faded = opacity != n.effective_opacity || occlusion != n.effective_occlusion;
     n.abs_x = x;
     n.abs_y = y;
     n.clip_x0 = f.x0; n.clip_y0 = f.y0; n.clip_x1 = f.x1; n.clip_y1 = f.y1;
     n.effective_layer = f.layer;
     n.effective_opacity = opacity;
+    n.effective_occlusion = occlusion;
     f.opacity = opacity;
+    f.occlusion = occlusion;
     if (n.needs_paint || moved) {
         auto ok = n.needs_paint ? paint_node(n, x, y, fonts, cache) : translate_node(n, x, y, fonts, cache);
         if (!ok) return ok;
@@ -245,6 +248,7 @@ void PaintPass::write_slots(const Node& n, DrawList& list) {
     for (std::uint32_t k = 0; k < n.slots; ++k) {
         Instance instance = k < n.instances.size() ? n.instances[k] : empty;
         instance.clip = n.clip_index;
+        instance.occlusion = n.effective_occlusion;
         if (opacity != 1) {
             instance.color = with_opacity(instance.color, opacity);
             instance.color2 = with_opacity(instance.color2, opacity);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <lucid/gfx/instance.hpp>
 #include <lucid/widgets/context.hpp>
 #include <lucid/widgets/widget.hpp>
 
@@ -76,6 +77,12 @@ Status check_world_anchor_options(const WorldAnchorOptions& o) {
         if (!(o.scale_step > 0 && o.scale_step <= 1)) return bad("world anchor: scale_step must be within (0, 1]");
         if (!o.apply_scale) return bad("world anchor: scale needs apply_scale, which resizes the widget");
     }
+    if (!(o.occluded_opacity >= 0 && o.occluded_opacity <= 1)) {
+        return bad("world anchor: occluded_opacity must be within [0, 1]");
+    }
+    if (!(finite(o.occlusion_bias) && o.occlusion_bias >= 0)) {
+        return bad("world anchor: occlusion_bias must be finite and not negative");
+    }
     return Ok{};
 }
 
@@ -90,6 +97,8 @@ Status WorldAnchors::set_view_projection(const glm::dmat4& m) {
         if (!finite(m[c])) return bad("world anchors: the view-projection matrix must be finite");
     }
     view_projection_ = m;
+    // The camera maps to clip (0, 0, c, 0): it is the inverse's image of +z at infinity.
+    camera_ = glm::inverse(m) * glm::dvec4(0, 0, 1, 0);
     return Ok{};
 }
 
@@ -158,6 +167,7 @@ Status WorldAnchors::remove(WorldAnchorId id) {
     if (!t.valid(e->node)) return Ok{};
     if (auto ok = t.set_translation(e->node, 0, 0); !ok) return ok;
     if (auto ok = t.set_opacity(e->node, 1); !ok) return ok;
+    if (auto ok = t.set_occlusion(e->node, 0); !ok) return ok;
     return t.set_visible(e->node, true);
 }
 
@@ -225,6 +235,7 @@ Status WorldAnchors::place(Entry& e, const glm::dvec4& viewport) {
     }
     s.visible = show;
     s.opacity = show ? fade_opacity(o, s.distance) : 1;
+    if (show && o.occlusion) s.depth = occlusion_depth(e.point, o.occlusion_bias);
     e.state = s;
 
     if (t.get(e.node)->layout.visible != show) {
@@ -238,7 +249,21 @@ Status WorldAnchors::place(Entry& e, const glm::dvec4& viewport) {
     const ui::Node* n = t.get(e.node);
     const double base_x = abs->first - n->translate_x, base_y = abs->second - n->translate_y;
     if (auto ok = t.set_translation(e.node, s.box.x - base_x, s.box.y - base_y); !ok) return ok;
-    return t.set_opacity(e.node, s.opacity);
+    if (auto ok = t.set_opacity(e.node, s.opacity); !ok) return ok;
+    return t.set_occlusion(e.node, o.occlusion ? pack_occlusion(s.depth, o.occluded_opacity) : 0);
+}
+
+double WorldAnchors::occlusion_depth(const glm::dvec3& point, double bias) const {
+    glm::dvec3 p = point;
+    if (bias > 0 && finite(camera_)) {
+        // Towards the camera: to its point, or against the view direction.
+        const glm::dvec3 to_camera = camera_.w != 0 ? glm::dvec3(camera_) / camera_.w - point : -glm::dvec3(camera_);
+        const double length = glm::length(to_camera);
+        if (finite(length) && length > 0) p += to_camera * (std::min(bias, length) / length);
+    }
+    const glm::dvec4 clip = view_projection_ * glm::dvec4(p, 1.0);
+    if (!finite(clip) || !(clip.w > 0)) return 0;  // at or behind the camera: nothing can be in front
+    return std::clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
 }
 
 }  // namespace lucid::widgets

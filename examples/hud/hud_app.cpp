@@ -71,8 +71,10 @@ bool HudApp::handle(const ui::Event& event) {
     return ctx_.handle(event);
 }
 
-Status HudApp::frame(double time, double frame_ms, int width_px, int height_px) {
+Status HudApp::frame(double time, double frame_ms, const scene::SceneTarget& target, bool to_window) {
+    const int width_px = target.width(), height_px = target.height();
     // The game's 3D frame, with its own GL state and draw calls.
+    target.bind();
     const double aspect = static_cast<double>(width_px) / std::max(height_px, 1);
     const double yaw = flight_yaw_per_second * time + yaw_offset_;
     scene::OrbitCamera camera = scene::OrbitCamera::framing(scene_.bounds, yaw, flight_pitch);
@@ -94,6 +96,12 @@ Status HudApp::frame(double time, double frame_ms, int width_px, int height_px) 
     glEndQuery(GL_TIME_ELAPSED);
     if (!drawn) return drawn;
     stats_.scene_draw_calls = scene_renderer_.last_draw_calls();
+    if (to_window) {
+        target.blit_colour_to(0, width_px, height_px);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    } else {
+        target.bind_overlay();
+    }
     if (!hud_shown_) {
         stats_.hud = {};
         return Ok{};
@@ -111,7 +119,8 @@ Status HudApp::frame(double time, double frame_ms, int width_px, int height_px) 
     cache_.begin_frame();
     auto changed = ctx_.frame(list_, cache_);
     if (!changed) return changed.error();
-    if (auto ok = renderer_.render(list_, glyphs_, {width_px, height_px}); !ok) return ok;
+    const FrameDesc desc{width_px, height_px, BlendSpace::perceptual, {target.depth_texture(), 0, 0}};
+    if (auto ok = renderer_.render(list_, glyphs_, desc); !ok) return ok;
     stats_.hud = renderer_.last_frame();
     return Ok{};
 }

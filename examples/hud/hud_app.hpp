@@ -15,6 +15,7 @@
 #include "examples/hud/hud_ui.hpp"
 #include "examples/scene_host/scene.hpp"
 #include "examples/scene_host/scene_renderer.hpp"
+#include "examples/scene_host/scene_target.hpp"
 #include <lucid/gfx/draw_list.hpp>
 #include <lucid/gfx/renderer.hpp>
 #include <lucid/text/glyph_cache.hpp>
@@ -39,9 +40,12 @@ public:
     // true: the UI consumed it (the game does not act on it).
     bool handle(const ui::Event& event);
 
-    // Draws the scene at game time `time` into the bound framebuffer (it must
-    // have a depth buffer), then the HUD over it in one Lucid draw call.
-    Status frame(double time, double frame_ms, int width_px, int height_px);
+    // Draws the scene at game time `time` into `target` (colour and depth),
+    // then the HUD over it in one Lucid draw call, its nameplates occluded
+    // by the scene's depth. Headless, the HUD draws into the target's overlay
+    // framebuffer; with `to_window` the scene's colour is first copied to the
+    // window's framebuffer (0, of the target's size) and the HUD drawn there.
+    Status frame(double time, double frame_ms, const scene::SceneTarget& target, bool to_window = false);
 
     widgets::Context& context() { return ctx_; }
     HudUi& ui() { return *ui_; }

@@ -112,6 +112,7 @@ ui::NodeId add_box(ui::NodeTree& t, ui::NodeId parent) {
 struct PlateSpot {
     std::string name;
     glm::dvec3 top;
+    double half_width = 0;  // of its narrower horizontal side
 };
 
 std::vector<PlateSpot> plate_spots(const scene::SceneDescription& scene) {
@@ -136,6 +137,7 @@ std::vector<PlateSpot> plate_spots(const scene::SceneDescription& scene) {
     }
     for (std::size_t i = 0; i < spots.size(); ++i) {
         spots[i].top = {(lo[i].x + hi[i].x) * 0.5, hi[i].y, (lo[i].z + hi[i].z) * 0.5};
+        spots[i].half_width = std::min(hi[i].x - lo[i].x, hi[i].z - lo[i].z) * 0.5;
     }
     std::erase_if(spots, [&](const PlateSpot& s) {
         return std::any_of(spots.begin(), spots.end(), [&](const PlateSpot& o) {
@@ -209,6 +211,13 @@ Status HudUi::build(const scene::SceneDescription& scene) {
         options.fade = true;
         options.fade_near = reach;
         options.fade_far = reach * 3.0;
+        // Behind a hull or the lighthouse a plate shows faintly, in the same
+        // draw call. Its point is the middle of its object's top, so it is
+        // tested as far nearer as the object is half wide: its own top never
+        // hides it.
+        options.occlusion = true;
+        options.occluded_opacity = 0.3f;
+        options.occlusion_bias = spot.half_width + reach * 0.01;
         auto id = p.anchors->anchor(plate, spot.top, options);
         if (!id) return id.error();
         p.names.push_back(spot.name);

@@ -74,9 +74,7 @@ int run_headless(const HudOptions& options) {
         const auto start = std::chrono::steady_clock::now();
         shots.clear();
         if (auto ok = player.play(f, sink, shots); !ok) return fail(ok.error().message);
-        target->bind();
-        if (auto ok = (*app)->frame(options.time + static_cast<double>(f) / fps, frame_ms, options.width, options.height);
-            !ok) {
+        if (auto ok = (*app)->frame(options.time + static_cast<double>(f) / fps, frame_ms, *target); !ok) {
             return fail(ok.error().message);
         }
         for (const std::string& path : shots) {
@@ -103,7 +101,7 @@ int run_window(const HudOptions& options) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);  // the scene's depth is in its offscreen target
     GLFWwindow* window = glfwCreateWindow(options.width, options.height, "lucid-hud", nullptr, nullptr);
     if (!window) {
         glfwTerminate();
@@ -124,6 +122,7 @@ int run_window(const HudOptions& options) {
             double last = start, drag_x = 0;
             bool dragging = false, start_was_down = false;
             std::uint64_t frames = 0;
+            std::optional<scene::SceneTarget> target;
             while (!glfwWindowShouldClose(window) && !(*app)->ui().quit_requested()) {
                 glfwPollEvents();
                 // Start on the first gamepad opens the pause panel (the adapter
@@ -141,9 +140,23 @@ int run_window(const HudOptions& options) {
                 if (dragging) (*app)->orbit((x - drag_x) * 0.005), drag_x = x;
                 int w = 0, h = 0;
                 glfwGetFramebufferSize(window, &w, &h);
+                if (w < 1 || h < 1) {  // minimized: nothing to draw
+                    glfwWaitEvents();
+                    continue;
+                }
+                // The scene goes offscreen (its depth is the HUD's occlusion
+                // test), sized to the window's framebuffer.
+                if (!target || target->width() != w || target->height() != h) {
+                    target.reset();
+                    auto made = scene::SceneTarget::create(w, h);
+                    if (!made) {
+                        status = fail(made.error().message);
+                        break;
+                    }
+                    target.emplace(std::move(made).value());
+                }
                 const double now = glfwGetTime();
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                if (auto ok = (*app)->frame(now - start, (now - last) * 1000.0, w, h); !ok) {
+                if (auto ok = (*app)->frame(now - start, (now - last) * 1000.0, *target, true); !ok) {
                     status = fail(ok.error().message);
                     break;
                 }

@@ -34,7 +34,7 @@ enum InstanceFlag : std::uint8_t {
 // 1/16 px: up to 4095.9 px, exact for the radii a UI uses.
 inline constexpr float radius_units_per_px = 16.0f;
 
-struct Instance {                        // 44 bytes
+struct Instance {                        // 48 bytes
     float x, y;                          //  8  top-left on the target, pixels (glyphs: whole pixels)
     float width, height;                 //  8  size in pixels (glyphs: the bitmap's texels)
     std::uint16_t atlas_x, atlas_y;      //  4  glyph/image: atlas texel of the top-left;
@@ -46,9 +46,10 @@ struct Instance {                        // 44 bytes
     std::uint16_t clip;                  //  2  index into the clip table; 0 = unclipped
     std::uint8_t kind;                   //  1  InstanceKind
     std::uint8_t flags;                  //  1  InstanceFlag bits
+    std::uint32_t occlusion;             //  4  scene-depth test (pack_occlusion); 0 = none
 };
 
-static_assert(sizeof(Instance) == 44, "Instance must stay 44 bytes (shaders/ui.vert mirrors it)");
+static_assert(sizeof(Instance) == 48, "Instance must stay 48 bytes (shaders/ui.vert mirrors it)");
 static_assert(offsetof(Instance, x) == 0);
 static_assert(offsetof(Instance, atlas_x) == 16);
 static_assert(offsetof(Instance, color) == 24);
@@ -58,6 +59,31 @@ static_assert(offsetof(Instance, param1) == 36);
 static_assert(offsetof(Instance, clip) == 40);
 static_assert(offsetof(Instance, kind) == 42);
 static_assert(offsetof(Instance, flags) == 43);
+static_assert(offsetof(Instance, occlusion) == 44);
+
+// Occlusion by the application's 3D scene (world-anchored widgets): where
+// the scene's depth texture (FrameDesc::scene_depth) holds a nearer depth
+// than the instance's, the instance's coverage is multiplied by its occluded
+// opacity, pixel by pixel, inside the one draw. The word packs the window
+// depth in [0, 1] as 24-bit unorm (the precision of a D24 buffer) in the low
+// bits and the occluded opacity as 8-bit unorm in the high byte. Depth 0 is
+// the near plane, where nothing can be in front: the zero word never occludes.
+inline constexpr std::uint32_t occlusion_depth_max = 0xFFFFFFu;
+
+constexpr std::uint32_t pack_occlusion(double window_depth, float occluded_opacity) {
+    // Not finite or out of range: clamped; NaN tests nothing (depth 0).
+    const double d = window_depth > 0 ? (window_depth < 1 ? window_depth : 1.0) : 0.0;
+    const float o = occluded_opacity > 0 ? (occluded_opacity < 1 ? occluded_opacity : 1.0f) : 0.0f;
+    // Rounded down: never tested as farther than it is, so a surface at the
+    // very same depth (stored rounded to nearest) does not hide it.
+    const auto depth = static_cast<std::uint32_t>(d * occlusion_depth_max);
+    const auto opacity = static_cast<std::uint32_t>(o * 255.0f + 0.5f);
+    return depth == 0 ? 0u : depth | opacity << 24;
+}
+constexpr float occlusion_depth(std::uint32_t word) {
+    return static_cast<float>(word & occlusion_depth_max) / static_cast<float>(occlusion_depth_max);
+}
+constexpr float occluded_opacity(std::uint32_t word) { return static_cast<float>(word >> 24) / 255.0f; }
 
 // One entry of the clip table (an SSBO, std430): a rounded rectangle and the
 // index of the clip it nests in, so nested clips stay exact without

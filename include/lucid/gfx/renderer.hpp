@@ -35,9 +35,24 @@ struct RendererDesc {
     std::function<void(std::string_view message)> debug_log;
 };
 
+// The application's scene depth, for instances with an occlusion word
+// (lucid/gfx/instance.hpp, pack_occlusion; widgets::WorldAnchors sets it).
+// A GL_TEXTURE_2D of a depth format (DEPTH_COMPONENT16/24/32/32F, or
+// DEPTH24_STENCIL8 / DEPTH32F_STENCIL8 in its default depth mode) holding
+// window depths as GL's default depth range writes them. It must not be
+// attached to the framebuffer Lucid draws into: GL leaves reading an
+// attachment while drawing to its framebuffer undefined, even with depth
+// writes off. Lucid binds it with a sampler of its own, so the texture's
+// compare mode and filters are left as they are.
+struct SceneDepth {
+    std::uint32_t texture = 0;  // GL texture name; 0 = no occlusion this frame
+    int x = 0, y = 0;           // where its top-left texel lies on the target, pixels, y down
+};
+
 struct FrameDesc {
     int width = 0, height = 0;  // of the bound draw framebuffer, pixels
     BlendSpace blend = BlendSpace::perceptual;
+    SceneDepth scene_depth{};
 };
 
 struct LUCID_API FrameStats {

@@ -12,6 +12,7 @@
 
 #include <lucid/gfx/color.hpp>
 #include <lucid/gfx/instance.hpp>
+#include <lucid/text/error.hpp>
 #include <lucid/text/glyph_atlas.hpp>
 
 namespace lucid {
@@ -66,6 +67,10 @@ public:
     // Over an existing frame (RGBA8, top row first, width * height * 4
     // bytes): the HUD over a game's 3D frame read back before the HUD.
     static CpuFramebuffer over(int width, int height, std::vector<std::uint8_t> rgba, BlendSpace space);
+    // The scene's depth for occlusion (FrameDesc::scene_depth): window
+    // depths in [0, 1], top row first, its top-left at (x, y) on this frame.
+    // Mismatched sizes are invalid_argument.
+    Status set_scene_depth(std::vector<float> depth, int width, int height, int x = 0, int y = 0);
     // Images are sampled at texel centres only (1:1 image instances).
     void draw(std::span<const Instance> instances, const GlyphAtlas& glyphs,
               std::span<const ClipRect> clips = {}, const ImageAtlas* images = nullptr);
@@ -77,9 +82,12 @@ private:
     BlendSources shade(const Instance& in, Vec2 pixel, const GlyphAtlas& glyphs,
                        std::span<const ClipRect> clips, const ImageAtlas* images) const;
     void blend_pixel(int x, int y, const BlendSources& s);
+    float occlusion_factor(std::uint32_t word, Vec2 pixel) const;
     int width_, height_;
     BlendSpace space_;
     std::vector<std::uint8_t> rgba_;
+    std::vector<float> depth_;
+    int depth_width_ = 0, depth_height_ = 0, depth_x_ = 0, depth_y_ = 0;
 };
 
 }  // namespace lucid::shading

@@ -178,7 +178,11 @@ struct LUCID_API Node {                               // internal to ui/: read t
     double translate_x = 0, translate_y = 0;
     float opacity = 1;
     float effective_opacity = 1;            // the product from the root, at the last paint
-    bool needs_reposition = false;          // translation or opacity changed: revisit the subtree
+    // Scene-depth test of the subtree's instances (lucid::pack_occlusion);
+    // 0 inherits the parent's. Written into every instance like opacity.
+    std::uint32_t occlusion = 0;
+    std::uint32_t effective_occlusion = 0;  // at the last paint
+    bool needs_reposition = false;          // translation, opacity or occlusion changed: revisit the subtree
     bool translatable = true;               // false: some glyph was culled far off the grid; moves repaint
     std::uint32_t first_glyph_instance = 0; // instances before it are the box (shadow, rect, image)
     std::vector<GlyphSource> glyph_sources; // one per text instance (halos first), in order
@@ -242,6 +246,10 @@ public:
     // the alpha of everything the subtree draws.
     Status set_translation(NodeId node, double x, double y);
     Status set_opacity(NodeId node, float opacity);
+    // Occlusion by the scene's depth (FrameDesc::scene_depth) for everything
+    // the subtree draws: a lucid::pack_occlusion word, 0 for the parent's.
+    // Like opacity, a change rewrites the instances and repaints nothing.
+    Status set_occlusion(NodeId node, std::uint32_t occlusion);
 
     // Reading back; null for a stale handle.
     const Node* get(NodeId node) const;

@@ -26,7 +26,8 @@
 // glyphs culled far off the pixel grid, repaints instead. Opacity (the
 // product of NodeTree::set_opacity down the tree) is applied to the alpha of
 // every instance as it is written into the list, so a fade rewrites slots
-// and repaints nothing.
+// and repaints nothing; the occlusion word (NodeTree::set_occlusion, the
+// nearest ancestor's that is set) is written the same way.
 // Absolute positions are the root's double origin plus float offsets summed
 // in double, converted to the DrawList's double API at the end.
 #pragma once
@@ -48,7 +49,7 @@ namespace lucid::ui {
 struct PaintStats {
     std::uint32_t paint_calls = 0;       // nodes repainted this pass
     std::uint32_t translated = 0;        // nodes moved without a repaint
-    std::uint32_t recoloured = 0;        // nodes whose opacity alone changed
+    std::uint32_t recoloured = 0;        // nodes whose opacity or occlusion alone changed
     std::uint32_t instances_updated = 0; // set in place (no rebuild)
     bool rebuilt = false;                // the content layer was rebuilt
 };
@@ -70,8 +71,9 @@ private:
         double x = 0, y = 0;
         double x0, y0, x1, y1;
         Layer layer = Layer::content;
-        bool revisit = false;  // an ancestor's clip, place or opacity changed: visit every node below
+        bool revisit = false;  // an ancestor's clip, place, opacity or occlusion changed: visit every node below
         float opacity = 1;
+        std::uint32_t occlusion = 0;
     };
     Status paint_tree(NodeTree& tree, std::uint32_t i, const Frame& parent, std::span<FontFallback* const> fonts,
                       GlyphCache& cache);

@@ -39,6 +39,18 @@
 // scale_far, in steps of scale_step, handed to apply_scale when the step
 // changes. Scaling changes sizes, so it re-lays out (and repaints) the widget
 // in that frame; the anchor then places the new size.
+//
+// Occlusion by the scene: with `occlusion`, the widget is tested against
+// the scene's depth buffer (FrameDesc::scene_depth, which the application
+// passes to the Renderer) pixel by pixel, inside Lucid's one draw call:
+// where scene geometry is nearer than the anchor, its pixels are multiplied
+// by occluded_opacity (0 hides them). The widget counts as a billboard at
+// its anchor's depth, the point moved occlusion_bias world units towards
+// the camera first (so that a label on its object's surface is not hidden
+// by that surface). The camera is the view-projection's centre of
+// projection: inverse(vp) * (0, 0, 1, 0), a point for perspective
+// projections and a direction for orthographic ones. Window depth is GL's
+// default: ndc.z * 0.5 + 0.5 (clip control -1..1, depth range 0..1).
 #pragma once
 
 #include <lucid/export.hpp>
@@ -75,6 +87,9 @@ struct WorldAnchorOptions {
     double scale_min = 0.5;                 // at scale_far and beyond, in (0, 1]
     double scale_step = 0.125;              // quantum of the factor, in (0, 1]
     std::function<void(double)> apply_scale;  // required with scale: resizes the widget by the factor
+    bool occlusion = false;
+    float occluded_opacity = 0.25f;         // within [0, 1]: 0 hides what the scene covers
+    double occlusion_bias = 0;              // world units towards the camera, >= 0
 };
 
 struct WorldAnchorState {
@@ -87,6 +102,7 @@ struct WorldAnchorState {
     double distance = 0;      // clip w
     float opacity = 1;
     double scale = 1;
+    double depth = 0;         // occlusion: the window depth tested (biased), in [0, 1]; else 0
 };
 
 struct WorldAnchorId {
@@ -146,10 +162,14 @@ private:
     Entry* find(WorldAnchorId id);
     const Entry* find(WorldAnchorId id) const;
     Status place(Entry& e, const glm::dvec4& viewport);
+    double occlusion_depth(const glm::dvec3& point, double bias) const;
 
     Context& ctx_;
     std::uint64_t hook_ = 0;
     glm::dmat4 view_projection_{1.0};
+    // The centre of projection, homogeneous: w != 0 a point (perspective),
+    // w == 0 the direction away from the camera (orthographic); NaN: none.
+    glm::dvec4 camera_{0, 0, 1, 0};
     std::optional<glm::dvec4> viewport_;
     std::vector<Entry> entries_;
 };
