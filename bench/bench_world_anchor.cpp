@@ -6,7 +6,10 @@
 //   BM_LayoutPositioned the same plates placed through layout instead
 //                       (NodeTree::set_anchor offsets each frame): the
 //                       plates lay out and repaint every frame;
-//   BM_Recreated        the plates destroyed and made again every frame.
+//   BM_Recreated        the plates destroyed and made again every frame;
+//   BM_AnchorsMoveOccluded  as BM_AnchorsMove with occlusion by the scene's
+//                       depth on: each plate's depth is projected too and its
+//                       occlusion word written with its slots.
 //
 // Time: the toolkit's CPU time per frame (moving the points or setting the
 // offsets, then Context::frame), glyph cache warm. Counters: bytes_changed,
@@ -172,6 +175,24 @@ void BM_AnchorsMove(benchmark::State& state) {
     set_counters(state, *hud, static_cast<double>(bytes));
 }
 
+void BM_AnchorsMoveOccluded(benchmark::State& state) {
+    auto hud = ready(static_cast<int>(state.range(0)));
+    WorldAnchorOptions occluded;
+    occluded.occlusion = true;
+    occluded.occlusion_bias = 0.5;
+    for (auto id : hud->ids) (void)hud->world.set_options(id, occluded);
+    must(hud->frame());
+    hud->take_dirty_bytes();
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        ++hud->frame_no;
+        for (int i = 0; i < hud->count; ++i) (void)hud->world.move(hud->ids[i], hud->point(i, hud->frame_no));
+        must(hud->frame());
+        bytes = hud->take_dirty_bytes();
+    }
+    set_counters(state, *hud, static_cast<double>(bytes));
+}
+
 // The same screen positions, reached through layout offsets.
 void BM_LayoutPositioned(benchmark::State& state) {
     auto hud = ready(static_cast<int>(state.range(0)));
@@ -216,6 +237,7 @@ void BM_Recreated(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_AnchorsMove)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnchorsMoveOccluded)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LayoutPositioned)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Recreated)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
