@@ -202,6 +202,8 @@ TEST_F(WorldAnchorTest, OffScreenClampsToTheInsetEdgeWithItsDirection) {
 TEST_F(WorldAnchorTest, FarAndDegenerateProjectionsGiveNoNaN) {
     WorldAnchorOptions o;
     o.off_screen = OffScreen::clamp;
+    o.occlusion = true;  // its depth and bias must stay finite too
+    o.occlusion_bias = 1;
     const WorldAnchorId id = world.anchor(plate, {0, 0, -2}, o).value();
     h.frame();
     // 1e7 units away from the origin, with the camera there too (float and double matrices).
@@ -215,6 +217,12 @@ TEST_F(WorldAnchorTest, FarAndDegenerateProjectionsGiveNoNaN) {
     EXPECT_NEAR(state(id).screen.x, 400, 1e-6);  // straight ahead: the centre, within 1e-6 px
     EXPECT_NEAR(state(id).screen.y, 300, 1e-6);
     EXPECT_NEAR(state(id).distance, 50, 1e-6);
+    {
+        // Tested 1 unit nearer, at 49: GL's depth of a glm::perspective(0.1, 1e9) point.
+        const double n = 0.1, f = 1e9, d = 49;
+        const double ndc = (f + n) / (f - n) - 2 * f * n / ((f - n) * d);
+        EXPECT_NEAR(state(id).depth, ndc * 0.5 + 0.5, 1e-9);
+    }
     expect_no_nan();
     // A point 1e7 units ahead of a camera at the origin.
     ASSERT_TRUE(world.set_view_projection(glm::mat4(proj)).ok());
@@ -236,6 +244,7 @@ TEST_F(WorldAnchorTest, FarAndDegenerateProjectionsGiveNoNaN) {
         h.frame();
         const WorldAnchorState s = state(id);
         EXPECT_TRUE(std::isfinite(s.box.x) && std::isfinite(s.box.y) && std::isfinite(s.direction));
+        EXPECT_TRUE(s.depth >= 0 && s.depth <= 1) << s.depth;
         const ui::Node& n = node(plate.node());
         EXPECT_TRUE(std::isfinite(n.abs_x) && std::isfinite(n.abs_y));
         expect_no_nan();
