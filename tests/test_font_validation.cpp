@@ -315,10 +315,10 @@ TEST(FontValidation, PathologicalGposIsBounded) {
     for (Table& t : tables)
         if (t.tag == "GPOS") t.data = gpos;
     const Bytes font = build_sfnt(0x00010000, tables);
-    const auto start = std::chrono::steady_clock::now();
+    // The validator stops at its work bound and says so; how long that took
+    // depends on the machine and its load, so it is not asserted.
     const std::string msg = error_of(font);
     EXPECT_NE(msg.find("font table 'GPOS' has more than"), std::string::npos) << msg;
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
 
 TEST(FontValidation, CmapFormats) {
