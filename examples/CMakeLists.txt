@@ -25,13 +25,21 @@ if(LUCID_BUILD_TESTS)
   set_tests_properties(examples.showcase_headless PROPERTIES PASS_REGULAR_EXPRESSION "1 draw call")
 endif()
 
-# lucid-inspector: the tool-UI showcase (every widget), the README's main
-# command. In a GLFW window, or headless with scripted input and screenshots.
+# lucid-inspector: a glTF inspector and light editor over the scene host,
+# the README's main command. In a GLFW window, or headless with scripted
+# input and screenshots. The document (model, edits, undo) is a library of
+# its own, for tests and bench/bench_inspector.
+add_library(lucid_inspector_document STATIC inspector/gltf_document.cpp)
+target_link_libraries(lucid_inspector_document PUBLIC lucid_scene_host glm::glm)
 add_executable(lucid-inspector
   inspector/main.cpp inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
-  inspector/named_targets.cpp inspector/sample_content.cpp inspector/headless_run.cpp inspector/window_run.cpp)
-target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw lucid_example_common)
-target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
+  inspector/named_targets.cpp inspector/icons.cpp inspector/viewport_panel.cpp inspector/headless_run.cpp
+  inspector/window_run.cpp)
+target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw lucid_example_common lucid_inspector_document
+  PkgConfig::EPOXY)
+target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}"
+  LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
+add_dependencies(lucid-inspector lucid_harbour_glb)
 
 # lucid-hud: a game HUD over a glTF scene. The scene host draws the game's
 # 3D frame; Lucid draws the whole HUD over it in one call.

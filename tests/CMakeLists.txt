@@ -136,7 +136,7 @@ lucid_test(test_widget_scrollbar test_widget_scrollbar.cpp)
 lucid_test(test_widget_popup test_widget_popup.cpp)
 # The inspector run as a program, with scripted input; sample_content gives
 # the expected texts (log lines, scene names).
-lucid_test(test_inspector_exe test_inspector_exe.cpp ${PROJECT_SOURCE_DIR}/examples/inspector/sample_content.cpp)
+lucid_test(test_inspector_exe test_inspector_exe.cpp)
 target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TARGET_FILE:lucid-inspector>"
   LUCID_INSPECTOR_TOUR="${PROJECT_SOURCE_DIR}/examples/inspector/tour.script")
 add_dependencies(test_inspector_exe lucid-inspector)

@@ -12,10 +12,6 @@ namespace lucid::inspector {
 
 namespace {
 
-// Opaque, so subpixel text has a destination to blend against; the UI's
-// root paints the theme's window colour (or the backdrop) over it.
-constexpr Rgba8 clear_color{0, 0, 0, 255};
-
 int pixels(float logical, float scale) { return std::max(1, static_cast<int>(std::lround(logical * scale))); }
 
 }  // namespace
@@ -32,7 +28,6 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     HeadlessSession& gl = **session;
     auto app = InspectorApp::create(options, nullptr);
     if (!app) return app.error();
-    widgets::Context& ctx = (*app)->context();
     InspectorUi& ui = (*app)->ui();
 
     float width = options.width, height = options.height, scale = options.scale;
@@ -40,7 +35,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     const widgets::EventSink sink = [&](const ui::Event& e) {
         if (auto* r = std::get_if<ui::Resize>(&e)) width = r->width, height = r->height;
         if (auto* s = std::get_if<ui::ContentScale>(&e)) scale = s->scale;
-        ctx.handle(e);
+        (*app)->handle(e);
     };
 
     RunSummary summary;
@@ -51,9 +46,6 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     for (std::uint64_t f = 0; f < frames; ++f) {
         shots.clear();
         if (auto ok = player.play(f, sink, shots); !ok) return ok.error();
-        gl.cache.begin_frame();
-        auto changed = ctx.frame(list, gl.cache);
-        if (!changed) return changed.error();
         const int w = pixels(width, scale), h = pixels(height, scale);
         const bool resized = !target || target->width() != w || target->height() != h;
         if (resized) {
@@ -62,13 +54,14 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
             if (!t) return t.error();
             target.emplace(std::move(t).value());
         }
-        if (*changed || resized) {
-            target->bind();
-            target->clear(clear_color);
-            if (auto ok = gl.renderer.render(list, gl.glyphs, {w, h}, &(*app)->images()); !ok) return ok.error();
+        target->bind();
+        auto drawn = (*app)->frame(list, gl.cache, gl.glyphs, gl.renderer, w, h, resized);
+        if (!drawn) return drawn.error();
+        if (drawn->drawn) {
             ++summary.frames_drawn;
             summary.last_drawn = gl.renderer.last_frame();
         }
+        summary.scene_frames_drawn += drawn->scene_drawn;
         ++summary.frames;
         for (const std::string& path : shots) {
             if (auto ok = write_png(path, {w, h, target->read_rgba()}); !ok) return ok.error();
@@ -87,7 +80,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     if (!options.dump_layout.empty()) {
         std::ofstream out(options.dump_layout);
         out << "viewport " << width << ' ' << height << " scale " << scale << '\n';
-        ui.targets().dump(out, ctx.input().focused());
+        ui.targets().dump(out, (*app)->context().input().focused());
         out.close();
         if (!out) return make_error(ErrorCode::file_unwritable, "cannot write the layout to '" + options.dump_layout + "'");
     }

@@ -14,6 +14,7 @@ namespace lucid::inspector {
 struct RunSummary {
     std::uint64_t frames = 0;        // frames run (layout + paint asked)
     std::uint64_t frames_drawn = 0;  // frames in which something changed and was rendered
+    std::uint64_t scene_frames_drawn = 0;  // of those, the frames that drew the 3D scene again
     FrameStats last_drawn{};         // the renderer's stats of the last drawn frame
     int width_px = 0, height_px = 0;
 };

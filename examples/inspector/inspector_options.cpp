@@ -8,8 +8,9 @@
 namespace lucid::inspector {
 
 const char* const inspector_usage =
-    "usage: lucid-inspector [--headless] [--frames N] [--screenshot FILE.png] [--script FILE]\n"
-    "                       [--theme light|dark|overlay] [--size WxH] [--scale S] [--dump-layout FILE]\n"
+    "usage: lucid-inspector [FILE.gltf|FILE.glb] [--open FILE] [--headless] [--frames N] [--screenshot FILE.png]\n"
+    "                       [--script FILE] [--theme light|dark] [--size WxH] [--scale S] [--dump-layout FILE]\n"
+    "  Opens FILE (default: the project's harbour scene) to inspect and edit.\n"
     "  In a window when a display exists (it sleeps until input arrives and prints the\n"
     "  frames it drew on exit); --headless renders offscreen, frame by frame, and writes\n"
     "  --screenshot at the end. --script feeds scripted input (docs/SCRIPT_FORMAT.md);\n"
@@ -54,12 +55,20 @@ Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>&
             o.help = true;
             continue;
         }
-        const bool takes_value = a == "--frames" || a == "--screenshot" || a == "--script" || a == "--theme" ||
+        if (!a.starts_with("-")) {
+            if (!o.file.empty()) return bad("one file at a time: '" + o.file + "' and '" + a + "'");
+            o.file = a;
+            continue;
+        }
+        const bool takes_value = a == "--open" || a == "--frames" || a == "--screenshot" || a == "--script" || a == "--theme" ||
                                  a == "--size" || a == "--scale" || a == "--dump-layout";
         if (!takes_value) return bad("unknown option '" + a + "' (--help lists them)");
         if (i + 1 >= args.size()) return bad(a + " needs a value");
         const std::string& v = args[++i];
-        if (a == "--frames") {
+        if (a == "--open") {
+            if (v.empty()) return bad("--open needs a file name");
+            o.file = v;
+        } else if (a == "--frames") {
             std::uint64_t n = 0;
             const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
             if (r.ec != std::errc{} || r.ptr != v.data() + v.size() || n == 0 || n > max_frames) {

@@ -12,6 +12,7 @@ namespace lucid::inspector {
 enum class ThemeName : std::uint8_t { light, dark, overlay };
 
 struct InspectorOptions {
+    std::string file;              // the glTF file to open ("": the project's harbour)
     bool headless = false;
     std::uint64_t frames = 0;      // headless: at least this many frames (default 1); window: exit after N
     std::string screenshot;        // PNG of the last frame

@@ -1,29 +1,30 @@
 // [SECTION] markers: Parts, frame (menu bar, body, status bar), scene tree,
-// properties, log, code, stats window, themes.
+// properties, edits, log, stats window, file dialog, themes.
 #include "examples/inspector/inspector_ui.hpp"
 
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "examples/inspector/inspector_app.hpp"
+#include "examples/scene_host/node_walk.hpp"
 #include <lucid/widgets/button.hpp>
-#include <lucid/widgets/checkbox.hpp>
 #include <lucid/widgets/collapsing_section.hpp>
-#include <lucid/widgets/combo_box.hpp>
 #include <lucid/widgets/image_view.hpp>
 #include <lucid/widgets/label.hpp>
 #include <lucid/widgets/list_view.hpp>
 #include <lucid/widgets/menu_bar.hpp>
 #include <lucid/widgets/panel.hpp>
-#include <lucid/widgets/progress_bar.hpp>
-#include <lucid/widgets/radio_group.hpp>
 #include <lucid/widgets/scroll_area.hpp>
 #include <lucid/widgets/separator.hpp>
 #include <lucid/widgets/slider.hpp>
 #include <lucid/widgets/tabs.hpp>
-#include <lucid/widgets/text_area.hpp>
 #include <lucid/widgets/text_field.hpp>
 #include <lucid/widgets/toggle.hpp>
-#include <lucid/widgets/tooltip.hpp>
 #include <lucid/widgets/tree_view.hpp>
 #include <lucid/widgets/window.hpp>
 
@@ -34,73 +35,115 @@ using namespace lucid::widgets;
 namespace {
 
 constexpr float icon_size = 16;        // logical units
-constexpr float scene_panel_width = 250;
-constexpr float label_column = 118;    // the property names left of their controls
-constexpr float control_width = 230;   // sliders, fields, the combo box
-// The overlay theme's painted scene, stretched over the window: made at the
-// default window size, where it is drawn 1:1.
-constexpr int backdrop_width = 1280, backdrop_height = 800;
-constexpr std::size_t named_rows = 40; // list rows a script can click by name ("log.row.3")
-constexpr std::uint8_t stats_window_alpha = 215;  // translucent in every theme
+constexpr float scene_panel_width = 260;
+constexpr float side_panel_width = 380;
+constexpr float label_column = 92;     // the property names left of their controls
+constexpr float field_width = 96;      // a number's text field
+constexpr float slider_length = 150;
+constexpr float thumbnail_size = 64;   // logical units; the atlas copy is at most 128 px
+constexpr std::size_t named_rows = 40; // list rows a script can click by name ("scene.row.3")
+constexpr std::size_t expand_all_below = 5000;  // larger files open with their roots expanded only
+constexpr std::uint8_t stats_window_alpha = 215;
+constexpr double pi = 3.14159265358979323846;
 
-const char* const layer_names[] = {"Default", "Environment", "Characters", "Effects", "Interface"};
-
-// The defaults Reset restores.
-constexpr double default_position[3] = {2.5, 0.75, -4.2};
-constexpr double default_rotation = 45, default_opacity = 0.85, default_bake = 0.62;
-
-const char* kind_name(SceneKind kind) {
+// The tree's kind marks, in front of each name (the rows show text).
+const char* kind_mark(NodeKind kind) {
     switch (kind) {
-        case SceneKind::group: return "Group";
-        case SceneKind::mesh: return "Mesh";
-        case SceneKind::light: return "Light";
-        case SceneKind::camera: return "Camera";
+        case NodeKind::mesh: return "\u25A3 ";    // a filled square in a square
+        case NodeKind::camera: return "\u25C9 ";  // a fisheye
+        case NodeKind::empty: break;
     }
-    return "Group";
+    return "\u25CB ";  // a circle
 }
+const char* kind_name(NodeKind kind) {
+    switch (kind) {
+        case NodeKind::mesh: return "Mesh";
+        case NodeKind::camera: return "Camera";
+        case NodeKind::empty: break;
+    }
+    return "Empty";
+}
+int icon_of(NodeKind kind) { return kind == NodeKind::mesh ? 1 : kind == NodeKind::camera ? 3 : 0; }
+
+std::optional<double> to_double(std::string_view s) {
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec != std::errc{} || r.ptr != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", std::abs(v) < 5e-7 ? 0.0 : v);
+    return buf;
+}
+
+std::string count(std::size_t n) {
+    std::string s = std::to_string(n);
+    for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+    return s;
+}
+
+// Euler angles (degrees, X then Y then Z) <-> the file's quaternion.
+glm::dvec3 euler_degrees(const glm::dquat& q) { return glm::degrees(glm::eulerAngles(q)); }
+glm::dquat from_euler_degrees(const glm::dvec3& d) { return glm::dquat(glm::radians(d)); }
 
 }  // namespace
 
 // [SECTION] Parts -------------------------------------------------------------
 
-struct InspectorUi::Parts {
-    MenuBar* menu = nullptr;
-    ui::NodeId status_bar;
-    Label* status = nullptr;
-    // Scene
-    TreeView* scene = nullptr;
-    std::vector<SceneItem> items;
-    std::vector<TreeView::ItemId> item_ids;
-    // Properties
-    Tabs* tabs = nullptr;
-    ImageView* kind_icon = nullptr;
-    Label* kind_label = nullptr;
-    TextField* name = nullptr;
-    TextField* tag = nullptr;
-    Checkbox* visible = nullptr;
-    Checkbox* shadows = nullptr;
-    Toggle* baked = nullptr;
-    RadioGroup* mobility = nullptr;
-    ComboBox* layer = nullptr;
-    Slider* position[3] = {};
-    Slider* rotation = nullptr;
-    Slider* opacity = nullptr;
-    Slider* lod = nullptr;
-    ProgressBar* bake = nullptr;
-    // Log, code, stats
-    ListView* log = nullptr;
-    TextArea* code = nullptr;
-    Window* stats = nullptr;
+// A number edited with a field and a slider side by side.
+struct NumberRow {
+    TextField* field = nullptr;
+    Slider* slider = nullptr;
 };
 
-InspectorUi::InspectorUi(widgets::Context& ctx, ImageAtlas& images)
-    : ctx_(ctx), images_(images), targets_(ctx.tree()), parts_(std::make_unique<Parts>()) {}
+struct InspectorUi::Parts {
+    MenuBar* menu = nullptr;
+    ui::NodeId status_bar, body;
+    Label* status = nullptr;
+    Label* document = nullptr;
+    // Scene
+    TreeView* scene = nullptr;
+    std::vector<TreeView::ItemId> item_of_node;
+    std::vector<int> node_of_item;
+    ViewportPanel* viewport = nullptr;
+    // Properties
+    Tabs* tabs = nullptr;
+    ui::NodeId props_content;
+    ImageView* kind_icon = nullptr;
+    Label* kind_label = nullptr;
+    Label* index_label = nullptr;
+    TextField* name = nullptr;
+    NumberRow translation[3], rotation[3], scale[3], color[4];
+    Label* mesh = nullptr;
+    Label* mesh_counts = nullptr;
+    Label* material = nullptr;
+    ImageView* thumbnail = nullptr;
+    std::vector<ImageEntry> thumbnails;  // per file image, made when first shown
+    // Log, stats, file dialog
+    ListView* log = nullptr;
+    std::vector<std::string> log_lines;
+    Window* stats = nullptr;
+    Toggle* wireframe = nullptr;
+    Label* figures[4] = {};
+    Window* dialog = nullptr;
+    TextField* path = nullptr;
+    ListView* completions = nullptr;
+    std::vector<std::string> completion_list;
+    bool dialog_saves = false;
+};
+
+InspectorUi::InspectorUi(widgets::Context& ctx, ImageAtlas& images, ViewportInput& viewport)
+    : ctx_(ctx), images_(images), viewport_(viewport), targets_(ctx.tree()), parts_(std::make_unique<Parts>()) {}
 
 InspectorUi::~InspectorUi() = default;
 
 Result<std::unique_ptr<InspectorUi>> InspectorUi::create(widgets::Context& ctx, ImageAtlas& images, ThemeName theme,
-                                                         float viewport_width) {
-    auto ui = std::unique_ptr<InspectorUi>(new InspectorUi(ctx, images));
+                                                         float viewport_width, ViewportInput& viewport) {
+    auto ui = std::unique_ptr<InspectorUi>(new InspectorUi(ctx, images, viewport));
     ui->viewport_width_ = viewport_width;
     if (auto ok = ui->build(theme); !ok) return ok.error();
     return ui;
@@ -112,6 +155,10 @@ ui::NodeId InspectorUi::add_box(ui::NodeId parent) {
     (void)ctx_.tree().append_child(parent, *node);
     return *node;
 }
+
+ui::NodeId InspectorUi::viewport_node() const { return parts_->viewport->node(); }
+
+bool InspectorUi::wireframe() const { return parts_->wireframe->on(); }
 
 // [SECTION] frame: menu bar, body, status bar -----------------------------------
 
@@ -131,44 +178,43 @@ Status InspectorUi::build(ThemeName theme) {
 
     build_menu(root);
 
-    const ui::NodeId body = add_box(root);
-    (void)t.set_grow(body, 1);
-    (void)t.set_gap(body, th.gap);
-    (void)t.set_padding(body, ui::Edges::all(th.gap));
-    (void)t.set_cross_align(body, ui::CrossAlign::stretch);
-    build_scene(body);
+    p.body = add_box(root);
+    (void)t.set_grow(p.body, 1);
+    (void)t.set_gap(p.body, th.gap);
+    (void)t.set_padding(p.body, ui::Edges::all(th.gap));
+    (void)t.set_cross_align(p.body, ui::CrossAlign::stretch);
+    build_scene(p.body);
 
-    // The tabs sit on a panel too, so that over the overlay theme's scene
-    // they have the same translucent ground as the scene tree.
-    auto& centre = ctx_.make<Panel>(body);
-    (void)t.set_grow(centre.node(), 1);
-    (void)t.set_cross_align(centre.node(), ui::CrossAlign::stretch);
-    p.tabs = &ctx_.make<Tabs>(centre.content());
+    // The viewport: a transparent box the scene is drawn into.
+    p.viewport = &ctx_.make<ViewportPanel>(p.body, viewport_);
+    (void)t.set_grow(p.viewport->node(), 1);
+    p.viewport->on_frame_selected = [this] {
+        if (on_frame_selected) on_frame_selected();
+    };
+    targets_.add("viewport", p.viewport->node());
+
+    auto& side = ctx_.make<Panel>(p.body);
+    (void)t.set_width(side.node(), ui::Size::px(side_panel_width));
+    (void)t.set_cross_align(side.node(), ui::CrossAlign::stretch);
+    p.tabs = &ctx_.make<Tabs>(side.content());
     (void)t.set_grow(p.tabs->node(), 1);
     build_properties(p.tabs->add_tab("Properties"));
     build_log(p.tabs->add_tab("Log"));
-    build_code(p.tabs->add_tab("Code"));
     (void)p.tabs->select(0);
-    const char* const tab_names[] = {"tabs.properties", "tabs.log", "tabs.code"};
-    for (std::size_t i = 0; i < 3; ++i) targets_.add(tab_names[i], p.tabs->tab_node(i));
+    targets_.add("tabs.properties", p.tabs->tab_node(0));
+    targets_.add("tabs.log", p.tabs->tab_node(1));
 
     p.status_bar = add_box(root);
     (void)t.set_padding(p.status_bar, {th.padding * 2, th.padding * 0.75f, th.padding * 2, th.padding * 0.75f});
     (void)t.set_gap(p.status_bar, th.gap * 3);
+    p.document = &ctx_.make<Label>(p.status_bar, "No file", ui::FontRoleName::small, ui::ColorRole::text);
     p.status = &ctx_.make<Label>(p.status_bar, "Ready", ui::FontRoleName::small, ui::ColorRole::text_muted);
-    ctx_.make<Label>(p.status_bar, std::to_string(sample_log_lines) + " log lines", ui::FontRoleName::small,
-                     ui::ColorRole::text_muted);
-    ctx_.make<Label>(p.status_bar, "One draw call per frame; nothing is drawn while nothing changes",
-                     ui::FontRoleName::small, ui::ColorRole::text_muted);
     targets_.add("status", p.status_bar);
     targets_.add("status.text", p.status->node());
+    targets_.add("status.document", p.document->node());
 
     build_stats_window(root);
-
-    // The first scene item is what the properties show.
-    (void)p.scene->select(p.item_ids[6]);
-    (void)p.scene->list().set_scroll(0);  // the selection is on the first screen: show the tree from its top
-    show_item(6);
+    build_file_dialog(root);
     set_theme(theme);
     return Ok{};
 }
@@ -178,34 +224,40 @@ void InspectorUi::build_menu(ui::NodeId root) {
     p.menu = &ctx_.make<MenuBar>(root);
     const std::size_t file = p.menu->add_menu("File");
     // The labels are bound as shortcuts too (MenuBar::add_item).
-    (void)p.menu->add_item(file, "Reset properties", "Ctrl+R", [this] { reset_properties(); });
+    (void)p.menu->add_item(file, "Open...", "Ctrl+O", [this] { open_file_dialog(false); });
+    (void)p.menu->add_item(file, "Save As...", "Ctrl+Shift+S", [this] { open_file_dialog(true); });
     (void)p.menu->add_separator(file);
     (void)p.menu->add_item(file, "Quit", "Ctrl+Q", [this] { quit_ = true; });
     const std::size_t edit = p.menu->add_menu("Edit");
-    (void)p.menu->add_item(edit, "Copy selected log line", "", [this] {
-        if (const auto row = parts_->log->selected()) ctx_.platform().set_clipboard_text(log_line(*row));
+    (void)p.menu->add_item(edit, "Undo", "Ctrl+Z", [this] { undo(false); });
+    (void)p.menu->add_item(edit, "Redo", "Ctrl+Shift+Z", [this] { undo(true); });
+    (void)p.menu->add_separator(edit);
+    (void)p.menu->add_item(edit, "Frame selected", "F", [this] {
+        if (on_frame_selected) on_frame_selected();
     });
-    (void)p.menu->add_item(edit, "Expand scene", "", [this] { expand_scene(true); });
-    (void)p.menu->add_item(edit, "Collapse scene", "", [this] { expand_scene(false); });
+    // Ctrl+Y redoes too, without a second menu entry.
+    (void)ctx_.input().add_shortcut(ui::Key::y, ui::mod_control, [this] { undo(true); });
     const std::size_t view = p.menu->add_menu("View");
     (void)p.menu->add_item(view, "Light theme", "", [this] { set_theme(ThemeName::light); });
     (void)p.menu->add_item(view, "Dark theme", "", [this] { set_theme(ThemeName::dark); });
-    (void)p.menu->add_item(view, "Overlay theme", "", [this] { set_theme(ThemeName::overlay); });
     (void)p.menu->add_separator(view);
     (void)p.menu->add_item(view, "Show stats window", "", [this] { parts_->stats->show(); });
     const std::size_t help = p.menu->add_menu("Help");
     (void)p.menu->add_item(help, "About Lucid", "", [this] {
-        parts_->status->set_text("Lucid: a retained UI toolkit for OpenGL 4.5 with subpixel text");
+        set_status("Lucid: a retained UI toolkit for OpenGL 4.5 with subpixel text");
     });
 
     const char* const menus[] = {"menu.file", "menu.edit", "menu.view", "menu.help"};
     for (std::size_t m = 0; m < 4; ++m) targets_.add(menus[m], p.menu->title_node(m));
-    targets_.add("menu.file.reset", p.menu->item_node(file, 0));
-    targets_.add("menu.file.quit", p.menu->item_node(file, 2));
+    targets_.add("menu.file.open", p.menu->item_node(file, 0));
+    targets_.add("menu.file.save_as", p.menu->item_node(file, 1));
+    targets_.add("menu.file.quit", p.menu->item_node(file, 3));
+    targets_.add("menu.edit.undo", p.menu->item_node(edit, 0));
+    targets_.add("menu.edit.redo", p.menu->item_node(edit, 1));
+    targets_.add("menu.edit.frame", p.menu->item_node(edit, 3));
     targets_.add("menu.view.light", p.menu->item_node(view, 0));
     targets_.add("menu.view.dark", p.menu->item_node(view, 1));
-    targets_.add("menu.view.overlay", p.menu->item_node(view, 2));
-    targets_.add("menu.view.stats", p.menu->item_node(view, 4));
+    targets_.add("menu.view.stats", p.menu->item_node(view, 3));
     targets_.add("menu.view.popup", p.menu->popup_node(view));
 }
 
@@ -220,22 +272,8 @@ void InspectorUi::build_scene(ui::NodeId body) {
     ctx_.make<Label>(panel.content(), "Scene", ui::FontRoleName::heading);
     p.scene = &ctx_.make<TreeView>(panel.content());
     (void)t.set_grow(p.scene->node(), 1);
-
-    p.items = sample_scene();
-    std::vector<TreeView::ItemId> parents;  // by depth
-    for (const SceneItem& item : p.items) {
-        parents.resize(static_cast<std::size_t>(item.depth));
-        const TreeView::ItemId parent = parents.empty() ? TreeView::no_item : parents.back();
-        auto id = p.scene->add_item(parent, item.name);
-        p.item_ids.push_back(id ? *id : TreeView::no_item);
-        parents.push_back(p.item_ids.back());
-    }
-    expand_scene(true);
     p.scene->on_select = [this](TreeView::ItemId id) {
-        const Parts& q = *parts_;
-        for (std::size_t i = 0; i < q.item_ids.size(); ++i) {
-            if (q.item_ids[i] == id) show_item(i);
-        }
+        if (id < parts_->node_of_item.size()) select_node(parts_->node_of_item[id]);
     };
     targets_.add("scene", p.scene->node());
     ListView& list = p.scene->list();
@@ -244,22 +282,64 @@ void InspectorUi::build_scene(ui::NodeId body) {
     }
 }
 
-void InspectorUi::expand_scene(bool expanded) {
+void InspectorUi::show_document(GltfDocument* doc) {
     Parts& p = *parts_;
-    for (std::size_t i = 0; i < p.items.size(); ++i) {
-        // Top-level groups stay open: collapsing shows the first level.
-        const bool has_children = i + 1 < p.items.size() && p.items[i + 1].depth > p.items[i].depth;
-        if (has_children) (void)p.scene->set_expanded(p.item_ids[i], expanded || p.items[i].depth == 0);
+    doc_ = doc;
+    selected_ = -1;
+    p.scene->clear();
+    p.item_of_node.clear();
+    p.node_of_item.clear();
+    p.thumbnails.clear();
+    if (!doc_) {
+        refresh_properties();
+        return;
     }
+    const std::size_t n = doc_->node_count();
+    p.item_of_node.assign(n, TreeView::no_item);
+    p.node_of_item.reserve(n);
+    // Parents before children (the tree's items are added collapsed: linear).
+    std::vector<std::pair<int, TreeView::ItemId>> stack;
+    for (auto it = doc_->roots().rbegin(); it != doc_->roots().rend(); ++it) stack.push_back({*it, TreeView::no_item});
+    std::vector<TreeView::ItemId> order;
+    while (!stack.empty()) {
+        const auto [node, parent] = stack.back();
+        stack.pop_back();
+        if (node < 0 || static_cast<std::size_t>(node) >= n || p.item_of_node[static_cast<std::size_t>(node)] != TreeView::no_item)
+            continue;
+        auto id = p.scene->add_item(parent, kind_mark(doc_->kind_of(node)) + doc_->display_name(node));
+        if (!id) continue;
+        p.item_of_node[static_cast<std::size_t>(node)] = *id;
+        p.node_of_item.push_back(node);
+        order.push_back(*id);
+        const auto& children = doc_->children_of(node);
+        for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, *id});
+    }
+    // Expanded children first, while their ancestors are still collapsed:
+    // each expansion then re-lists only the few visible rows.
+    const bool all = n <= expand_all_below;
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+        if (all || p.scene->parent_of(*it) == TreeView::no_item) (void)p.scene->set_expanded(*it, true);
+    }
+    (void)p.scene->list().set_scroll(0);
+    std::string counts = count(n) + " nodes, " + count(doc_->model().meshes.size()) + " meshes, " +
+                         count(doc_->model().materials.size()) + " materials";
+    log("Opened " + doc_->path() + ": " + counts);
+    for (const std::string& w : doc_->warnings()) log("Warning: " + w);
+    set_status("Opened " + std::filesystem::path(doc_->path()).filename().string() + " (" + counts + ")");
+    refresh_properties();
 }
 
-void InspectorUi::show_item(std::size_t index) {
+void InspectorUi::select_node(int node) {
     Parts& p = *parts_;
-    const SceneItem& item = p.items[index];
-    (void)p.kind_icon->set_image(icons_.by_kind[static_cast<int>(item.kind)]);
-    p.kind_label->set_text(kind_name(item.kind));
-    (void)p.name->set_text(item.name);
-    p.status->set_text("Selected: " + item.name);
+    if (!doc_ || node < 0 || static_cast<std::size_t>(node) >= doc_->node_count()) node = -1;
+    if (doc_) doc_->seal();
+    selected_ = node;
+    if (node >= 0 && p.item_of_node[static_cast<std::size_t>(node)] != TreeView::no_item &&
+        p.scene->selected() != p.item_of_node[static_cast<std::size_t>(node)])
+        (void)p.scene->select(p.item_of_node[static_cast<std::size_t>(node)]);
+    viewport_.changed = true;  // the highlight moves
+    refresh_properties();
+    if (node >= 0) set_status("Selected: " + scene::node_label(doc_->model(), node));
 }
 
 // [SECTION] properties --------------------------------------------------------
@@ -271,11 +351,11 @@ void InspectorUi::build_properties(ui::NodeId page) {
     auto& scroll = ctx_.make<ScrollArea>(page, ScrollAxes::vertical);
     (void)t.set_grow(scroll.node(), 1);
     const ui::NodeId content = scroll.content();
+    p.props_content = content;
     (void)t.set_gap(content, th.gap);
     (void)t.set_padding(content, {0, 0, th.padding * 2, th.padding});
     targets_.add("props", scroll.node());
 
-    // A row: the property's name in a fixed column, then its control(s).
     auto field = [&](ui::NodeId parent, std::string_view name) {
         const ui::NodeId row = add_box(parent);
         (void)t.set_gap(row, th.gap);
@@ -284,134 +364,255 @@ void InspectorUi::build_properties(ui::NodeId page) {
         (void)t.set_width(label.node(), ui::Size::px(label_column));
         return row;
     };
-    auto tip = [&](ui::NodeId target, std::string_view text, const char* name) {
-        auto& tooltip = ctx_.make<Tooltip>(text);
-        (void)tooltip.attach(target);
-        targets_.add(name, tooltip.node());
-    };
-    auto slider = [&](ui::NodeId parent, std::string_view name, const std::string& target, double min, double max,
-                      double step, double value, int decimals) {
-        auto& s = ctx_.make<Slider>(field(parent, name));
-        (void)s.set_range(min, max);
-        (void)s.set_step(step);
-        (void)s.set_value(value);
-        (void)s.set_length(control_width);
-        (void)s.set_value_label(true, decimals);
-        targets_.add(target, s.node());
-        targets_.add(target + ".track", s.track_node());
-        targets_.add(target + ".thumb", s.thumb_node());
-        return &s;
+    auto number_row = [&](ui::NodeId parent, std::string_view name, const std::string& target,
+                          std::function<void(int, double)> apply, int component) {
+        const ui::NodeId row = field(parent, name);
+        NumberRow r;
+        r.field = &ctx_.make<TextField>(row);
+        (void)r.field->set_width(ui::Size::px(field_width));
+        r.slider = &ctx_.make<Slider>(row);
+        (void)r.slider->set_length(slider_length);
+        r.field->on_submit = [this, apply, component](std::string_view text) {
+            if (refreshing_) return;
+            if (const auto v = to_double(text)) apply(component, *v);
+            else set_status("Not a number: '" + std::string(text) + "'");
+        };
+        r.slider->on_change = [this, apply, component](double v) {
+            if (!refreshing_) apply(component, v);
+        };
+        targets_.add(target, r.field->node());
+        targets_.add(target + ".slider", r.slider->node());
+        targets_.add(target + ".track", r.slider->track_node());
+        targets_.add(target + ".thumb", r.slider->thumb_node());
+        return r;
     };
 
-    // Object
-    auto& object = ctx_.make<CollapsingSection>(content, "Object");
-    targets_.add("props.section.object", object.header());
+    // Node
+    auto& object = ctx_.make<CollapsingSection>(content, "Node");
     const ui::NodeId o = object.body();
     {
         const ui::NodeId row = field(o, "Kind");
         p.kind_icon = &ctx_.make<ImageView>(row, icons_.by_kind[0]);
         (void)p.kind_icon->set_size(icon_size, icon_size);
-        p.kind_label = &ctx_.make<Label>(row, "Group");
-        targets_.add("props.kind_icon", p.kind_icon->node());
-        tip(p.kind_icon->node(), "The kind of object: group, mesh, light or camera", "props.kind_icon.tooltip");
+        p.kind_label = &ctx_.make<Label>(row, "-");
+        p.index_label = &ctx_.make<Label>(row, "", ui::FontRoleName::small, ui::ColorRole::text_muted);
+        targets_.add("props.kind", p.kind_label->node());
+        targets_.add("props.index", p.index_label->node());
     }
     p.name = &ctx_.make<TextField>(field(o, "Name"));
-    (void)p.name->set_width(ui::Size::px(control_width));
-    p.name->set_validator([](std::string_view proposed) -> Status {
-        if (proposed.empty()) return make_error(ErrorCode::invalid_argument, "a name cannot be empty");
-        if (proposed.find('/') != std::string_view::npos) {
-            return make_error(ErrorCode::invalid_argument, "a name cannot contain '/' (it separates paths)");
-        }
-        return Ok{};
-    });
-    p.name->on_reject = [this](const Error& why) { parts_->status->set_text("Name refused: " + why.message); };
-    p.name->on_change = [this](std::string_view text) { parts_->status->set_text("Renamed to " + std::string(text)); };
+    (void)p.name->set_width(ui::Size::px(field_width + slider_length + th.gap));
+    p.name->on_submit = [this](std::string_view text) {
+        if (!refreshing_ && doc_ && selected_ >= 0) edited(doc_->set_name(selected_, std::string(text)));
+    };
     targets_.add("props.name", p.name->node());
-    tip(p.name->node(), "Names must be unique within their group", "props.name.tooltip");
-    p.tag = &ctx_.make<TextField>(field(o, "Tag"), "", "Add a tag...");
-    (void)p.tag->set_width(ui::Size::px(control_width));
-    targets_.add("props.tag", p.tag->node());
-    p.visible = &ctx_.make<Checkbox>(field(o, "Visibility"), "Visible", true);
-    targets_.add("props.visible", p.visible->node());
-    targets_.add("props.visible.box", p.visible->box_node());
-    p.shadows = &ctx_.make<Checkbox>(field(o, "Shadows"), "Cast shadows");
-    targets_.add("props.shadows", p.shadows->node());
-    targets_.add("props.shadows.box", p.shadows->box_node());
-    p.baked = &ctx_.make<Toggle>(field(o, "Lightmaps"), "Baked");
-    targets_.add("props.baked", p.baked->node());
-    targets_.add("props.baked.track", p.baked->track_node());
-    p.mobility = &ctx_.make<RadioGroup>(field(o, "Mobility"), std::vector<std::string>{"Static", "Stationary", "Movable"});
-    p.mobility->set_direction(ui::Direction::row);
-    (void)p.mobility->set_selected(2);
-    for (std::size_t i = 0; i < p.mobility->option_count(); ++i) {
-        targets_.add("props.mobility." + std::to_string(i), p.mobility->option(i).node());
-        targets_.add("props.mobility." + std::to_string(i) + ".ring", p.mobility->option(i).ring_node());
-    }
-    p.layer = &ctx_.make<ComboBox>(field(o, "Layer"), std::vector<std::string>(std::begin(layer_names), std::end(layer_names)));
-    (void)t.set_width(p.layer->node(), ui::Size::px(control_width));
-    (void)p.layer->select(0);
-    targets_.add("props.layer", p.layer->node());
-    targets_.add("props.layer.text", p.layer->text_node());
-    targets_.add("props.layer.popup", p.layer->popup_node());
-    ListView& layer_list = p.layer->list();
-    for (std::size_t k = 0; k < std::size(layer_names); ++k) {
-        targets_.add("props.layer.item." + std::to_string(k),
-                     [&layer_list, k] { return k < layer_list.slot_count() ? layer_list.slot_node(k) : ui::NodeId{}; });
-    }
-
-    ctx_.make<Separator>(content);
 
     // Transform
     auto& transform = ctx_.make<CollapsingSection>(content, "Transform");
-    targets_.add("props.section.transform", transform.header());
-    const char* const axes[] = {"Position X", "Position Y", "Position Z"};
-    for (int i = 0; i < 3; ++i) {
-        p.position[i] = slider(transform.body(), axes[i], "props.position_" + std::string(1, char('x' + i)), -10, 10, 0,
-                               default_position[i], 2);
-    }
-    p.rotation = slider(transform.body(), "Rotation", "props.rotation", 0, 359, 1, default_rotation, 0);
-
-    ctx_.make<Separator>(content);
-
-    // Rendering
-    auto& rendering = ctx_.make<CollapsingSection>(content, "Rendering");
-    targets_.add("props.section.rendering", rendering.header());
-    const ui::NodeId r = rendering.body();
-    p.opacity = slider(r, "Opacity", "props.opacity", 0, 1, 0, default_opacity, 2);
-    p.lod = slider(r, "LOD bias", "props.lod", -2, 2, 1, 0, 0);
-    p.bake = &ctx_.make<ProgressBar>(field(r, "Lightmap"), default_bake);
-    p.bake->set_label(true);
-    (void)p.bake->set_length(control_width);
-    targets_.add("props.bake", p.bake->node());
-    targets_.add("props.bake.fill", p.bake->fill_node());
-    const ui::NodeId buttons = field(r, "");
-    auto& bake = ctx_.make<Button>(buttons, "Bake lighting", true);
-    auto& reset = ctx_.make<Button>(buttons, "Reset");
-    bake.on_click = [this] {
-        (void)parts_->bake->set_value(1.0);
-        parts_->status->set_text("Lightmaps baked");
+    const ui::NodeId tb = transform.body();
+    const char* const axes[] = {"x", "y", "z"};
+    const char* const axis_names[] = {"X", "Y", "Z"};
+    auto set_translation = [this](int c, double v) {
+        if (!doc_ || selected_ < 0) return;
+        glm::dvec3 moved = doc_->transform_of(selected_).translation;
+        moved[c] = v;
+        edited(doc_->set_translation(selected_, moved));
     };
-    reset.on_click = [this] { reset_properties(); };
-    targets_.add("props.bake_button", bake.node());
-    targets_.add("props.reset_button", reset.node());
-    tip(bake.node(), "Renders the lightmaps of every static object again", "props.bake_button.tooltip");
-    tip(reset.node(), "Restores the values the object was loaded with", "props.reset_button.tooltip");
+    auto set_rotation = [this](int c, double v) {
+        if (!doc_ || selected_ < 0) return;
+        glm::dvec3 e = euler_degrees(doc_->transform_of(selected_).rotation);
+        e[c] = v;
+        edited(doc_->set_rotation(selected_, from_euler_degrees(e)));
+    };
+    auto set_scale = [this](int c, double v) {
+        if (!doc_ || selected_ < 0) return;
+        glm::dvec3 s = doc_->transform_of(selected_).scale;
+        s[c] = v;
+        edited(doc_->set_scale(selected_, s));
+    };
+    for (int i = 0; i < 3; ++i)
+        p.translation[i] = number_row(tb, std::string("Translate ") + axis_names[i],
+                                      std::string("props.translation.") + axes[i], set_translation, i);
+    for (int i = 0; i < 3; ++i)
+        p.rotation[i] = number_row(tb, std::string("Rotate ") + axis_names[i] + " \u00B0",
+                                   std::string("props.rotation.") + axes[i], set_rotation, i);
+    for (int i = 0; i < 3; ++i)
+        p.scale[i] = number_row(tb, std::string("Scale ") + axis_names[i], std::string("props.scale.") + axes[i],
+                                set_scale, i);
+
+    // Mesh and material
+    auto& mesh = ctx_.make<CollapsingSection>(content, "Mesh");
+    p.mesh = &ctx_.make<Label>(mesh.body(), "No mesh");
+    p.mesh_counts = &ctx_.make<Label>(mesh.body(), "", ui::FontRoleName::small, ui::ColorRole::text_muted);
+    targets_.add("props.mesh", p.mesh->node());
+    targets_.add("props.mesh_counts", p.mesh_counts->node());
+    auto& material = ctx_.make<CollapsingSection>(content, "Material");
+    const ui::NodeId mb = material.body();
+    p.material = &ctx_.make<Label>(mb, "No material");
+    targets_.add("props.material", p.material->node());
+    auto set_color = [this](int c, double v) {
+        if (!doc_ || selected_ < 0) return;
+        const auto materials = doc_->materials_of(selected_);
+        if (materials.empty() || materials[0] < 0) return;
+        const auto& f = doc_->model().materials[static_cast<std::size_t>(materials[0])].pbrMetallicRoughness.baseColorFactor;
+        glm::dvec4 rgba(1.0);
+        for (int i = 0; i < 4 && i < static_cast<int>(f.size()); ++i) rgba[i] = f[static_cast<std::size_t>(i)];
+        rgba[c] = v;
+        edited(doc_->set_base_color(materials[0], rgba));
+    };
+    const char* const channels[] = {"r", "g", "b", "a"};
+    const char* const channel_names[] = {"Base red", "Base green", "Base blue", "Base alpha"};
+    for (int i = 0; i < 4; ++i)
+        p.color[i] = number_row(mb, channel_names[i], std::string("props.color.") + channels[i], set_color, i);
+    const ui::NodeId thumb_row = field(mb, "Texture");
+    p.thumbnail = &ctx_.make<ImageView>(thumb_row, icons_.info);
+    (void)p.thumbnail->set_size(thumbnail_size, thumbnail_size);
+    targets_.add("props.thumbnail", p.thumbnail->node());
 }
 
-void InspectorUi::reset_properties() {
+void InspectorUi::refresh_properties() {
     Parts& p = *parts_;
-    for (int i = 0; i < 3; ++i) (void)p.position[i]->set_value(default_position[i]);
-    (void)p.rotation->set_value(default_rotation);
-    (void)p.opacity->set_value(default_opacity);
-    (void)p.lod->set_value(0);
-    (void)p.bake->set_value(default_bake);
-    p.visible->set_checked(true);
-    p.shadows->set_checked(false);
-    p.baked->set_on(false);
-    (void)p.mobility->set_selected(2);
-    (void)p.layer->select(0);
-    (void)p.tag->set_text("");
-    p.status->set_text("Properties reset");
+    refreshing_ = true;
+    const bool has = doc_ && selected_ >= 0;
+    (void)ctx_.tree().set_visible(p.props_content, has);
+    if (!has) {
+        refreshing_ = false;
+        return;
+    }
+    const auto& model = doc_->model();
+    const auto& node = model.nodes[static_cast<std::size_t>(selected_)];
+    const NodeKind kind = doc_->kind_of(selected_);
+    (void)p.kind_icon->set_image(icons_.by_kind[icon_of(kind)]);
+    p.kind_label->set_text(kind_name(kind));
+    p.index_label->set_text("nodes[" + std::to_string(selected_) + "]");
+    (void)p.name->set_text(node.name);
+
+    const NodeTransform tr = doc_->transform_of(selected_);
+    const double radius = std::max(1.0, doc_->scene().bounds.radius());
+    auto show = [](NumberRow& r, double v, double lo, double hi) {
+        (void)r.field->set_text(number(v));
+        (void)r.slider->set_range(std::min(lo, v), std::max(hi, v));
+        (void)r.slider->set_value(v);
+    };
+    for (int i = 0; i < 3; ++i) {
+        const double v = tr.translation[i];
+        show(p.translation[i], v, v - radius, v + radius);
+    }
+    const glm::dvec3 euler = euler_degrees(tr.rotation);
+    for (int i = 0; i < 3; ++i) show(p.rotation[i], euler[i], -180, 180);
+    for (int i = 0; i < 3; ++i) show(p.scale[i], tr.scale[i], 0, std::max(4.0, tr.scale[i] * 2));
+
+    if (node.mesh >= 0 && static_cast<std::size_t>(node.mesh) < model.meshes.size()) {
+        const auto& m = model.meshes[static_cast<std::size_t>(node.mesh)];
+        std::size_t vertices = 0, indices = 0;
+        for (const auto& prim : m.primitives) {
+            if (auto it = prim.attributes.find("POSITION"); it != prim.attributes.end() && it->second >= 0 &&
+                                                            static_cast<std::size_t>(it->second) < model.accessors.size())
+                vertices += model.accessors[static_cast<std::size_t>(it->second)].count;
+            if (prim.indices >= 0 && static_cast<std::size_t>(prim.indices) < model.accessors.size())
+                indices += model.accessors[static_cast<std::size_t>(prim.indices)].count;
+        }
+        p.mesh->set_text("meshes[" + std::to_string(node.mesh) + "]" + (m.name.empty() ? "" : " '" + m.name + "'"));
+        p.mesh_counts->set_text(std::to_string(m.primitives.size()) + " primitive" + (m.primitives.size() == 1 ? "" : "s") +
+                                ", " + count(vertices) + " vertices, " + count(indices) + " indices");
+    } else {
+        p.mesh->set_text("No mesh");
+        p.mesh_counts->set_text("");
+    }
+    const auto materials = doc_->materials_of(selected_);
+    const int mat = materials.empty() ? -1 : materials[0];
+    const bool has_material = mat >= 0 && static_cast<std::size_t>(mat) < model.materials.size();
+    for (auto& r : p.color) {
+        r.field->set_enabled(has_material);
+        r.slider->set_enabled(has_material);
+    }
+    if (has_material) {
+        const auto& m = model.materials[static_cast<std::size_t>(mat)];
+        p.material->set_text("materials[" + std::to_string(mat) + "]" + (m.name.empty() ? "" : " '" + m.name + "'"));
+        const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+        for (int i = 0; i < 4; ++i) show(p.color[i], i < static_cast<int>(f.size()) ? f[static_cast<std::size_t>(i)] : 1.0, 0, 1);
+    } else {
+        p.material->set_text(materials.empty() ? "No material" : "The default material");
+        for (int i = 0; i < 4; ++i) show(p.color[i], 1.0, 0, 1);
+    }
+    show_thumbnail(has_material ? mat : -1);
+    refreshing_ = false;
+}
+
+void InspectorUi::show_thumbnail(int material) {
+    Parts& p = *parts_;
+    const auto& model = doc_->model();
+    int image = -1;
+    if (material >= 0) {
+        const int tex = model.materials[static_cast<std::size_t>(material)].pbrMetallicRoughness.baseColorTexture.index;
+        if (tex >= 0 && static_cast<std::size_t>(tex) < model.textures.size()) image = model.textures[static_cast<std::size_t>(tex)].source;
+    }
+    const bool shown = image >= 0 && static_cast<std::size_t>(image) < model.images.size();
+    if (shown) {
+        p.thumbnails.resize(model.images.size());
+        ImageEntry& entry = p.thumbnails[static_cast<std::size_t>(image)];
+        if (entry.rect.width == 0) {
+            // The description holds the decoded images the scene reaches, by name.
+            for (const auto& img : doc_->scene().images) {
+                if (img.name != model.images[static_cast<std::size_t>(image)].name || img.width < 1) continue;
+                const int side = 128, w = std::min(side, img.width), h = std::min(side, img.height);
+                std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 4);
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) {  // nearest: a thumbnail, not a resampling
+                        const std::size_t s = (static_cast<std::size_t>(y * img.height / h) * img.width + x * img.width / w) * 4;
+                        std::copy_n(&img.rgba[s], 4, &px[(static_cast<std::size_t>(y) * w + x) * 4]);
+                    }
+                if (auto e = images_.insert(w, h, px)) entry = *e;
+                break;
+            }
+        }
+        if (entry.rect.width > 0) {
+            (void)p.thumbnail->set_image(entry);
+            p.thumbnail->set_tint({255, 255, 255, 255});
+            (void)p.thumbnail->set_visible(true);
+            return;
+        }
+    }
+    (void)p.thumbnail->set_visible(false);
+}
+
+// [SECTION] edits ------------------------------------------------------------------
+
+void InspectorUi::edited(Result<Change> change) {
+    if (!change) {
+        set_status("Edit refused: " + change.error().message);
+        return;
+    }
+    if (change->property == Property::name && selected_ >= 0 &&
+        parts_->item_of_node[static_cast<std::size_t>(change->index)] != TreeView::no_item)
+        (void)parts_->scene->set_text(parts_->item_of_node[static_cast<std::size_t>(change->index)],
+                                      kind_mark(doc_->kind_of(change->index)) + doc_->display_name(change->index));
+    if (on_change) on_change(*change);
+    // The other control of the pair follows (a slider dragged updates its field).
+    refresh_properties();
+    parts_->document->set_text(title());
+    set_status("Edited " + change->description);
+}
+
+void InspectorUi::undo(bool redo) {
+    if (!doc_) return;
+    auto change = redo ? doc_->redo() : doc_->undo();
+    if (!change) {
+        set_status(change.error().message);
+        return;
+    }
+    if (change->property == Property::name && parts_->item_of_node[static_cast<std::size_t>(change->index)] != TreeView::no_item)
+        (void)parts_->scene->set_text(parts_->item_of_node[static_cast<std::size_t>(change->index)],
+                                      kind_mark(doc_->kind_of(change->index)) + doc_->display_name(change->index));
+    if (on_change) on_change(*change);
+    refresh_properties();
+    parts_->document->set_text(title());
+    set_status(std::string(redo ? "Redid " : "Undid ") + change->description);
+}
+
+std::string InspectorUi::title() const {
+    if (!doc_) return "Lucid inspector";
+    return std::filesystem::path(doc_->path()).filename().string() + (doc_->modified() ? " (modified)" : "") +
+           " - Lucid inspector";
 }
 
 // [SECTION] log ------------------------------------------------------------------
@@ -419,14 +620,10 @@ void InspectorUi::reset_properties() {
 void InspectorUi::build_log(ui::NodeId page) {
     ui::NodeTree& t = ctx_.tree();
     Parts& p = *parts_;
-    p.log = &ctx_.make<ListView>(page, ListModel{[] { return sample_log_lines; },
-                                                 [](std::size_t i, ListRow& row) { row.text = log_line(i); }});
+    p.log = &ctx_.make<ListView>(page, ListModel{[this] { return parts_->log_lines.size(); },
+                                                 [this](std::size_t i, ListRow& row) { row.text = parts_->log_lines[i]; }});
     (void)t.set_grow(p.log->node(), 1);
     (void)p.log->set_row_height(ctx_.theme().control_height - 4);
-    p.log->refresh();
-    p.log->on_select = [this](std::size_t row) {
-        parts_->status->set_text("Log line " + std::to_string(row + 1) + " of " + std::to_string(sample_log_lines));
-    };
     targets_.add("log", p.log->node());
     ListView& list = *p.log;
     for (std::size_t k = 0; k < named_rows; ++k) {
@@ -434,76 +631,141 @@ void InspectorUi::build_log(ui::NodeId page) {
     }
 }
 
-// [SECTION] code -------------------------------------------------------------------
+void InspectorUi::log(std::string line) {
+    parts_->log_lines.push_back(std::move(line));
+    parts_->log->refresh();
+}
 
-void InspectorUi::build_code(ui::NodeId page) {
-    Parts& p = *parts_;
-    p.code = &ctx_.make<TextArea>(page, sample_code());
-    p.code->set_font(ui::FontRoleName::code);
-    (void)p.code->set_size(ui::Size::percent(100), ui::Size::percent(100));
-    targets_.add("code", p.code->node());
+void InspectorUi::set_status(std::string text) {
+    parts_->status->set_text(text);
+    parts_->document->set_text(title());
+    log(std::move(text));
 }
 
 // [SECTION] stats window -------------------------------------------------------------
 
 void InspectorUi::build_stats_window(ui::NodeId root) {
-    ui::NodeTree& t = ctx_.tree();
     Parts& p = *parts_;
-    const float width = 300, height = 204;
-    // Near the top-right corner of the window as it opens; it stays where it
-    // is put when the window resizes, as floating windows do.
-    const float x = std::max(0.0f, viewport_width_ - width - 24);
-    p.stats = &ctx_.make<Window>(root, "Render stats", x, 96, width, height);
+    const float width = 260, height = 196;
+    // Over the viewport's top-right corner as the window opens.
+    const float x = std::max(0.0f, viewport_width_ - side_panel_width - width - 24);
+    p.stats = &ctx_.make<Window>(root, "Render stats", x, 40, width, height);
     const ui::NodeId c = p.stats->content();
-    ctx_.make<Label>(c, "The whole window is one instance buffer and one draw call; an idle frame draws nothing.",
-                     ui::FontRoleName::small, ui::ColorRole::text_muted);
-    auto& wire = ctx_.make<Toggle>(c, "Wireframe overlay");
-    targets_.add("stats.wireframe", wire.node());
-    const ui::NodeId exposure = add_box(c);
-    (void)t.set_gap(exposure, ctx_.theme().gap);
-    (void)t.set_cross_align(exposure, ui::CrossAlign::center);
-    ctx_.make<Label>(exposure, "Exposure");
-    auto& s = ctx_.make<Slider>(exposure);
-    (void)s.set_range(-3, 3);
-    (void)s.set_value(0.5);
-    (void)s.set_length(140);
-    (void)s.set_value_label(true, 1);
-    targets_.add("stats.exposure", s.node());
-    ctx_.make<Label>(c, "GPU budget", ui::FontRoleName::small, ui::ColorRole::text_muted);
-    auto& budget = ctx_.make<ProgressBar>(c, 0.34);
-    budget.set_label(true);
-    (void)budget.set_length(200);
+    p.wireframe = &ctx_.make<Toggle>(c, "Wireframe overlay");
+    p.wireframe->on_change = [this](bool) { viewport_.changed = true; };
+    targets_.add("stats.wireframe", p.wireframe->node());
+    const char* const names[] = {"stats.instances", "stats.bytes", "stats.scene_calls", "stats.frame_ms"};
+    for (int i = 0; i < 4; ++i) {
+        p.figures[i] = &ctx_.make<Label>(c, "-", ui::FontRoleName::small, ui::ColorRole::text_muted);
+        targets_.add(names[i], p.figures[i]->node());
+    }
     targets_.add("stats", p.stats->node());
     targets_.add("stats.title", p.stats->title_bar());
     targets_.add("stats.close", p.stats->close_button());
-    targets_.add("stats.grip", p.stats->resize_grip());
+}
+
+void InspectorUi::set_figures(const FrameFigures& f) {
+    Parts& p = *parts_;
+    char ms[32];
+    std::snprintf(ms, sizeof ms, "%.2f", f.frame_ms);
+    p.figures[0]->set_text("UI: " + count(f.ui_instances) + " instances, 1 draw call");
+    p.figures[1]->set_text("Uploaded: " + count(f.bytes_uploaded) + " bytes");
+    p.figures[2]->set_text("Scene: " + count(static_cast<std::size_t>(f.scene_draw_calls)) + " draw calls");
+    p.figures[3]->set_text(std::string("Frame: ") + ms + " ms on the CPU");
+}
+
+// [SECTION] file dialog ---------------------------------------------------------------
+
+void InspectorUi::build_file_dialog(ui::NodeId root) {
+    ui::NodeTree& t = ctx_.tree();
+    Parts& p = *parts_;
+    p.dialog = &ctx_.make<Window>(root, "Open", 300, 120, 520, 320);
+    const ui::NodeId c = p.dialog->content();
+    ctx_.make<Label>(c, "A path to a .gltf or .glb file; the list completes folder entries.", ui::FontRoleName::small,
+                     ui::ColorRole::text_muted);
+    p.path = &ctx_.make<TextField>(c);
+    (void)p.path->set_width(ui::Size::percent(100));
+    p.path->on_change = [this](std::string_view text) { complete_path(text); };
+    p.path->on_submit = [this](std::string_view text) {
+        const std::string path(text);
+        if (path.empty()) return;
+        parts_->dialog->close();
+        if (parts_->dialog_saves) {
+            if (on_save_as) on_save_as(path);
+        } else if (on_open) {
+            on_open(path);
+        }
+    };
+    p.completions = &ctx_.make<ListView>(c, ListModel{[this] { return parts_->completion_list.size(); },
+                                                      [this](std::size_t i, ListRow& row) { row.text = parts_->completion_list[i]; }});
+    (void)t.set_grow(p.completions->node(), 1);
+    p.completions->on_click = [this](std::size_t row) {
+        if (row >= parts_->completion_list.size()) return;
+        (void)parts_->path->set_text(parts_->completion_list[row]);
+        complete_path(parts_->completion_list[row]);
+        (void)ctx_.input().focus(parts_->path->node());
+    };
+    targets_.add("dialog", p.dialog->node());
+    targets_.add("dialog.path", p.path->node());
+    targets_.add("dialog.completions", p.completions->node());
+    ListView& list = *p.completions;
+    for (std::size_t k = 0; k < 12; ++k)
+        targets_.add("dialog.row." + std::to_string(k), [&list, k] { return k < list.slot_count() ? list.slot_node(k) : ui::NodeId{}; });
+    p.dialog->close();
+}
+
+void InspectorUi::open_file_dialog(bool save) {
+    Parts& p = *parts_;
+    p.dialog_saves = save;
+    (void)p.dialog->set_title(save ? "Save As (.gltf or .glb)" : "Open");
+    const std::string start = doc_ ? doc_->path() : std::string();
+    (void)p.path->set_text(start);
+    complete_path(start);
+    p.dialog->show();
+    p.dialog->raise();
+    (void)ctx_.input().focus(p.path->node());
+}
+
+// The entries of the typed path's folder that start with its last part;
+// folders end in '/'.
+void InspectorUi::complete_path(std::string_view typed) {
+    Parts& p = *parts_;
+    p.completion_list.clear();
+    const std::string text(typed);
+    const std::size_t slash = text.rfind('/');
+    const std::string folder = slash == std::string::npos ? "." : text.substr(0, slash + 1);
+    const std::string prefix = slash == std::string::npos ? text : text.substr(slash + 1);
+    const std::string shown = slash == std::string::npos ? "" : folder;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0 || (!prefix.starts_with(".") && name.starts_with("."))) continue;
+        std::error_code dir_ec;
+        p.completion_list.push_back(shown + name + (it->is_directory(dir_ec) ? "/" : ""));
+        if (p.completion_list.size() >= 500) break;
+    }
+    std::sort(p.completion_list.begin(), p.completion_list.end());
+    p.completions->refresh();
 }
 
 // [SECTION] themes --------------------------------------------------------------------
 
 void InspectorUi::set_theme(ThemeName theme) {
-    theme_ = theme;
-    ctx_.set_theme(theme_for(theme));
+    theme_ = theme == ThemeName::overlay ? ThemeName::dark : theme;
+    ctx_.set_theme(theme_for(theme_));
     ui::NodeTree& t = ctx_.tree();
     const ui::Theme& th = ctx_.theme();
-    // The root paints the window colour; the overlay theme's is transparent,
-    // so a painted scene stands in for the game frame it would sit over.
-    const ui::NodeId root = ctx_.root();
-    (void)t.set_fill(root, th.color(ui::ColorRole::window));
-    if (theme == ThemeName::overlay && backdrop_.rect.width == 0) {
-        // Made the first time it is needed: 4 MB the other themes never upload.
-        if (auto backdrop = make_backdrop(images_, backdrop_width, backdrop_height)) backdrop_ = *backdrop;
-    }
-    const bool show_backdrop = theme == ThemeName::overlay && backdrop_.rect.width > 0;
-    (void)t.set_image(root, show_backdrop ? &backdrop_ : nullptr);
-    parts_->kind_icon->set_tint(th.color(ui::ColorRole::text));  // white icons, in the text's colour
+    // The root is transparent: the app clears to the window colour and draws
+    // the scene into the viewport's box before the UI is drawn over both.
+    (void)t.set_fill(ctx_.root(), Rgba8{0, 0, 0, 0});
+    parts_->kind_icon->set_tint(th.color(ui::ColorRole::text));
     (void)t.set_fill(parts_->status_bar, th.color(ui::ColorRole::title_bar));
-    // The floating window is translucent in every theme (an overlay's look).
     for (ui::ColorRole role : {ui::ColorRole::panel, ui::ColorRole::title_bar}) {
         Rgba8 c = th.color(role);
         c.a = std::min(c.a, stats_window_alpha);
         parts_->stats->override_color(role, c);
     }
+    viewport_.changed = true;  // the viewport's background follows the theme
 }
 
 }  // namespace lucid::inspector

@@ -1,5 +1,4 @@
-// lucid-inspector: the tool-UI showcase, an inspector built from every
-// widget. In a window when a display exists, otherwise (or with
+// lucid-inspector: a glTF inspector and light editor (docs/INSPECTOR.md). In a window when a display exists, otherwise (or with
 // --headless) rendered offscreen; `--help` lists the options.
 #include <cstdio>
 #include <filesystem>
@@ -26,8 +25,8 @@ std::string default_png_path() {
 }
 
 void report(const RunSummary& s) {
-    std::printf("frames: %llu, drawn: %llu\n", static_cast<unsigned long long>(s.frames),
-                static_cast<unsigned long long>(s.frames_drawn));
+    std::printf("frames: %llu, drawn: %llu, scene drawn: %llu\n", static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.frames_drawn), static_cast<unsigned long long>(s.scene_frames_drawn));
     std::printf("last drawn frame: %dx%d px, %zu instances, %u draw call%s, %zu bytes uploaded\n", s.width_px,
                 s.height_px, s.last_drawn.instances, s.last_drawn.draw_calls, s.last_drawn.draw_calls == 1 ? "" : "s",
                 s.last_drawn.bytes_uploaded());

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -42,12 +43,11 @@ Result<RunSummary> run_loop(GLFWwindow* window, const InspectorOptions& options)
     widgets::GlfwAdapter adapter(window);
     auto app = InspectorApp::create(options, &adapter);
     if (!app) return app.error();
-    widgets::Context& ctx = (*app)->context();
     InspectorUi& ui = (*app)->ui();
-    adapter.install(ctx);
+    adapter.install((*app)->context());
 
     widgets::ScriptPlayer player(script, [&](std::string_view name) { return ui.targets().on_screen(name); });
-    const widgets::EventSink sink = [&](const ui::Event& e) { ctx.handle(e); };
+    const widgets::EventSink sink = [&](const ui::Event& e) { (*app)->handle(e); };
     // Where to stop without being closed: after --frames, or with
     // --screenshot once the script is done. 0: run until closed (a script
     // alone plays, then the window stays interactive).
@@ -62,33 +62,34 @@ Result<RunSummary> run_loop(GLFWwindow* window, const InspectorOptions& options)
         shots.clear();
         if (auto ok = player.play(summary.frames, sink, shots); !ok) return ok.error();
         adapter.poll_gamepad();
-        cache.begin_frame();
-        auto changed = ctx.frame(list, cache);
-        if (!changed) return changed.error();
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
         const bool redraw = adapter.take_redraw_request();
-        if ((*changed || redraw) && w > 0 && h > 0) {
+        if (w > 0 && h > 0) {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, w, h);
-            glClearColor(0, 0, 0, 1);
-            glClear(GL_COLOR_BUFFER_BIT);
-            if (auto ok = renderer->render(list, glyphs, {w, h}, &(*app)->images()); !ok) return ok.error();
-            glfwSwapBuffers(window);
-            ++summary.frames_drawn;
-            summary.last_drawn = renderer->last_frame();
-            summary.width_px = w;
-            summary.height_px = h;
+            auto drawn = (*app)->frame(list, cache, glyphs, *renderer, w, h, redraw);
+            if (!drawn) return drawn.error();
+            if (drawn->drawn) {
+                glfwSwapBuffers(window);
+                glfwSetWindowTitle(window, ui.title().c_str());
+                ++summary.frames_drawn;
+                summary.scene_frames_drawn += drawn->scene_drawn;
+                summary.last_drawn = renderer->last_frame();
+                summary.width_px = w;
+                summary.height_px = h;
+            }
         }
         ++summary.frames;
         const bool finished = last_frame && summary.frames >= last_frame;
         if (finished && !options.screenshot.empty()) shots.push_back(options.screenshot);
         for (const std::string& path : shots) {
-            // The same list drawn again offscreen: the window's own pixels
-            // may be covered by other windows.
-            auto image = render_offscreen(*renderer, list, glyphs, w, h, {0, 0, 0, 255}, BlendSpace::perceptual,
-                                          &(*app)->images());
-            if (!image) return image.error();
+            // The frame drawn again offscreen: the window's own pixels may
+            // be covered by other windows.
+            auto target = RenderTarget::create(w, h, BlendSpace::perceptual);
+            if (!target) return target.error();
+            target->bind();
+            if (auto again = (*app)->frame(list, cache, glyphs, *renderer, w, h, true); !again) return again.error();
+            auto image = std::optional<ImageRgba8>(ImageRgba8{w, h, target->read_rgba()});
             if (auto ok = write_png(path, *image); !ok) return ok.error();
             std::printf("screenshot: %s\n", path.c_str());
         }

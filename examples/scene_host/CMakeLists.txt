@@ -9,7 +9,9 @@ add_library(lucid_scene_host STATIC
   scene_loader.cpp
   orbit_camera.cpp
   scene_renderer.cpp
-  scene_target.cpp)
+  scene_target.cpp
+  gltf_writer.cpp
+  scene_picker.cpp)
 target_include_directories(lucid_scene_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(lucid_scene_host SYSTEM PUBLIC ${LUCID_TINYGLTF_INCLUDE_DIR}
   PRIVATE ${LUCID_STB_INCLUDE_DIR} ${LUCID_NLOHMANN_JSON_INCLUDE_DIR})

@@ -333,19 +333,19 @@ Result<std::pair<std::vector<int>, std::string>> pick_roots(const tinygltf::Mode
 
 }  // namespace
 
-Result<SceneDescription> load_scene_memory(const std::uint8_t* bytes, std::size_t size,
-                                           const std::string& base_dir, const LoadOptions& options) {
+Status parse_gltf_memory(const std::uint8_t* bytes, std::size_t size, const std::string& base_dir,
+                         tinygltf::Model& model, std::string* warnings) {
     if (bytes == nullptr || size == 0) return broken("the glTF data is empty");
     if (size > 0xFFFFFFFFu) return broken("the glTF data is larger than 4 GiB");
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(keep_encoded, nullptr);
-    tinygltf::Model model;
     std::string err, warn;
     const bool binary = size >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
     const bool parsed =
         binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes, static_cast<unsigned>(size), base_dir)
                : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
                                           static_cast<unsigned>(size), base_dir);
+    if (warnings) *warnings = one_line(warn);
     if (!parsed) {
         // tinygltf rejects Draco-compressed files (accessors without buffer
         // views) before the host sees them: say why in the host's words.
@@ -356,7 +356,10 @@ Result<SceneDescription> load_scene_memory(const std::uint8_t* bytes, std::size_
                       (draco ? " (the file uses KHR_draco_mesh_compression, which the scene host does not decode)"
                              : ""));
     }
+    return Ok{};
+}
 
+Result<SceneDescription> describe_scene(const tinygltf::Model& model, const LoadOptions& options) {
     SceneDescription out;
     auto roots = pick_roots(model, options, out.scene_name);
     if (!roots) return roots.error();
@@ -369,7 +372,21 @@ Result<SceneDescription> load_scene_memory(const std::uint8_t* bytes, std::size_
     return out;
 }
 
-Result<SceneDescription> load_scene_file(const std::string& path, const LoadOptions& options) {
+Result<std::vector<int>> scene_roots(const tinygltf::Model& model, const LoadOptions& options) {
+    std::string name;
+    auto roots = pick_roots(model, options, name);
+    if (!roots) return roots.error();
+    return std::move(roots->first);
+}
+
+Result<SceneDescription> load_scene_memory(const std::uint8_t* bytes, std::size_t size,
+                                           const std::string& base_dir, const LoadOptions& options) {
+    tinygltf::Model model;
+    if (auto parsed = parse_gltf_memory(bytes, size, base_dir, model, nullptr); !parsed) return parsed.error();
+    return describe_scene(model, options);
+}
+
+Status parse_gltf_file(const std::string& path, tinygltf::Model& model, std::string* warnings) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         return make_error(ErrorCode::file_not_found, "scene file '" + path + "' does not exist");
@@ -378,7 +395,15 @@ Result<SceneDescription> load_scene_file(const std::string& path, const LoadOpti
     if (!in.good() && !in.eof())
         return make_error(ErrorCode::file_unreadable, "scene file '" + path + "' could not be read");
     const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    auto scene = load_scene_memory(bytes.data(), bytes.size(), base_dir, options);
+    auto parsed = parse_gltf_memory(bytes.data(), bytes.size(), base_dir, model, warnings);
+    if (!parsed) return make_error(parsed.error().code, path + ": " + parsed.error().message);
+    return Ok{};
+}
+
+Result<SceneDescription> load_scene_file(const std::string& path, const LoadOptions& options) {
+    tinygltf::Model model;
+    if (auto parsed = parse_gltf_file(path, model, nullptr); !parsed) return parsed.error();
+    auto scene = describe_scene(model, options);
     if (!scene) return make_error(scene.error().code, path + ": " + scene.error().message);
     return scene;
 }

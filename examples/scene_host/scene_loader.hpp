@@ -12,10 +12,15 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <lucid/text/error.hpp>
 
 #include "examples/scene_host/scene.hpp"
+
+namespace tinygltf {
+class Model;
+}
 
 namespace lucid::scene {
 
@@ -29,5 +34,16 @@ Result<SceneDescription> load_scene_file(const std::string& path, const LoadOpti
 // start with "glTF" are read as .glb, anything else as .gltf JSON.
 Result<SceneDescription> load_scene_memory(const std::uint8_t* bytes, std::size_t size,
                                            const std::string& base_dir, const LoadOptions& options = {});
+
+// The two halves of the above, for programs that keep the file's model to
+// edit it (lucid-inspector): tinygltf's parse, images kept encoded
+// (Image::image holds the file's PNG/JPEG bytes, width and height 0), and
+// the description of a parsed model. `warnings`: tinygltf's, on one line.
+Status parse_gltf_file(const std::string& path, tinygltf::Model& model, std::string* warnings);
+Status parse_gltf_memory(const std::uint8_t* bytes, std::size_t size, const std::string& base_dir,
+                         tinygltf::Model& model, std::string* warnings);
+Result<SceneDescription> describe_scene(const tinygltf::Model& model, const LoadOptions& options = {});
+// The root nodes describe_scene walks.
+Result<std::vector<int>> scene_roots(const tinygltf::Model& model, const LoadOptions& options = {});
 
 }  // namespace lucid::scene

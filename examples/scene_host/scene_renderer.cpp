@@ -36,6 +36,7 @@ uniform vec4 u_factor;
 uniform vec3 u_light_dir;   // view space, the way the light travels
 uniform vec3 u_light_color;
 uniform vec3 u_ambient;
+uniform vec4 u_highlight;   // rgb mixed over the lit colour by a; a = 1: a flat colour (edges)
 layout(location = 0) out vec4 o_color;
 float encode(float c) {
     c = clamp(c, 0.0, 1.0);
@@ -47,8 +48,22 @@ void main() {
     vec4 base = u_factor * texture(u_base_color, v_uv);
     float diffuse = max(dot(n, -normalize(u_light_dir)), 0.0);
     vec3 linear = base.rgb * (u_ambient + u_light_color * diffuse);
+    linear = mix(linear, u_highlight.rgb, u_highlight.a);
     o_color = vec4(encode(linear.r), encode(linear.g), encode(linear.b), 1.0);
 }
+)";
+
+// Picking: the node index + 1 of whatever covers the pixel.
+constexpr const char* id_vertex_source = R"(#version 450 core
+layout(location = 0) in vec3 a_position;
+uniform mat4 u_model_view;
+uniform mat4 u_projection;
+void main() { gl_Position = u_projection * (u_model_view * vec4(a_position, 1.0)); }
+)";
+constexpr const char* id_fragment_source = R"(#version 450 core
+uniform uint u_id;
+layout(location = 0) out uint o_id;
+void main() { o_id = u_id; }
 )";
 
 Error gl_error(const std::string& what) { return make_error(ErrorCode::gl_shader, what); }
@@ -66,6 +81,29 @@ Result<GLuint> compile(GLenum type, const char* source) {
         return gl_error(std::string("scene shader failed to compile: ") + log);
     }
     return shader;
+}
+
+Result<GLuint> link(const char* vertex, const char* fragment) {
+    auto vs = compile(GL_VERTEX_SHADER, vertex);
+    if (!vs) return vs.error();
+    auto fs = compile(GL_FRAGMENT_SHADER, fragment);
+    if (!fs) {
+        glDeleteShader(*vs);
+        return fs.error();
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, *vs);
+    glAttachShader(program, *fs);
+    glLinkProgram(program);
+    glDeleteShader(*vs);
+    glDeleteShader(*fs);
+    GLint linked = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &linked);
+    if (!linked) {
+        glDeleteProgram(program);
+        return gl_error("scene shader program failed to link");
+    }
+    return program;
 }
 
 int valid_or(int value, std::initializer_list<int> allowed, int fallback) {
@@ -117,22 +155,15 @@ bool finite(const glm::dmat4& m) {
 
 Result<SceneRenderer> SceneRenderer::create(const SceneDescription& scene) {
     SceneRenderer r;
-    auto vs = compile(GL_VERTEX_SHADER, vertex_source);
-    if (!vs) return vs.error();
-    auto fs = compile(GL_FRAGMENT_SHADER, fragment_source);
-    if (!fs) {
-        glDeleteShader(*vs);
-        return fs.error();
-    }
-    r.program_ = glCreateProgram();
-    glAttachShader(r.program_, *vs);
-    glAttachShader(r.program_, *fs);
-    glLinkProgram(r.program_);
-    glDeleteShader(*vs);
-    glDeleteShader(*fs);
-    GLint linked = 0;
-    glGetProgramiv(r.program_, GL_LINK_STATUS, &linked);
-    if (!linked) return gl_error("scene shader program failed to link");
+    auto program = link(vertex_source, fragment_source);
+    if (!program) return program.error();
+    r.program_ = *program;
+    auto id_program = link(id_vertex_source, id_fragment_source);
+    if (!id_program) return id_program.error();
+    r.id_program_ = *id_program;
+    r.u_id_model_view_ = glGetUniformLocation(r.id_program_, "u_model_view");
+    r.u_id_projection_ = glGetUniformLocation(r.id_program_, "u_projection");
+    r.u_id_ = glGetUniformLocation(r.id_program_, "u_id");
     r.u_model_view_ = glGetUniformLocation(r.program_, "u_model_view");
     r.u_normal_ = glGetUniformLocation(r.program_, "u_normal");
     r.u_projection_ = glGetUniformLocation(r.program_, "u_projection");
@@ -140,6 +171,7 @@ Result<SceneRenderer> SceneRenderer::create(const SceneDescription& scene) {
     r.u_light_dir_ = glGetUniformLocation(r.program_, "u_light_dir");
     r.u_light_color_ = glGetUniformLocation(r.program_, "u_light_color");
     r.u_ambient_ = glGetUniformLocation(r.program_, "u_ambient");
+    r.u_highlight_ = glGetUniformLocation(r.program_, "u_highlight");
 
     // Textures: sRGB storage with a full mip chain, the glTF sampler's state.
     for (const auto& t : scene.textures) {
@@ -231,13 +263,14 @@ Result<SceneRenderer> SceneRenderer::create(const SceneDescription& scene) {
         if (!finite(item.world))
             return make_error(ErrorCode::invalid_argument, "node '" + item.node_name + "' has a non-finite transform");
         const auto& p = scene.primitives[static_cast<std::size_t>(item.primitive)];
+        r.item_of_draw_.push_back(p.indices.empty() ? -1 : static_cast<int>(r.items_.size()));
         if (p.indices.empty()) continue;
         const int material = p.material >= 0 && static_cast<std::size_t>(p.material) < scene.materials.size()
                                  ? p.material
                                  : static_cast<int>(r.materials_.size()) - 1;
         const auto [base, first] = offsets[static_cast<std::size_t>(item.primitive)];
         r.items_.push_back({item.world, glm::determinant(glm::dmat3(item.world)) < 0.0, base, first,
-                            static_cast<std::uint32_t>(p.indices.size()), material});
+                            static_cast<std::uint32_t>(p.indices.size()), material, item.node});
     }
     if (GLenum e = glGetError(); e != GL_NO_ERROR)
         return make_error(ErrorCode::gl_shader, "uploading the scene raised GL error " + std::to_string(e));
@@ -265,6 +298,24 @@ Status SceneRenderer::draw(const SceneFrame& frame) {
     glUniform3fv(u_ambient_, 1, glm::value_ptr(frame.light.ambient));
     glActiveTexture(GL_TEXTURE0);
     draw_calls_ = 0;
+    draw_items(frame, false);
+    if (frame.wireframe) {
+        // The edges over the faces: lines pulled towards the eye a little.
+        GLint polygon_mode[2] = {GL_FILL, GL_FILL};
+        glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        glDepthFunc(GL_LEQUAL);
+        draw_items(frame, true);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glPolygonMode(GL_FRONT_AND_BACK, static_cast<GLenum>(polygon_mode[0]));
+    }
+    return Ok{};
+}
+
+void SceneRenderer::draw_items(const SceneFrame& frame, bool wire_pass) {
+    const glm::vec4 none(0.0f), wire(frame.wire_color, 1.0f);
     for (const auto& item : items_) {
         const Material& m = materials_[static_cast<std::size_t>(item.material)];
         const glm::dmat4 model_view = frame.view * item.world;  // in double: see SceneFrame::view
@@ -273,6 +324,8 @@ Status SceneRenderer::draw(const SceneFrame& frame) {
         glUniformMatrix4fv(u_model_view_, 1, GL_FALSE, glm::value_ptr(mv));
         glUniformMatrix3fv(u_normal_, 1, GL_FALSE, glm::value_ptr(normal));
         glUniform4fv(u_factor_, 1, glm::value_ptr(m.factor));
+        const glm::vec4 tint = wire_pass ? wire : item.node == frame.highlight_node && item.node >= 0 ? frame.highlight : none;
+        glUniform4fv(u_highlight_, 1, glm::value_ptr(tint));
         glBindTexture(GL_TEXTURE_2D, m.texture);
         if (m.double_sided) {
             glDisable(GL_CULL_FACE);
@@ -286,16 +339,65 @@ Status SceneRenderer::draw(const SceneFrame& frame) {
                                  item.base_vertex);
         ++draw_calls_;
     }
+}
+
+Status SceneRenderer::draw_ids(const SceneFrame& frame) {
+    if (frame.width < 1 || frame.height < 1)
+        return make_error(ErrorCode::invalid_argument, "scene viewport " + std::to_string(frame.width) + "x" +
+                                                           std::to_string(frame.height) + " is empty");
+    if (!finite(frame.view) || !finite(glm::dmat4(frame.projection)))
+        return make_error(ErrorCode::invalid_argument, "scene view or projection holds NaN or infinity");
+    SavedState saved;
+    glViewport(frame.x, frame.y, frame.width, frame.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);  // a pick hits what shows, from either side
+    glUseProgram(id_program_);
+    glBindVertexArray(vao_);
+    glUniformMatrix4fv(u_id_projection_, 1, GL_FALSE, glm::value_ptr(frame.projection));
+    for (const auto& item : items_) {
+        const glm::mat4 mv(frame.view * item.world);
+        glUniformMatrix4fv(u_id_model_view_, 1, GL_FALSE, glm::value_ptr(mv));
+        glUniform1ui(u_id_, static_cast<GLuint>(item.node + 1));
+        glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(item.index_count), GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(static_cast<std::uintptr_t>(item.first_index) * 4),
+                                 item.base_vertex);
+    }
+    return Ok{};
+}
+
+Status SceneRenderer::set_world(std::size_t item, const glm::dmat4& world) {
+    if (item >= item_of_draw_.size())
+        return make_error(ErrorCode::invalid_argument, "draw item " + std::to_string(item) + " does not exist");
+    if (!finite(world)) return make_error(ErrorCode::invalid_argument, "a world transform holds NaN or infinity");
+    if (const int i = item_of_draw_[item]; i >= 0) {
+        items_[static_cast<std::size_t>(i)].world = world;
+        items_[static_cast<std::size_t>(i)].mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+    }
+    return Ok{};
+}
+
+Status SceneRenderer::set_material_factor(std::size_t material, const glm::vec4& factor) {
+    if (material + 1 >= materials_.size())  // the last is glTF's default material
+        return make_error(ErrorCode::invalid_argument, "material " + std::to_string(material) + " does not exist");
+    materials_[material].factor = factor;
     return Ok{};
 }
 
 SceneRenderer::SceneRenderer(SceneRenderer&& o) noexcept
     : program_(o.program_), vao_(o.vao_), vertex_buffer_(o.vertex_buffer_), index_buffer_(o.index_buffer_),
       white_(o.white_), textures_(std::move(o.textures_)), materials_(std::move(o.materials_)),
-      items_(std::move(o.items_)), draw_calls_(o.draw_calls_), uploaded_bytes_(o.uploaded_bytes_),
+      items_(std::move(o.items_)), item_of_draw_(std::move(o.item_of_draw_)), draw_calls_(o.draw_calls_), uploaded_bytes_(o.uploaded_bytes_),
       u_model_view_(o.u_model_view_), u_normal_(o.u_normal_), u_projection_(o.u_projection_),
       u_factor_(o.u_factor_), u_light_dir_(o.u_light_dir_), u_light_color_(o.u_light_color_),
       u_ambient_(o.u_ambient_) {
+    id_program_ = o.id_program_;
+    u_id_model_view_ = o.u_id_model_view_;
+    u_id_projection_ = o.u_id_projection_;
+    u_id_ = o.u_id_;
+    u_highlight_ = o.u_highlight_;
+    o.id_program_ = 0;
     o.program_ = o.vao_ = o.vertex_buffer_ = o.index_buffer_ = o.white_ = 0;
     o.textures_.clear();
 }
@@ -304,12 +406,13 @@ SceneRenderer::~SceneRenderer() { release(); }
 
 void SceneRenderer::release() {
     if (program_) glDeleteProgram(program_);
+    if (id_program_) glDeleteProgram(id_program_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
     if (vertex_buffer_) glDeleteBuffers(1, &vertex_buffer_);
     if (index_buffer_) glDeleteBuffers(1, &index_buffer_);
     if (white_) glDeleteTextures(1, &white_);
     if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
-    program_ = vao_ = vertex_buffer_ = index_buffer_ = white_ = 0;
+    id_program_ = program_ = vao_ = vertex_buffer_ = index_buffer_ = white_ = 0;
     textures_.clear();
 }
 

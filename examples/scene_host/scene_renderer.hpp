@@ -25,6 +25,12 @@ struct SceneFrame {
     glm::mat4 projection{1.0f};
     int x = 0, y = 0, width = 0, height = 0;  // the viewport
     SceneLight light;
+    // Inspectors: the node whose primitives are tinted with `highlight`
+    // (-1: none), and every edge drawn again in `wire_color` over the faces.
+    int highlight_node = -1;
+    glm::vec4 highlight{1.0f, 0.55f, 0.1f, 0.45f};  // rgb and how much of it
+    bool wireframe = false;
+    glm::vec3 wire_color{0.05f, 0.05f, 0.05f};
 };
 
 class SceneRenderer {
@@ -41,6 +47,15 @@ public:
     // clears colour and depth, so that it owns the background).
     Status draw(const SceneFrame& frame);
 
+    // Each drawn pixel's node index + 1 into an R32UI colour attachment
+    // (0: background), for picking: the bound framebuffer is the caller's.
+    Status draw_ids(const SceneFrame& frame);
+
+    // Edits in place (an inspector): draw item `item` of the description
+    // moves to `world`; material `material` takes a new base colour factor.
+    Status set_world(std::size_t item, const glm::dmat4& world);
+    Status set_material_factor(std::size_t material, const glm::vec4& factor);
+
     int last_draw_calls() const { return draw_calls_; }
     std::size_t uploaded_bytes() const { return uploaded_bytes_; }
 
@@ -52,6 +67,7 @@ private:
         std::int32_t base_vertex;
         std::uint32_t first_index, index_count;
         int material;
+        int node;
     };
     struct Material {
         glm::vec4 factor;
@@ -59,11 +75,15 @@ private:
         bool double_sided;
     };
     void release();
+    void draw_items(const SceneFrame& frame, bool wire_pass);
 
+    std::uint32_t id_program_ = 0;
+    int u_id_model_view_ = -1, u_id_projection_ = -1, u_id_ = -1, u_highlight_ = -1;
     std::uint32_t program_ = 0, vao_ = 0, vertex_buffer_ = 0, index_buffer_ = 0, white_ = 0;
     std::vector<std::uint32_t> textures_;  // each with its glTF sampler's parameters
     std::vector<Material> materials_;  // the default material last
     std::vector<Item> items_;
+    std::vector<int> item_of_draw_;  // description's draw item -> items_ index, -1: nothing to draw
     int draw_calls_ = 0;
     std::size_t uploaded_bytes_ = 0;
     int u_model_view_ = -1, u_normal_ = -1, u_projection_ = -1, u_factor_ = -1, u_light_dir_ = -1,
