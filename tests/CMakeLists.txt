@@ -134,12 +134,6 @@ lucid_test(test_widget_collapsing_section test_widget_collapsing_section.cpp)
 lucid_test(test_widget_panel test_widget_panel.cpp)
 lucid_test(test_widget_scrollbar test_widget_scrollbar.cpp)
 lucid_test(test_widget_popup test_widget_popup.cpp)
-# The inspector run as a program, with scripted input; sample_content gives
-# the expected texts (log lines, scene names).
-lucid_test(test_inspector_exe test_inspector_exe.cpp)
-target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TARGET_FILE:lucid-inspector>"
-  LUCID_INSPECTOR_TOUR="${PROJECT_SOURCE_DIR}/examples/inspector/tour.script")
-add_dependencies(test_inspector_exe lucid-inspector)
 lucid_test(test_glyph_outline test_glyph_outline.cpp)
 target_link_libraries(test_glyph_outline PRIVATE lucid_exact_reference)
 lucid_test(test_text_halo test_text_halo.cpp)
@@ -180,6 +174,14 @@ if(LUCID_BUILD_EXAMPLES)
   target_link_libraries(test_hud_over_scene PRIVATE lucid_scene_host PkgConfig::EPOXY)
   target_compile_definitions(test_hud_over_scene PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
   add_dependencies(test_hud_over_scene lucid_harbour_glb)
+  # The inspector run as a program on real glTF files, with scripted input;
+  # its saved files are parsed back with tinygltf.
+  lucid_test(test_inspector_exe test_inspector_exe.cpp)
+  target_link_libraries(test_inspector_exe PRIVATE lucid_scene_host)
+  target_compile_definitions(test_inspector_exe PRIVATE LUCID_INSPECTOR_EXE="$<TARGET_FILE:lucid-inspector>"
+    LUCID_INSPECTOR_TOUR="${PROJECT_SOURCE_DIR}/examples/inspector/tour.script"
+    LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}")
+  add_dependencies(test_inspector_exe lucid-inspector)
   lucid_test(test_hud_exe test_hud_exe.cpp)
   target_compile_definitions(test_hud_exe PRIVATE LUCID_HUD_EXE="$<TARGET_FILE:lucid-hud>"
     LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}")

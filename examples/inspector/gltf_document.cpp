@@ -8,6 +8,7 @@
 
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/matrix_decompose.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "examples/scene_host/gltf_writer.hpp"
@@ -188,14 +189,14 @@ Result<Change> GltfDocument::set_name(int node, const std::string& name) {
 }
 
 namespace {
-// A matrix node becomes TRS on its first transform edit (glTF allows one or the other).
-void to_trs(std::vector<double>& t, std::vector<double>& r, std::vector<double>& s, std::vector<double>& m,
-            const NodeTransform& now) {
+// A matrix node stays a matrix node (the file keeps its own form): the
+// edited TRS composed back into it.
+void keep_form(std::vector<double>& m, const NodeTransform& t) {
     if (m.empty()) return;
-    m.clear();
-    t = {now.translation.x, now.translation.y, now.translation.z};
-    r = {now.rotation.x, now.rotation.y, now.rotation.z, now.rotation.w};
-    s = {now.scale.x, now.scale.y, now.scale.z};
+    const glm::dmat4 composed = glm::translate(glm::dmat4(1.0), t.translation) * glm::mat4_cast(t.rotation) *
+                                glm::scale(glm::dmat4(1.0), t.scale);
+    const double* v = glm::value_ptr(composed);
+    m.assign(v, v + 16);
 }
 }  // namespace
 
@@ -204,8 +205,12 @@ Result<Change> GltfDocument::set_translation(int node, const glm::dvec3& v) {
     if (!finite(glm::dvec4(v, 0.0))) return bad("a translation must be finite");
     Edit e{Property::translation, node, fields_of(node), fields_of(node), {}, {}};
     auto& a = e.node_after;
-    to_trs(a.translation, a.rotation, a.scale, a.matrix, transform_of(node));
-    a.translation = {v.x, v.y, v.z};
+    if (!a.matrix.empty()) {
+        // Exact: a matrix's translation is its last column.
+        for (int i = 0; i < 3; ++i) a.matrix[static_cast<std::size_t>(12 + i)] = v[i];
+    } else {
+        a.translation = {v.x, v.y, v.z};
+    }
     return record(std::move(e));
 }
 
@@ -216,8 +221,10 @@ Result<Change> GltfDocument::set_rotation(int node, const glm::dquat& q) {
     const glm::dquat u = q / len;
     Edit e{Property::rotation, node, fields_of(node), fields_of(node), {}, {}};
     auto& a = e.node_after;
-    to_trs(a.translation, a.rotation, a.scale, a.matrix, transform_of(node));
-    a.rotation = {u.x, u.y, u.z, u.w};  // glTF's order
+    NodeTransform t = transform_of(node);
+    t.rotation = u;
+    if (!a.matrix.empty()) keep_form(a.matrix, t);
+    else a.rotation = {u.x, u.y, u.z, u.w};  // glTF's order
     return record(std::move(e));
 }
 
@@ -226,8 +233,10 @@ Result<Change> GltfDocument::set_scale(int node, const glm::dvec3& v) {
     if (!finite(glm::dvec4(v, 0.0))) return bad("a scale must be finite");
     Edit e{Property::scale, node, fields_of(node), fields_of(node), {}, {}};
     auto& a = e.node_after;
-    to_trs(a.translation, a.rotation, a.scale, a.matrix, transform_of(node));
-    a.scale = {v.x, v.y, v.z};
+    NodeTransform t = transform_of(node);
+    t.scale = v;
+    if (!a.matrix.empty()) keep_form(a.matrix, t);
+    else a.scale = {v.x, v.y, v.z};
     return record(std::move(e));
 }
 

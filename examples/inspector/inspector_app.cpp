@@ -107,7 +107,7 @@ void InspectorApp::frame_selected() {
 }
 
 std::optional<ui::NodeRect> InspectorApp::viewport_px(int height_px) const {
-    const auto box = ui_->targets().on_screen("viewport");
+    const auto box = ui_->targets().on_screen("scene_view");
     if (!box) return std::nullopt;
     const float s = ctx_.content_scale();
     const float x0 = std::round(box->x * s), y0 = std::round(box->y * s);
@@ -163,7 +163,7 @@ Result<FrameResult> InspectorApp::frame(DrawList& list, GlyphCache& cache, Glyph
         viewport_.pick.reset();
         if (const auto vp = viewport_px(height)) {
             const float s = ctx_.content_scale();
-            const auto box = ui_->targets().on_screen("viewport");
+            const auto box = ui_->targets().on_screen("scene_view");
             const int px = static_cast<int>((click.first - box->x) * s), py = static_cast<int>((click.second - box->y) * s);
             auto node = picker_.pick(*scene_renderer_, scene_frame(static_cast<int>(vp->width), static_cast<int>(vp->height)), px, py);
             if (!node) ui_->set_status("Picking failed: " + node.error().message);

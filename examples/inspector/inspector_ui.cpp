@@ -191,7 +191,7 @@ Status InspectorUi::build(ThemeName theme) {
     p.viewport->on_frame_selected = [this] {
         if (on_frame_selected) on_frame_selected();
     };
-    targets_.add("viewport", p.viewport->node());
+    targets_.add("scene_view", p.viewport->node());
 
     auto& side = ctx_.make<Panel>(p.body);
     (void)t.set_width(side.node(), ui::Size::px(side_panel_width));
@@ -430,10 +430,10 @@ void InspectorUi::build_properties(ui::NodeId page) {
         edited(doc_->set_scale(selected_, s));
     };
     for (int i = 0; i < 3; ++i)
-        p.translation[i] = number_row(tb, std::string("Translate ") + axis_names[i],
+        p.translation[i] = number_row(tb, std::string("Move ") + axis_names[i],
                                       std::string("props.translation.") + axes[i], set_translation, i);
     for (int i = 0; i < 3; ++i)
-        p.rotation[i] = number_row(tb, std::string("Rotate ") + axis_names[i] + " \u00B0",
+        p.rotation[i] = number_row(tb, std::string("Turn ") + axis_names[i] + " \u00B0",
                                    std::string("props.rotation.") + axes[i], set_rotation, i);
     for (int i = 0; i < 3; ++i)
         p.scale[i] = number_row(tb, std::string("Scale ") + axis_names[i], std::string("props.scale.") + axes[i],
@@ -460,7 +460,7 @@ void InspectorUi::build_properties(ui::NodeId page) {
         edited(doc_->set_base_color(materials[0], rgba));
     };
     const char* const channels[] = {"r", "g", "b", "a"};
-    const char* const channel_names[] = {"Base red", "Base green", "Base blue", "Base alpha"};
+    const char* const channel_names[] = {"Red", "Green", "Blue", "Alpha"};
     for (int i = 0; i < 4; ++i)
         p.color[i] = number_row(mb, channel_names[i], std::string("props.color.") + channels[i], set_color, i);
     const ui::NodeId thumb_row = field(mb, "Texture");
@@ -699,6 +699,8 @@ void InspectorUi::build_file_dialog(ui::NodeId root) {
     p.completions = &ctx_.make<ListView>(c, ListModel{[this] { return parts_->completion_list.size(); },
                                                       [this](std::size_t i, ListRow& row) { row.text = parts_->completion_list[i]; }});
     (void)t.set_grow(p.completions->node(), 1);
+    (void)t.set_height(p.completions->node(), ui::Size::px(190));
+    (void)t.set_width(p.completions->node(), ui::Size::percent(100));
     p.completions->on_click = [this](std::size_t row) {
         if (row >= parts_->completion_list.size()) return;
         (void)parts_->path->set_text(parts_->completion_list[row]);
