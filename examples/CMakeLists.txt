@@ -31,15 +31,16 @@ endif()
 # its own, for tests and bench/bench_inspector.
 add_library(lucid_inspector_document STATIC inspector/gltf_document.cpp)
 target_link_libraries(lucid_inspector_document PUBLIC lucid_scene_host glm::glm)
-add_executable(lucid-inspector
-  inspector/main.cpp inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
-  inspector/named_targets.cpp inspector/icons.cpp inspector/viewport_panel.cpp inspector/headless_run.cpp
-  inspector/window_run.cpp)
-target_link_libraries(lucid-inspector PRIVATE Lucid::lucid Lucid::glfw lucid_example_common lucid_inspector_document
-  PkgConfig::EPOXY)
-target_compile_definitions(lucid-inspector PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}"
-  LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
-add_dependencies(lucid-inspector lucid_harbour_glb)
+# The app (UI, viewport, frame) is a library as well, for bench/bench_inspector.
+add_library(lucid_inspector_app STATIC
+  inspector/inspector_options.cpp inspector/inspector_app.cpp inspector/inspector_ui.cpp
+  inspector/named_targets.cpp inspector/icons.cpp inspector/viewport_panel.cpp)
+target_link_libraries(lucid_inspector_app PUBLIC Lucid::lucid lucid_example_common lucid_inspector_document
+  PRIVATE PkgConfig::EPOXY)
+target_compile_definitions(lucid_inspector_app PRIVATE LUCID_HARBOUR_GLB="${LUCID_HARBOUR_GLB}")
+add_dependencies(lucid_inspector_app lucid_harbour_glb)
+add_executable(lucid-inspector inspector/main.cpp inspector/headless_run.cpp inspector/window_run.cpp)
+target_link_libraries(lucid-inspector PRIVATE lucid_inspector_app Lucid::glfw PkgConfig::EPOXY)
 
 # lucid-hud: a game HUD over a glTF scene. The scene host draws the game's
 # 3D frame; Lucid draws the whole HUD over it in one call.

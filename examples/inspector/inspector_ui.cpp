@@ -282,6 +282,8 @@ void InspectorUi::build_scene(ui::NodeId body) {
     }
 }
 
+TreeView& InspectorUi::scene_tree() { return *parts_->scene; }
+
 void InspectorUi::show_document(GltfDocument* doc) {
     Parts& p = *parts_;
     doc_ = doc;

@@ -22,6 +22,7 @@
 #include <lucid/gfx/image_atlas.hpp>
 #include <lucid/gfx/renderer.hpp>
 #include <lucid/widgets/context.hpp>
+#include <lucid/widgets/tree_view.hpp>
 
 namespace lucid::inspector {
 
@@ -52,6 +53,7 @@ public:
     std::string title() const;                  // "name.glb (modified) - Lucid inspector"
 
     const NamedTargets& targets() const { return targets_; }
+    widgets::TreeView& scene_tree();  // the node hierarchy (benchmarks scroll it)
     ui::NodeId viewport_node() const;
     ThemeName theme() const { return theme_; }
     void set_theme(ThemeName theme);
