@@ -328,6 +328,43 @@ TEST_F(InspectorExe, EditsUndoRedoSaveAndReopenHoldExactlyTheEdits) {
     (void)r;
 }
 
+// The material's name is a text field: an undoable edit, saved in the file.
+TEST_F(InspectorExe, TheMaterialNameIsAnUndoableEditSavedInTheFile) {
+    REQUIRE_ENGINE();
+    const std::string script =
+        "click @scene.row.2\nclick @props.material_name\nkey ctrl+a\ntype \"Painted steel\"\nkey enter\n"
+        "click @status\nclick @menu.edit\nclick @menu.edit.undo\n"
+        "click @menu.edit\nclick @menu.edit.redo\n"
+        "click @menu.file\nclick @menu.file.save_as\nkey ctrl+a\ntype \"named.glb\"\nkey enter\n";
+    inspect(script, {"--open", engine_glb()});
+    EXPECT_EQ(layout_.at("status.text").text, "Saved named.glb");
+    EXPECT_EQ(layout_.at("props.material_name").text, "Painted steel");
+    EXPECT_NE(layout_.at("props.material").text.find("'Painted steel'"), std::string::npos)
+        << layout_.at("props.material").text;
+
+    const tinygltf::Model before = parsed(engine_glb());
+    const tinygltf::Model after = parsed(dir_ / "named.glb");
+    const int node = before.nodes[0].children[0];
+    const int material = before.meshes[static_cast<std::size_t>(before.nodes[static_cast<std::size_t>(node)].mesh)]
+                             .primitives[0]
+                             .material;
+    ASSERT_GE(material, 0);
+    ASSERT_EQ(after.materials.size(), before.materials.size());
+    for (std::size_t i = 0; i < before.materials.size(); ++i) {
+        EXPECT_EQ(after.materials[i].name, static_cast<int>(i) == material ? "Painted steel" : before.materials[i].name) << i;
+        EXPECT_EQ(after.materials[i].pbrMetallicRoughness.baseColorFactor, before.materials[i].pbrMetallicRoughness.baseColorFactor) << i;
+    }
+    for (std::size_t i = 0; i < before.nodes.size(); ++i) EXPECT_EQ(after.nodes[i].name, before.nodes[i].name) << i;
+
+    // Undone, the field and the file have the old name again.
+    inspect("click @scene.row.2\nclick @props.material_name\nkey ctrl+a\ntype \"Other\"\nkey enter\n"
+            "click @status\nkey ctrl+z\n"
+            "click @menu.file\nclick @menu.file.save_as\nkey ctrl+a\ntype \"undone.glb\"\nkey enter\n",
+            {(dir_ / "named.glb").string()});
+    EXPECT_EQ(layout_.at("props.material_name").text, "Painted steel");
+    EXPECT_EQ(parsed(dir_ / "undone.glb").materials.at(static_cast<std::size_t>(material)).name, "Painted steel");
+}
+
 TEST_F(InspectorExe, AnEditMarksTheDocumentModifiedAndMovesTheNodeInTheViewport) {
     REQUIRE_ENGINE();
     inspect("click @scene.row.2\nscreenshot before.png\nclick @props.translation.y\nkey ctrl+a\ntype \"300\"\nkey enter\n",

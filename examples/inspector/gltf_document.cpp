@@ -31,6 +31,7 @@ const char* property_name(Property p) {
         case Property::rotation: return "rotation";
         case Property::scale: return "scale";
         case Property::base_color: return "baseColorFactor";
+        case Property::material_name: return "name";
     }
     return "property";
 }
@@ -250,6 +251,16 @@ Result<Change> GltfDocument::set_base_color(int material, const glm::dvec4& rgba
     return record(std::move(e));
 }
 
+Result<Change> GltfDocument::set_material_name(int material, const std::string& name) {
+    if (material < 0 || static_cast<std::size_t>(material) >= model_->materials.size())
+        return bad("material " + std::to_string(material) + " does not exist (the file has " +
+                   std::to_string(model_->materials.size()) + ")");
+    Edit e{Property::material_name, material, {}, {}, {}, {}};
+    e.material_name_before = model_->materials[static_cast<std::size_t>(material)].name;
+    e.material_name_after = name;
+    return record(std::move(e));
+}
+
 Result<Change> GltfDocument::record(Edit edit) {
     auto change = apply(edit, true);
     if (!change) return change.error();
@@ -257,6 +268,7 @@ Result<Change> GltfDocument::record(Edit edit) {
     if (!sealed_ && last && last->property == edit.property && last->index == edit.index) {
         last->node_after = std::move(edit.node_after);  // one step: the first old value, the last new one
         last->color_after = std::move(edit.color_after);
+        last->material_name_after = std::move(edit.material_name_after);
     } else {
         if (saved_depth_ != unreachable && saved_depth_ > undo_.size()) saved_depth_ = unreachable;
         undo_.push_back(std::move(edit));
@@ -290,6 +302,15 @@ Result<Change> GltfDocument::apply(const Edit& edit, bool forward) {
     Change change;
     change.property = edit.property;
     change.index = edit.index;
+    if (edit.property == Property::material_name) {
+        auto& m = model_->materials[static_cast<std::size_t>(edit.index)];
+        m.name = forward ? edit.material_name_after : edit.material_name_before;
+        change.scene_material = scene_material_[static_cast<std::size_t>(edit.index)];
+        if (change.scene_material >= 0) scene_.materials[static_cast<std::size_t>(change.scene_material)].name = m.name;
+        change.description = "name of materials[" + std::to_string(edit.index) + "]" +
+                             (m.name.empty() ? "" : " ('" + m.name + "')");
+        return change;
+    }
     if (edit.property == Property::base_color) {
         auto& m = model_->materials[static_cast<std::size_t>(edit.index)];
         m.pbrMetallicRoughness.baseColorFactor = forward ? edit.color_after : edit.color_before;

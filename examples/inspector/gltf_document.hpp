@@ -33,14 +33,14 @@ struct NodeTransform {
     glm::dvec3 scale{1.0};
 };
 
-enum class Property : std::uint8_t { name, translation, rotation, scale, base_color };
+enum class Property : std::uint8_t { name, translation, rotation, scale, base_color, material_name };
 
 // What an edit, undo or redo changed, so the viewport and panels refresh
 // only that.
 struct Change {
     Property property = Property::name;
-    int index = -1;                  // node, or the file's material for base_color
-    int scene_material = -1;         // base_color: the description's (and renderer's) material, -1: not drawn
+    int index = -1;                  // node, or the file's material for base_color and material_name
+    int scene_material = -1;         // base_color, material_name: the description's (and renderer's) material, -1: not drawn
     std::vector<std::size_t> moved;  // draw items whose world transform changed
     std::string description;         // "translation of nodes[3] ('Piston')", for the log
 };
@@ -85,6 +85,7 @@ public:
     Result<Change> set_rotation(int node, const glm::dquat& q);
     Result<Change> set_scale(int node, const glm::dvec3& s);
     Result<Change> set_base_color(int material, const glm::dvec4& rgba);
+    Result<Change> set_material_name(int material, const std::string& name);
     void seal() { sealed_ = true; }
 
     bool can_undo() const { return !undo_.empty(); }
@@ -102,6 +103,7 @@ private:
         int index;
         NodeFields node_before, node_after;
         std::vector<double> color_before, color_after;
+        std::string material_name_before, material_name_after;
     };
     GltfDocument() = default;
     Status index_model();

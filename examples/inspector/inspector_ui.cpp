@@ -121,6 +121,7 @@ struct InspectorUi::Parts {
     Label* mesh = nullptr;
     Label* mesh_counts = nullptr;
     Label* material = nullptr;
+    TextField* material_name = nullptr;
     ImageView* thumbnail = nullptr;
     std::vector<ImageEntry> thumbnails;  // per file image, made when first shown
     // Log, stats, file dialog
@@ -451,6 +452,14 @@ void InspectorUi::build_properties(ui::NodeId page) {
     const ui::NodeId mb = material.body();
     p.material = &ctx_.make<Label>(mb, "No material");
     targets_.add("props.material", p.material->node());
+    p.material_name = &ctx_.make<TextField>(field(mb, "Name"));
+    (void)p.material_name->set_width(ui::Size::px(field_width + slider_length + th.gap));
+    p.material_name->on_submit = [this](std::string_view text) {
+        if (refreshing_ || !doc_ || selected_ < 0) return;
+        const auto materials = doc_->materials_of(selected_);
+        if (!materials.empty() && materials[0] >= 0) edited(doc_->set_material_name(materials[0], std::string(text)));
+    };
+    targets_.add("props.material_name", p.material_name->node());
     auto set_color = [this](int c, double v) {
         if (!doc_ || selected_ < 0) return;
         const auto materials = doc_->materials_of(selected_);
@@ -527,6 +536,8 @@ void InspectorUi::refresh_properties() {
         r.field->set_enabled(has_material);
         r.slider->set_enabled(has_material);
     }
+    p.material_name->set_enabled(has_material);
+    (void)p.material_name->set_text(has_material ? model.materials[static_cast<std::size_t>(mat)].name : std::string());
     if (has_material) {
         const auto& m = model.materials[static_cast<std::size_t>(mat)];
         p.material->set_text("materials[" + std::to_string(mat) + "]" + (m.name.empty() ? "" : " '" + m.name + "'"));
