@@ -21,7 +21,9 @@
 //
 // Counters: ui_bytes_uploaded, ui_instances (the renderer's, of the UI
 // frame), scene_drawn (frames that also drew the 3D scene, per iteration),
-// tree_rows (the visible rows the list scrolls through).
+// tree_rows (the visible rows the list scrolls through); for a selection,
+// select_ms (InspectorUi::select_node: tree, properties) and frame_ms (the
+// frame after it, to glFinish), wall times.
 //
 //   build/bench/bench_inspector --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -29,6 +31,7 @@
 // draw, the scene when it is drawn) is software rasterization on the CPU.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -209,10 +212,15 @@ void BM_InspectorSelectNode(benchmark::State& state) {
     // screen): a mesh node and an empty one.
     const int candidates[2] = {1, 2};
     int k = 0;
-    double bytes = 0, instances = 0, scenes = 0;
+    double bytes = 0, instances = 0, scenes = 0, select_ns = 0, frame_ns = 0;
     for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
         ui.select_node(candidates[k++ & 1]);
+        const auto t1 = std::chrono::steady_clock::now();
         auto r = b.frame();
+        const auto t2 = std::chrono::steady_clock::now();
+        select_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+        frame_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
         if (!r) return state.SkipWithError(r.error().message.c_str());
         scenes += r->scene_drawn;
         bytes += static_cast<double>(b.gl->renderer.last_frame().bytes_uploaded());
@@ -223,6 +231,8 @@ void BM_InspectorSelectNode(benchmark::State& state) {
     state.counters["ui_instances"] = instances / n;
     state.counters["scene_drawn"] = scenes / n;
     state.counters["draw_items"] = static_cast<double>(b.app->document()->scene().draw_items.size());
+    state.counters["select_ms"] = select_ns / n / 1e6;
+    state.counters["frame_ms"] = frame_ns / n / 1e6;
 }
 
 }  // namespace

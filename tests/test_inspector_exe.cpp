@@ -40,6 +40,10 @@ std::string engine_glb() {
     if (dir.empty()) return {};
     return dir + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
 }
+std::string assimp_model(const std::string& file) {
+    const std::string dir = LUCID_ASSIMP_GLTF2_DIR;
+    return dir.empty() ? std::string() : dir + "/" + file;
+}
 #define REQUIRE_ENGINE()                                                                                         \
     if (engine_glb().empty()) FAIL() << "2CylinderEngine.glb is missing: install Debian's assimp-testmodels (tools/dev.sh)"
 
@@ -363,6 +367,64 @@ TEST_F(InspectorExe, TheMaterialNameIsAnUndoableEditSavedInTheFile) {
             {(dir_ / "named.glb").string()});
     EXPECT_EQ(layout_.at("props.material_name").text, "Painted steel");
     EXPECT_EQ(parsed(dir_ / "undone.glb").materials.at(static_cast<std::size_t>(material)).name, "Painted steel");
+}
+
+// The Log tab lists what the loader said (a part the scene host skips) and
+// the edits made, in order.
+TEST_F(InspectorExe, TheLogTabShowsTheLoadersWarningsAndTheEdits) {
+    REQUIRE_ENGINE();
+    const std::string file = assimp_model("textureTransform/TextureTransformTest.gltf");
+    inspect("click @scene.row.0\nclick @props.name\nkey ctrl+a\ntype \"Renamed\"\nkey enter\nclick @tabs.log\n",
+            {file});
+    std::vector<std::string> rows;
+    for (int k = 0; layout_.has("log.row." + std::to_string(k)); ++k) rows.push_back(layout_.at("log.row." + std::to_string(k)).text);
+    auto find = [&](const std::string& part) {
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            if (rows[i].find(part) != std::string::npos) return static_cast<int>(i);
+        return -1;
+    };
+    std::string all;
+    for (const auto& r : rows) all += r + "\n";
+    const int opened = find("Opened "), warning = find("Warning: "), edited = find("Edited name of nodes[");
+    ASSERT_GE(opened, 0) << all;
+    ASSERT_GE(warning, 0) << all;
+    ASSERT_GE(edited, 0) << all;
+    EXPECT_NE(rows[static_cast<std::size_t>(warning)].find("KHR_texture_transform"), std::string::npos) << all;
+    EXPECT_LT(opened, warning);
+    EXPECT_LT(warning, edited);
+    EXPECT_NE(rows[static_cast<std::size_t>(edited)].find("Renamed"), std::string::npos) << all;
+}
+
+// A textured material shows its base colour texture as a thumbnail: the
+// image box is on screen, of its size, and shows the texture (not one flat colour).
+TEST_F(InspectorExe, ATexturedMaterialShowsItsTextureAsAThumbnail) {
+    REQUIRE_ENGINE();
+    const std::string file = assimp_model("BoxTextured-glTF/BoxTextured.gltf");
+    const tinygltf::Model model = parsed(file);
+    int mesh_row = -1;  // every node is listed, parents first: the first mesh node's row
+    for (std::size_t i = 0; i < model.nodes.size() && mesh_row < 0; ++i)
+        if (model.nodes[i].mesh >= 0) mesh_row = static_cast<int>(i);
+    ASSERT_GE(mesh_row, 0);
+    // Tall enough that the whole property panel is on screen, unscrolled.
+    inspect("click @scene.row." + std::to_string(mesh_row) + "\n", {file, "--size", "1280x1200"});
+    EXPECT_EQ(layout_.at("props.kind").text, "Mesh");
+    ASSERT_TRUE(layout_.has("props.thumbnail"));
+    const Box& box = layout_.at("props.thumbnail");
+    EXPECT_NEAR(box.width, 64, 0.5);
+    EXPECT_NEAR(box.height, 64, 0.5);
+    const Image end = image("end.png");
+    int lo = 255 * 3, hi = 0;
+    for (float y = box.y + 1; y < box.y + box.height - 1; y += 1)
+        for (float x = box.x + 1; x < box.x + box.width - 1; x += 1) {
+            const Rgba8 c = end.at(x, y);
+            lo = std::min(lo, c.r + c.g + c.b);
+            hi = std::max(hi, c.r + c.g + c.b);
+        }
+    EXPECT_GT(hi - lo, 100) << "the thumbnail is one flat colour";
+
+    // An untextured material has none.
+    inspect("click @scene.row.2\n", {engine_glb()});
+    EXPECT_FALSE(layout_.has("props.thumbnail"));
 }
 
 TEST_F(InspectorExe, AnEditMarksTheDocumentModifiedAndMovesTheNodeInTheViewport) {
