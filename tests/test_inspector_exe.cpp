@@ -427,6 +427,32 @@ TEST_F(InspectorExe, ATexturedMaterialShowsItsTextureAsAThumbnail) {
     EXPECT_FALSE(layout_.has("props.thumbnail"));
 }
 
+// Ctrl+Z in a text field: its own typing first, while it has some not yet
+// entered; then, with nothing of its own left, the document's Undo.
+TEST_F(InspectorExe, CtrlZInAFieldUndoesItsTypingThenTheDocument) {
+    REQUIRE_ENGINE();
+    inspect("click @scene.row.2\n"
+            "click @props.translation.x\nkey ctrl+a\ntype \"12.5\"\nkey enter\n"
+            "click @props.scale.y\nkey ctrl+a\ntype \"3\"\nkey enter\n"
+            "key ctrl+a\ntype \"9\"\n"  // typed, not entered
+            "key ctrl+z\n",
+            {engine_glb()});
+    EXPECT_EQ(layout_.at("props.scale.y").text, "3");  // the typing undone, the document's scale kept
+    EXPECT_EQ(layout_.at("props.translation.x").text, "12.5");
+    EXPECT_EQ(layout_.at("status.text").text.rfind("Edited scale", 0), 0u) << layout_.at("status.text").text;
+
+    inspect("click @scene.row.2\n"
+            "click @props.translation.x\nkey ctrl+a\ntype \"12.5\"\nkey enter\n"
+            "click @props.scale.y\nkey ctrl+a\ntype \"3\"\nkey enter\n"
+            "key ctrl+a\ntype \"9\"\n"
+            "key ctrl+z\nkey ctrl+z\n",  // the typing, then the scale edit
+            {engine_glb()});
+    EXPECT_EQ(layout_.at("props.scale.y").text, "1");
+    EXPECT_EQ(layout_.at("props.translation.x").text, "12.5");
+    EXPECT_EQ(layout_.at("status.text").text.rfind("Undid scale", 0), 0u) << layout_.at("status.text").text;
+    EXPECT_EQ(layout_.at("status.document").text, "2CylinderEngine.glb (modified) - Lucid inspector");
+}
+
 TEST_F(InspectorExe, AnEditMarksTheDocumentModifiedAndMovesTheNodeInTheViewport) {
     REQUIRE_ENGINE();
     inspect("click @scene.row.2\nscreenshot before.png\nclick @props.translation.y\nkey ctrl+a\ntype \"300\"\nkey enter\n",

@@ -295,8 +295,16 @@ bool EditableText::on_shortcut(ui::Key key, bool shift) {
         case ui::Key::c: edit_.copy(platform); return true;
         case ui::Key::x: finish_edit(edit_.cut(platform)); return true;
         case ui::Key::v: finish_edit(edit_.paste(platform)); return true;
-        case ui::Key::z: finish_edit(shift ? edit_.redo() : edit_.undo()); return true;
-        case ui::Key::y: finish_edit(edit_.redo()); return true;
+        // With nothing of its own to undo or redo, the key is left to the
+        // application's shortcuts (a document's Edit > Undo).
+        case ui::Key::z:
+            if (!(shift ? edit_.can_redo() : edit_.can_undo())) return false;
+            finish_edit(shift ? edit_.redo() : edit_.undo());
+            return true;
+        case ui::Key::y:
+            if (!edit_.can_redo()) return false;
+            finish_edit(edit_.redo());
+            return true;
         default: return false;
     }
 }

@@ -90,6 +90,14 @@ std::string count(std::size_t n) {
 glm::dvec3 euler_degrees(const glm::dquat& q) { return glm::degrees(glm::eulerAngles(q)); }
 glm::dquat from_euler_degrees(const glm::dvec3& d) { return glm::dquat(glm::radians(d)); }
 
+// A field shows the document's value, committed: its own undo history goes
+// (set_text keeps it when the text is the same), so that Ctrl+Z in it is the
+// document's Undo until something is typed again.
+void show_committed(TextField& field, const std::string& text) {
+    if (field.text() == text) (void)field.set_text(text + " ");
+    (void)field.set_text(text);
+}
+
 }  // namespace
 
 // [SECTION] Parts -------------------------------------------------------------
@@ -495,12 +503,12 @@ void InspectorUi::refresh_properties() {
     (void)p.kind_icon->set_image(icons_.by_kind[icon_of(kind)]);
     p.kind_label->set_text(kind_name(kind));
     p.index_label->set_text("nodes[" + std::to_string(selected_) + "]");
-    (void)p.name->set_text(node.name);
+    show_committed(*p.name, node.name);
 
     const NodeTransform tr = doc_->transform_of(selected_);
     const double radius = std::max(1.0, doc_->scene().bounds.radius());
     auto show = [](NumberRow& r, double v, double lo, double hi) {
-        (void)r.field->set_text(number(v));
+        show_committed(*r.field, number(v));
         (void)r.slider->set_range(std::min(lo, v), std::max(hi, v));
         (void)r.slider->set_value(v);
     };
@@ -537,7 +545,7 @@ void InspectorUi::refresh_properties() {
         r.slider->set_enabled(has_material);
     }
     p.material_name->set_enabled(has_material);
-    (void)p.material_name->set_text(has_material ? model.materials[static_cast<std::size_t>(mat)].name : std::string());
+    show_committed(*p.material_name, has_material ? model.materials[static_cast<std::size_t>(mat)].name : std::string());
     if (has_material) {
         const auto& m = model.materials[static_cast<std::size_t>(mat)];
         p.material->set_text("materials[" + std::to_string(mat) + "]" + (m.name.empty() ? "" : " '" + m.name + "'"));

@@ -5,7 +5,9 @@
 // places the caret (click), selects (drag, with pointer capture; double
 // click: a word; triple click: everything, or the line in a TextArea) and
 // Shift+click extends; the keys move, select, edit, copy, cut, paste, undo
-// and redo (see on_key). The viewport scrolls so the caret stays visible.
+// and redo (see on_key; Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y with nothing to
+// undo or redo in the text are left to the application's shortcuts). The
+// viewport scrolls so the caret stays visible.
 //
 // The caret is a rect node and does not blink: a blinking caret would need
 // a timer and make idle frames non-empty, and an idle UI must cost nothing.
