@@ -84,9 +84,13 @@ void TreeView::clear() {
 
 Status TreeView::select(ItemId item) {
     if (!valid(item)) return bad_item("select");
-    for (ItemId a = items_[item].parent; a != no_item; a = items_[a].parent) items_[a].expanded = true;
+    bool opened = false;  // an ancestor expanded: the rows change
+    for (ItemId a = items_[item].parent; a != no_item; a = items_[a].parent) {
+        opened |= !items_[a].expanded;
+        items_[a].expanded = true;
+    }
     selected_ = item;
-    flatten();
+    if (opened) flatten();  // else the rows are as they were: no re-listing (100,000 rows)
     if (auto row = row_of(item)) return list_.select(*row);
     return Ok{};
 }
