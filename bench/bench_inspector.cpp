@@ -8,6 +8,9 @@
 //                           path: parse, describe, index the document, the
 //                           scene renderer's buffers, the tree's items (the
 //                           groups expanded), the first frame drawn.
+//   BM_InspectorDocumentOpen GltfDocument::open alone (no GL, no UI): parse,
+//                           describe, index; the rest of BM_InspectorOpen
+//                           is GL buffers, the tree and the first frame.
 //   BM_InspectorScrollTree  one inspector frame (layout, paint, the UI's one
 //                           draw call, glFinish) after the tree is scrolled
 //                           by a page (wrapping at the end). Ten nodes fit
@@ -172,6 +175,17 @@ void BM_InspectorOpen(benchmark::State& state) {
     state.counters["file_bytes"] = static_cast<double>(std::filesystem::file_size(path));
 }
 
+// The document alone (no GL, no UI): parse, describe, index.
+void BM_InspectorDocumentOpen(benchmark::State& state) {
+    const std::string path = generated_file(static_cast<int>(state.range(0)));
+    if (path.empty()) return state.SkipWithError("cannot write the generated file");
+    for (auto _ : state) {
+        auto doc = GltfDocument::open(path);
+        if (!doc) return state.SkipWithError(doc.error().message.c_str());
+        benchmark::DoNotOptimize(doc);
+    }
+}
+
 void BM_InspectorScrollTree(benchmark::State& state) {
     Bench b(static_cast<int>(state.range(0)));
     if (!b.error.empty()) return state.SkipWithError(b.error.c_str());
@@ -238,6 +252,7 @@ void BM_InspectorSelectNode(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_InspectorOpen)->Arg(10)->Arg(100000)->ArgName("nodes")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_InspectorDocumentOpen)->Arg(10)->Arg(100000)->ArgName("nodes")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_InspectorScrollTree)->Arg(10)->Arg(100000)->ArgName("nodes")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_InspectorSelectNode)->Arg(10)->Arg(100000)->ArgName("nodes")->Unit(benchmark::kMillisecond)->UseRealTime();
 
