@@ -2,7 +2,7 @@
 // the node count): groups at the top level (250 groups of 399 nodes at
 // 100,000; 2 of 4 at 10), every fourth node of a group drawing one small
 // shared mesh, every node with its own translation. The file is written
-// once per size as a .glb into the temporary folder, then:
+// once per size as a .glb into the temporary folder (removed at exit), then:
 //
 //   BM_InspectorOpen        InspectorApp::open(path), the real inspector
 //                           path: parse, describe, index the document, the
@@ -58,8 +58,18 @@ namespace {
 constexpr int width = 1280, height = 800;
 
 // A realistic hierarchy of `nodes` nodes; the path of its .glb.
+// The generated files, removed when the program ends.
+struct GeneratedFiles {
+    std::map<int, std::string> paths;
+    ~GeneratedFiles() {
+        std::error_code ignored;
+        for (const auto& [n, path] : paths) std::filesystem::remove(path, ignored);
+    }
+};
+
 std::string generated_file(int nodes) {
-    static std::map<int, std::string> made;
+    static GeneratedFiles files;
+    auto& made = files.paths;
     if (auto it = made.find(nodes); it != made.end()) return it->second;
     tinygltf::Model m;
     m.asset.version = "2.0";
