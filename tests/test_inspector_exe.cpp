@@ -488,6 +488,20 @@ TEST_F(InspectorExe, TheSceneIsDrawnOnlyWhenItsViewChanges) {
     EXPECT_NE(layout_.at("log.row.0").text.find("Opened "), std::string::npos);
 }
 
+// Renaming a node or a material changes the tree and the panel, not the
+// scene: it is not drawn again (a selection is: the highlight moves).
+TEST_F(InspectorExe, ARenameDoesNotDrawTheSceneAgain) {
+    REQUIRE_ENGINE();
+    const ProcessResult selected = inspect("click @scene.row.2\n", {engine_glb(), "--frames", "30"});
+    const ProcessResult renamed = inspect("click @scene.row.2\nclick @props.name\nkey ctrl+a\ntype \"A\"\nkey enter\n"
+                                          "click @props.material_name\nkey ctrl+a\ntype \"B\"\nkey enter\n",
+                                          {engine_glb(), "--frames", "30"});
+    EXPECT_EQ(layout_.at("props.name").text, "A");
+    EXPECT_EQ(layout_.at("props.material_name").text, "B");
+    EXPECT_EQ(drawn_frames(renamed.output, "scene drawn: "), drawn_frames(selected.output, "scene drawn: ")) << renamed.output;
+    EXPECT_GT(drawn_frames(renamed.output), drawn_frames(selected.output)) << renamed.output;
+}
+
 TEST_F(InspectorExe, AFileThatCannotBeOpenedOrSavedLeavesTheDocumentAsItWas) {
     inspect("click @menu.file\nclick @menu.file.open\nkey ctrl+a\ntype \"missing.glb\"\nkey enter\n");
     EXPECT_EQ(layout_.at("status.text").text, "Cannot open: scene file 'missing.glb' does not exist");

@@ -93,7 +93,8 @@ void InspectorApp::apply(const Change& change) {
     if (change.property == Property::base_color && change.scene_material >= 0)
         (void)scene_renderer_->set_material_factor(static_cast<std::size_t>(change.scene_material),
                                                    doc_->scene().materials[static_cast<std::size_t>(change.scene_material)].base_color_factor);
-    viewport_.changed = true;
+    // A name (node or material) changes nothing drawn in the scene.
+    if (change.property != Property::name && change.property != Property::material_name) viewport_.changed = true;
 }
 
 void InspectorApp::frame_selected() {
