@@ -460,6 +460,44 @@ Bytes tiny_cff(bool cid) {
                                    {"maxp", maxp_table(n, false)}});
 }
 
+// ---- hostile outlines --------------------------------------------------------
+
+namespace {
+
+std::vector<Point> rectangle(int x0, int y0, int x1, int y1) {  // clockwise, as TrueType fills
+    return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
+}
+
+Bytes without_kerning(const Bytes& font) {
+    std::vector<Table> tables = split_sfnt(font);
+    std::erase_if(tables, [](const Table& t) { return t.tag == "kern" || t.tag == "GPOS"; });
+    return build_sfnt(get_u32(font, 0), tables);
+}
+
+}  // namespace
+
+Bytes far_reaching_notdef_font() {
+    // The specks come first and last, so every 2-byte delta fits (no wrap-around).
+    const Bytes notdef = simple_glyph({{{-32000, -32000}, {-32000, -31990}, {-31990, -32000}},
+                                       rectangle(100, 0, 600, 500),
+                                       {{32000, 32000}, {32000, 31990}, {31990, 32000}}});
+    return without_kerning(tiny_truetype({notdef, simple_glyph({rectangle(100, 0, 600, 500)}),
+                                          simple_glyph({rectangle(100, 0, 400, 700)}),
+                                          simple_glyph({rectangle(0, 0, 6000, 100)})}));
+}
+
+Bytes oversized_glyph_font() {
+    Bytes font = without_kerning(tiny_truetype({simple_glyph({rectangle(16, 0, 112, 160)}),
+                                                simple_glyph({rectangle(32, 0, 160, 128)}),
+                                                simple_glyph({rectangle(32, 0, 96, 192)}),
+                                                simple_glyph({rectangle(0, 0, 32000, 64)})}));
+    font = with_table_u16(font, "head", 18, 256);  // unitsPerEm
+    font = with_table_u16(font, "hhea", 4, 205);
+    font = with_table_u16(font, "hhea", 6, static_cast<std::uint16_t>(-51));
+    for (std::size_t g = 0; g < 4; ++g) font = with_table_u16(font, "hmtx", 4 * g, 160);
+    return font;
+}
+
 // ---- mutants ---------------------------------------------------------------
 
 namespace {

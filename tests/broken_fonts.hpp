@@ -87,6 +87,25 @@ Bytes tiny_truetype(const std::vector<Bytes>& glyphs, const Bytes& cmap_subtable
 // Glyph 4 ends in a hintmask with no mask bytes (stb would assert on it).
 Bytes tiny_cff(bool cid);
 
+// ---- hostile outlines (test_glyph_raster_bound) ------------------------------
+// Valid fonts (validation accepts them) without kerning, each glyph 600
+// units wide unless said otherwise, whose outlines ask for too much.
+
+// 1000 units per em. Glyph 0, the .notdef that every character missing
+// from the cmap draws, is the 'A' square plus two 10-unit specks at
+// (-32000, -32000) and (32000, 32000): its outline spans +-32 em, as the
+// fuzzed font of issue #17 does, and the part within reach is the square.
+// 'A' (glyph 1): the square [100, 600] x [0, 500] alone; 'B' (glyph 2):
+// [100, 400] x [0, 700]; 'C' (glyph 3): a bar [0, 6000] x [0, 100], within
+// reach but 6000 px long at 1000 px.
+Bytes far_reaching_notdef_font();
+
+// 256 units per em (ascender 205, descender -51, glyphs 160 units wide).
+// Glyph 0: [16, 112] x [0, 160]; 'A' (glyph 1): [32, 160] x [0, 128]; 'B'
+// (glyph 2): [32, 96] x [0, 192]; 'C' (glyph 3): a bar [0, 32000] x [0, 64],
+// 125 em long: 6000 px at 48 px, more than any atlas page.
+Bytes oversized_glyph_font();
+
 // ---- mutants ---------------------------------------------------------------
 
 struct Mutant {

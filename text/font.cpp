@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <system_error>
 #include <filesystem>
 
@@ -23,6 +24,10 @@ struct Font::Impl {
     FontMetrics metrics;
     std::vector<std::uint32_t> bad_glyphs;  // sorted
     KerningTable kerning;
+    // Written while glyphs are drawn from a const Font, so behind a lock.
+    std::mutex warnings_lock;
+    std::vector<std::string> warnings;
+    std::vector<FontWarning> warned;  // the kinds already given
 };
 
 namespace {
@@ -129,6 +134,19 @@ const KerningTable& Font::kerning() const { return impl_->kerning; }
 
 bool Font::glyph_is_damaged(GlyphId glyph) const {
     return std::binary_search(impl_->bad_glyphs.begin(), impl_->bad_glyphs.end(), glyph);
+}
+
+std::vector<std::string> Font::warnings() const {
+    const std::lock_guard lock(impl_->warnings_lock);
+    return impl_->warnings;
+}
+
+bool Font::warn_once(FontWarning kind, std::string message) const {
+    const std::lock_guard lock(impl_->warnings_lock);
+    if (std::find(impl_->warned.begin(), impl_->warned.end(), kind) != impl_->warned.end()) return false;
+    impl_->warned.push_back(kind);
+    impl_->warnings.push_back(std::move(message));
+    return true;
 }
 
 const stbtt_fontinfo& Font::stb_info() const { return impl_->info; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -41,6 +42,42 @@ Bounds shape_bounds(const stbtt_vertex* v, int count) {
 }
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// Whole pixels [lo, hi) along one axis.
+struct Span {
+    int lo, hi;
+};
+
+// `s` cut to at most `most` pixels: the window nearest its middle that still
+// holds `keep` (the em square), within `s`. keep is shorter than most.
+Span cap_span(Span s, int most, Span keep) {
+    if (s.hi - s.lo <= most) return s;
+    int start = floor_div(s.lo + s.hi, 2) - most / 2;
+    start = std::clamp(start, keep.hi - most, keep.lo);
+    start = std::clamp(start, s.lo, s.hi - most);
+    return {start, start + most};
+}
+
+// The warnings, once per font (Font::warn_once), naming what was drawn.
+void warn_clipped(const Font& font, GlyphId glyph, const Bounds& outline, double unit) {
+    const double far = std::max({-outline.x0, outline.x1, -outline.y0, outline.y1}) * unit;
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "glyph %u reaches %.1f em from its origin, past the %g em Lucid rasterizes: it is drawn "
+                  "clipped to %g em (the font's other such glyphs are clipped without another warning)",
+                  glyph, far / font.metrics().units_per_em, max_glyph_reach_em, max_glyph_reach_em);
+    font.warn_once(FontWarning::glyph_clipped, "'" + font.name() + "': " + text);
+}
+
+void warn_capped(const Font& font, GlyphId glyph, double size_px, int width, int height) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "glyph %u at %g px needs a %dx%d px bitmap, more than the %d px Lucid rasterizes: it is drawn "
+                  "clipped to the part around its em square (the font's other such glyphs are clipped without "
+                  "another warning)",
+                  glyph, size_px, width, height, max_glyph_bitmap_px);
+    font.warn_once(FontWarning::glyph_clipped, "'" + font.name() + "': " + text);
+}
 
 }  // namespace
 
@@ -102,7 +139,17 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     const int samples_per_px = lcd ? 3 : 1;
     const double scale = font.scale_for_size(size_px) * unit;  // per vertex unit
     const double scale_x = scale * samples_per_px;
-    const Bounds b = shape_bounds(vertices, count);
+    const Bounds outline = shape_bounds(vertices, count);
+    // In vertex units around the origin: the part of the outline rasterized.
+    const double reach = max_glyph_reach_em * font.metrics().units_per_em / unit;
+    Bounds b = outline;
+    b.x0 = std::max(b.x0, -reach), b.x1 = std::min(b.x1, reach);
+    b.y0 = std::max(b.y0, -reach), b.y1 = std::min(b.y1, reach);
+    const bool past_reach = b.x0 != outline.x0 || b.x1 != outline.x1 || b.y0 != outline.y0 || b.y1 != outline.y1;
+    if (past_reach && (b.x0 >= b.x1 || b.y0 >= b.y1)) {  // all of it out of reach
+        warn_clipped(font, glyph, outline, unit);
+        return out;
+    }
     // In raster samples, and as the float stb adds to every vertex.
     const float shift_x = static_cast<float>(offset_px * samples_per_px);
 
@@ -110,15 +157,20 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     // holds exactly one screen pixel's R, G and B subpixels.
     const double sx0 = std::floor(b.x0 * scale_x + shift_x), sx1 = std::ceil(b.x1 * scale_x + shift_x);
     const double ty = std::floor(-b.y1 * scale), by = std::ceil(-b.y0 * scale);
-    if (sx1 - sx0 > max_glyph_bitmap_px * samples_per_px || by - ty > max_glyph_bitmap_px) {
-        return make_error(ErrorCode::glyph_too_large, "glyph bitmap exceeds 4096 px");
-    }
-    const int px_left = floor_div(static_cast<int>(sx0), samples_per_px);
-    const int px_right = -floor_div(-static_cast<int>(sx1), samples_per_px);
-    out.left = px_left - glyph_pad_left_px;
-    out.top = static_cast<int>(ty);
-    out.width = px_right - px_left + glyph_pad_left_px + glyph_pad_right_px;
-    out.height = std::max(1, static_cast<int>(by - ty));
+    const Span columns{floor_div(static_cast<int>(sx0), samples_per_px),
+                       -floor_div(-static_cast<int>(sx1), samples_per_px)};
+    const Span rows{static_cast<int>(ty), std::max(static_cast<int>(ty) + 1, static_cast<int>(by))};
+    const int em_px = static_cast<int>(std::ceil(size_px));
+    // The em square: from the origin 1 em right, from the baseline 1 em up.
+    const int most_columns = max_glyph_bitmap_px - glyph_pad_left_px - glyph_pad_right_px;
+    const Span kept_columns = cap_span(columns, most_columns, {0, em_px});
+    const Span kept_rows = cap_span(rows, max_glyph_bitmap_px, {-em_px, 0});
+    const bool capped = kept_columns.lo != columns.lo || kept_columns.hi != columns.hi || kept_rows.lo != rows.lo ||
+                        kept_rows.hi != rows.hi;
+    out.left = kept_columns.lo - glyph_pad_left_px;
+    out.top = kept_rows.lo;
+    out.width = kept_columns.hi - kept_columns.lo + glyph_pad_left_px + glyph_pad_right_px;
+    out.height = kept_rows.hi - kept_rows.lo;
 
     const int raster_w = out.width * samples_per_px;
     std::vector<std::uint8_t> coverage(static_cast<std::size_t>(raster_w) * out.height, 0);
@@ -128,6 +180,17 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), vertices, count,
                     static_cast<float>(scale_x), static_cast<float>(scale), shift_x, 0.0f,
                     out.left * samples_per_px, out.top, 1, info.userdata);
+    if (past_reach || capped) {
+        // stb drew the outline across the padding too; it stays empty, as
+        // the shader's shift and the filter's spill expect.
+        for (int y = 0; y < out.height; ++y) {
+            std::uint8_t* row = coverage.data() + static_cast<std::size_t>(y) * raster_w;
+            std::fill(row, row + glyph_pad_left_px * samples_per_px, std::uint8_t{0});
+            std::fill(row + raster_w - glyph_pad_right_px * samples_per_px, row + raster_w, std::uint8_t{0});
+        }
+        if (past_reach) warn_clipped(font, glyph, outline, unit);
+        else warn_capped(font, glyph, size_px, columns.hi - columns.lo, rows.hi - rows.lo);
+    }
 
     out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
     switch (settings.mode) {

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "lucid-render: %s\n", out.error().message.c_str());
         return 1;
     }
+    // A font that asked for too much is drawn as far as it can be; say what was not.
+    for (const std::string& w : out->warnings) std::fprintf(stderr, "lucid-render: warning: %s\n", w.c_str());
     if (auto ok = write_png(cmd->out_path, out->image); !ok) {
         std::fprintf(stderr, "lucid-render: %s\n", ok.error().message.c_str());
         return 1;

@@ -296,6 +296,8 @@ Result<TextRenderOutput> render_scene_file(const std::string& path) {
     out.atlas_width = glyphs.width();
     out.atlas_height = glyphs.height();
     out.glyphs_cached = glyphs.entry_count();
+    for (const auto& [name, font] : builder.fonts)
+        for (std::string& warning : font->warnings()) out.warnings.push_back(std::move(warning));
     return out;
 }
 

@@ -82,6 +82,8 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     out.atlas_width = atlas.width();
     out.atlas_height = atlas.height();
     out.glyphs_cached = atlas.entry_count();
+    for (const Font& f : fonts)
+        for (std::string& w : f.warnings()) out.warnings.push_back(std::move(w));
     return out;
 }
 

@@ -38,6 +38,13 @@ inline constexpr double max_font_size_px = 1024.0;
 // Checks a font size: finite and within [min_font_size_px, max_font_size_px].
 LUCID_API Status check_font_size(double size_px);
 
+// What Lucid drew differently from what a font's data asked for, because
+// drawing it as asked would stall or fail (docs/ARCHITECTURE.md, "Hostile
+// fonts"). Each kind is reported once per font, by the first glyph it happens to.
+enum class FontWarning : std::uint8_t {
+    glyph_clipped,   // an outline reaching past max_glyph_reach_em or max_glyph_bitmap_px: drawn clipped
+};
+
 class LUCID_API Font {
 public:
     // Loads face `face_index` of a file (TrueType, OpenType/CFF, or a .ttc).
@@ -63,6 +70,15 @@ public:
     int kerning_units(GlyphId left, GlyphId right) const;  // kern/GPOS pair adjustment to the advance
     const KerningTable& kerning() const;             // all of it (lucid/text/kerning.hpp), built at load
     bool glyph_is_damaged(GlyphId glyph) const;      // outline skipped by validation
+
+    // The warnings given so far, oldest first: one sentence each, naming the
+    // font, the glyph and what was drawn instead. Programs show them to
+    // people (lucid-render prints them); a frame never fails because of them.
+    std::vector<std::string> warnings() const;
+    // Records `message` as this font's warning of `kind` unless it has one of
+    // that kind already; true when recorded. For the rasterizer; thread-safe,
+    // like every const call.
+    bool warn_once(FontWarning kind, std::string message) const;
 
     // For the rasterizer: the stb_truetype view of this face.
     const stbtt_fontinfo& stb_info() const;

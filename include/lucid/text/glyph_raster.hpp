@@ -41,8 +41,23 @@ inline constexpr double stb_default_flatness_px = 0.35;
 inline constexpr int glyph_pad_left_px = 2;
 inline constexpr int glyph_pad_right_px = 2;
 
-// Largest bitmap side accepted, in pixels (a 1024 px glyph is ~1100 px).
-inline constexpr int max_glyph_bitmap_px = 4096;
+// How far from its origin a glyph's outline is rasterized, in ems, in each
+// direction (left, right, up and down); what lies beyond is clipped, and the
+// font warns once (FontWarning::glyph_clipped), so a hostile outline spanning
+// +-32 em costs at most a 16x16 em bitmap instead of a 64x64 em one. Real
+// glyphs stay far inside: the farthest-reaching glyph of the 73 faces of
+// fonts-dejavu-core, fonts-liberation and fonts-urw-base35 reaches 3.6 em (a
+// stretchy glyph of DejaVu Math TeX Gyre; text faces reach at most 2.1 em;
+// tests/test_glyph_raster_bound.cpp measures them). Not the font's 'head' box: a
+// hostile font writes its own.
+inline constexpr double max_glyph_reach_em = 8.0;
+
+// Largest bitmap side the rasterizer makes, in pixels, padding included: a
+// glyph that would need more (only at large sizes: one 4 em across at
+// 1024 px) keeps the part around its em square, clipped like one past
+// max_glyph_reach_em. 4095 fits a 4096-texel atlas page with its one-texel
+// gap, and is about what a 4K screen shows. A 1024 px letter is ~1100 px.
+inline constexpr int max_glyph_bitmap_px = 4095;
 
 struct LUCID_API GlyphBitmap {
     int width = 0;    // pixels; 0 for glyphs without an outline (space)
@@ -91,6 +106,9 @@ LUCID_API SplitShift split_shift(float shift, int variants, ShiftSpacing spacing
 // [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
 // box follows the shifted outline; `left` stays relative to the unshifted
 // origin. Cached shift variants (below) are such offsets.
+// An outline reaching past max_glyph_reach_em, or needing more than
+// max_glyph_bitmap_px, is drawn clipped to them, and the font warns once
+// (Font::warnings): never an error, and the work stays bounded.
 LUCID_API Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
                                     const RasterSettings& settings = {}, double offset_px = 0.0);
 
