@@ -87,7 +87,7 @@ Bytes tiny_truetype(const std::vector<Bytes>& glyphs, const Bytes& cmap_subtable
 // Glyph 4 ends in a hintmask with no mask bytes (stb would assert on it).
 Bytes tiny_cff(bool cid);
 
-// ---- hostile outlines (test_glyph_raster_bound) ------------------------------
+// ---- hostile outlines (test_glyph_raster_bound, test_missing_glyph_box) ----
 // Valid fonts (validation accepts them) without kerning, each glyph 600
 // units wide unless said otherwise, whose outlines ask for too much.
 

@@ -187,14 +187,22 @@ TEST_F(GlyphCacheTest, A1024PxGlyphGrowsTheAtlasToFit) {
     EXPECT_EQ(cache.stats().hits, 1u);
 }
 
-TEST_F(GlyphCacheTest, AGlyphLargerThanTheLargestPageIsRefused) {
+// No page can hold it, nor the 1024 px missing-glyph box: the glyph is
+// skipped (an empty entry, cached), the font says so once, and the text
+// around it still draws (tests/test_hostile_glyphs.cpp draws the box).
+TEST_F(GlyphCacheTest, AGlyphLargerThanTheLargestPageIsSkippedWithAWarning) {
     GlyphAtlas atlas(256, 256, 512);
     GlyphCache cache(atlas);
     auto r = cache.get_or_insert(font, font.glyph_for(U'W'), 1024);
-    ASSERT_FALSE(r);
-    EXPECT_EQ(r.error().code, ErrorCode::glyph_too_large);
-    EXPECT_NE(r.error().message.find("does not fit the largest atlas page of 512x512 texels"), std::string::npos)
-        << r.error().message;
-    EXPECT_EQ(cache.size(), 0u);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_TRUE(r->empty());
+    ASSERT_EQ(font.warnings().size(), 1u);
+    EXPECT_NE(font.warnings()[0].find("does not fit the largest atlas page of 512x512 texels"), std::string::npos)
+        << font.warnings()[0];
+    EXPECT_NE(font.warnings()[0].find("skipped"), std::string::npos) << font.warnings()[0];
+    EXPECT_EQ(cache.size(), 1u);
+    EXPECT_TRUE(cache.get_or_insert(font, font.glyph_for(U'W'), 1024));  // a hit: not rasterized again
+    EXPECT_EQ(cache.stats().hits, 1u);
     EXPECT_TRUE(cache.get_or_insert(font, o, 16));  // the cache still works
+    EXPECT_EQ(font.warnings().size(), 1u);
 }

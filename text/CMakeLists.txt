@@ -13,6 +13,7 @@ lucid_library(lucid_text text
   lcd_filter.cpp
   glyph_raster.cpp
   glyph_outline.cpp
+  missing_glyph_box.cpp
   atlas_allocator.cpp
   glyph_atlas.cpp
   glyph_cache.cpp

@@ -1,9 +1,22 @@
 #include <lucid/text/glyph_cache.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
+#include <lucid/text/missing_glyph_box.hpp>
+
 namespace lucid {
+
+namespace {
+
+std::string size_text(double px) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", px);
+    return text;
+}
+
+}  // namespace
 
 std::size_t GlyphCache::KeyHash::operator()(const Key& k) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
@@ -73,13 +86,41 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     entry.glyph.top = bitmap->top;
     if (!bitmap->empty()) {
         auto placed = insert_evicting(*bitmap);
-        if (!placed) return placed.error();
-        entry.glyph.rect = placed->rect;
-        entry.atlas_id = placed->id;
+        if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
+            if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
+        } else if (!placed) {
+            return placed.error();
+        } else {
+            entry.glyph.rect = placed->rect;
+            entry.atlas_id = placed->id;
+        }
     }
     Entry& stored = entries_.emplace(key, entry).first->second;
     if (!stored.glyph.empty()) link_newest(stored);
     return stored.glyph;
+}
+
+// Cached like the glyph itself would be, so the rest of the text is drawn
+// and the glyph is not tried again.
+Status GlyphCache::insert_replacement(const Font& font, GlyphId glyph, double size_px, const Error& why,
+                                      Entry& entry) {
+    const GlyphBitmap box = missing_glyph_box(size_px);
+    auto placed = insert_evicting(box);
+    const bool skipped = !placed && placed.error().code == ErrorCode::glyph_too_large;
+    if (!placed && !skipped) return placed.error();
+    font.warn_once(FontWarning::glyph_replaced,
+                   "'" + font.name() + "': glyph " + std::to_string(glyph) + " at " + size_text(size_px) +
+                       " px: " + why.message + "; it is " +
+                       (skipped ? "skipped, since the missing-glyph box does not fit either"
+                                : "drawn as a missing-glyph box") +
+                       " (the font's other such glyphs are replaced without another warning)");
+    entry.glyph = CachedGlyph{};
+    if (skipped) return Ok{};
+    entry.glyph.rect = placed->rect;
+    entry.glyph.left = box.left;
+    entry.glyph.top = box.top;
+    entry.atlas_id = placed->id;
+    return Ok{};
 }
 
 // The list is ordered by last use, so the first entry used in this frame

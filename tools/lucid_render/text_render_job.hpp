@@ -38,7 +38,7 @@ struct TextRenderOutput {
     FrameStats stats;
     int atlas_width = 0, atlas_height = 0;
     std::size_t glyphs_cached = 0;
-    std::vector<std::string> warnings;  // the fonts' (Font::warnings): what was drawn clipped
+    std::vector<std::string> warnings;  // the fonts' (Font::warnings): what was drawn clipped or replaced
 };
 
 Result<TextRenderOutput> render_text_job(const TextRenderJob& job);

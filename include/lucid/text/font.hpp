@@ -43,6 +43,7 @@ LUCID_API Status check_font_size(double size_px);
 // fonts"). Each kind is reported once per font, by the first glyph it happens to.
 enum class FontWarning : std::uint8_t {
     glyph_clipped,   // an outline reaching past max_glyph_reach_em or max_glyph_bitmap_px: drawn clipped
+    glyph_replaced,  // a glyph no atlas page can hold: drawn as a missing-glyph box, or skipped
 };
 
 class LUCID_API Font {
@@ -76,8 +77,8 @@ public:
     // people (lucid-render prints them); a frame never fails because of them.
     std::vector<std::string> warnings() const;
     // Records `message` as this font's warning of `kind` unless it has one of
-    // that kind already; true when recorded. For the rasterizer; thread-safe,
-    // like every const call.
+    // that kind already; true when recorded. For the rasterizer and the
+    // glyph cache; thread-safe, like every const call.
     bool warn_once(FontWarning kind, std::string message) const;
 
     // For the rasterizer: the stb_truetype view of this face.

@@ -64,6 +64,10 @@ public:
     // invalid_argument for a variant outside its count or a count outside
     // 1..max_shift_variants. Variants at the same offset share an entry
     // (index 1 of 2 is index 2 of 4, at either spacing).
+    // A glyph whose bitmap no atlas page can hold is not an error: its entry
+    // is the missing-glyph box (lucid/text/missing_glyph_box.hpp), or empty
+    // when the box does not fit either, and the font warns once
+    // (FontWarning::glyph_replaced), so one glyph never fails a whole text.
     Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
                                       const RasterSettings& settings = {}, ShiftVariant variant = {});
 
@@ -98,6 +102,8 @@ private:
     };
 
     Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
+    // For a glyph no atlas page can hold (`why`): the missing-glyph box, or nothing.
+    Status insert_replacement(const Font& font, GlyphId glyph, double size_px, const Error& why, Entry& entry);
     void link_newest(Entry& entry);
     void unlink(Entry& entry);
     void evict_oldest();
