@@ -151,6 +151,16 @@ lucid_test(test_glyph_raster_bound test_glyph_raster_bound.cpp broken_fonts.cpp)
 lucid_test(test_missing_glyph_box test_missing_glyph_box.cpp broken_fonts.cpp)
 lucid_test(test_lucid_render_hostile_fonts test_lucid_render_hostile_fonts.cpp broken_fonts.cpp)
 add_dependencies(test_lucid_render_hostile_fonts lucid-render)
+# lucid-render's scene parser, no GL: bad inputs, and mutated files through
+# the fuzz entry point; with clang, the entry point as a libFuzzer target
+# (not run by ctest).
+lucid_test(test_scene_parser test_scene_parser.cpp fuzz/fuzz_scene_file.cpp)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_executable(fuzz_scene_file fuzz/fuzz_scene_file.cpp)
+  target_link_libraries(fuzz_scene_file PRIVATE lucid_render_lib)
+  target_compile_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address)
+endif()
 # The glTF scene host (examples/scene_host): Debian's assimp glTF 2.0 test
 # models (assimp-testmodels, installed by tools/dev.sh; without it the tests
 # fail naming the package), the generated harbour, and mutated files.

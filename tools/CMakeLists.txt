@@ -5,6 +5,7 @@ include_directories(${PROJECT_SOURCE_DIR})
 add_library(lucid_render_lib STATIC
   lucid_render/text_render_job.cpp
   lucid_render/command_line.cpp
+  lucid_render/scene_parser.cpp
   lucid_render/scene_file.cpp)
 target_link_libraries(lucid_render_lib PUBLIC Lucid::lucid)
 target_include_directories(lucid_render_lib SYSTEM PRIVATE ${LUCID_NLOHMANN_JSON_INCLUDE_DIR})
