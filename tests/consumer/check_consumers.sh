@@ -13,7 +13,12 @@ src=$1 build=$2 work=$3 font=$4
 rm -rf "$work"; mkdir -p "$work"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-step() { echo "== $*"; }
+current=start
+step() { current="$*"; echo "== $*"; }
+# A failure names its step and shows the end of each step's log, so that a
+# failure in CI can be read without rerunning it.
+trap 'status=$?; echo "consumers: step \"$current\" failed (exit $status)";
+      for f in "$work"/*.log; do echo "--- $(basename "$f"), last lines:"; tail -n 15 "$f"; done' ERR
 
 step "install into an empty prefix"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
