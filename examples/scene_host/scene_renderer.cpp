@@ -151,6 +151,23 @@ bool finite(const glm::dmat4& m) {
     return true;
 }
 
+// Both passes (colour and IDs) take the same frame and depth state.
+Status check_frame(const SceneFrame& frame) {
+    if (frame.width < 1 || frame.height < 1)
+        return make_error(ErrorCode::invalid_argument, "scene viewport " + std::to_string(frame.width) + "x" +
+                                                           std::to_string(frame.height) + " is empty");
+    if (!finite(frame.view) || !finite(glm::dmat4(frame.projection)))
+        return make_error(ErrorCode::invalid_argument, "scene view or projection holds NaN or infinity");
+    return Ok{};
+}
+
+void begin_depth_pass(const SceneFrame& frame) {
+    glViewport(frame.x, frame.y, frame.width, frame.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+}
+
 }  // namespace
 
 Result<SceneRenderer> SceneRenderer::create(const SceneDescription& scene) {
@@ -278,16 +295,9 @@ Result<SceneRenderer> SceneRenderer::create(const SceneDescription& scene) {
 }
 
 Status SceneRenderer::draw(const SceneFrame& frame) {
-    if (frame.width < 1 || frame.height < 1)
-        return make_error(ErrorCode::invalid_argument, "scene viewport " + std::to_string(frame.width) + "x" +
-                                                           std::to_string(frame.height) + " is empty");
-    if (!finite(frame.view) || !finite(glm::dmat4(frame.projection)))
-        return make_error(ErrorCode::invalid_argument, "scene view or projection holds NaN or infinity");
+    if (auto ok = check_frame(frame); !ok) return ok;
     SavedState saved;
-    glViewport(frame.x, frame.y, frame.width, frame.height);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
+    begin_depth_pass(frame);
     glDisable(GL_FRAMEBUFFER_SRGB);  // the shader encodes
     glUseProgram(program_);
     glBindVertexArray(vao_);
@@ -342,16 +352,9 @@ void SceneRenderer::draw_items(const SceneFrame& frame, bool wire_pass) {
 }
 
 Status SceneRenderer::draw_ids(const SceneFrame& frame) {
-    if (frame.width < 1 || frame.height < 1)
-        return make_error(ErrorCode::invalid_argument, "scene viewport " + std::to_string(frame.width) + "x" +
-                                                           std::to_string(frame.height) + " is empty");
-    if (!finite(frame.view) || !finite(glm::dmat4(frame.projection)))
-        return make_error(ErrorCode::invalid_argument, "scene view or projection holds NaN or infinity");
+    if (auto ok = check_frame(frame); !ok) return ok;
     SavedState saved;
-    glViewport(frame.x, frame.y, frame.width, frame.height);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
+    begin_depth_pass(frame);
     glDisable(GL_CULL_FACE);  // a pick hits what shows, from either side
     glUseProgram(id_program_);
     glBindVertexArray(vao_);
