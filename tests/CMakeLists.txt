@@ -148,6 +148,7 @@ lucid_test(test_ui_translate test_ui_translate.cpp)
 lucid_test(test_widget_world_anchor test_widget_world_anchor.cpp)
 # Hostile fonts (issue #17): the raster bound, and glyphs no atlas page holds.
 lucid_test(test_glyph_raster_bound test_glyph_raster_bound.cpp broken_fonts.cpp)
+lucid_test(test_column_clip test_column_clip.cpp)
 lucid_test(test_missing_glyph_box test_missing_glyph_box.cpp broken_fonts.cpp)
 lucid_test(test_lucid_render_hostile_fonts test_lucid_render_hostile_fonts.cpp broken_fonts.cpp)
 add_dependencies(test_lucid_render_hostile_fonts lucid-render)

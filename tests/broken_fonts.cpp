@@ -481,9 +481,15 @@ Bytes far_reaching_notdef_font() {
     const Bytes notdef = simple_glyph({{{-32000, -32000}, {-32000, -31990}, {-31990, -32000}},
                                        rectangle(100, 0, 600, 500),
                                        {{32000, 32000}, {32000, 31990}, {31990, 32000}}});
+    // Spikes alternate in direction, so that each starts where the last ended.
+    std::vector<std::vector<Point>> comb = {rectangle(100, 0, 600, 500)};
+    for (int i = 0; i < 200; ++i) {
+        const Point tip{-12000, -15000 + 150 * i}, low{-24000, -16000}, high{-24000, 16000};
+        comb.push_back(i % 2 == 0 ? std::vector<Point>{low, tip, high} : std::vector<Point>{high, tip, low});
+    }
     return without_kerning(tiny_truetype({notdef, simple_glyph({rectangle(100, 0, 600, 500)}),
                                           simple_glyph({rectangle(100, 0, 400, 700)}),
-                                          simple_glyph({rectangle(0, 0, 6000, 100)})}));
+                                          simple_glyph({rectangle(0, 0, 6000, 100)}), simple_glyph(comb)}));
 }
 
 Bytes oversized_glyph_font() {

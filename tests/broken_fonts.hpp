@@ -97,7 +97,9 @@ Bytes tiny_cff(bool cid);
 // fuzzed font of issue #17 does, and the part within reach is the square.
 // 'A' (glyph 1): the square [100, 600] x [0, 500] alone; 'B' (glyph 2):
 // [100, 400] x [0, 700]; 'C' (glyph 3): a bar [0, 6000] x [0, 100], within
-// reach but 6000 px long at 1000 px.
+// reach but 6000 px long at 1000 px; 'D' (glyph 4): the square and 200
+// thin spikes left of it, beyond reach, whose 400 long edges span +-16 em
+// (beside the bitmap, each cost stb a loop over every row: seconds).
 Bytes far_reaching_notdef_font();
 
 // 256 units per em (ascender 205, descender -51, glyphs 160 units wide).

@@ -54,7 +54,7 @@ std::size_t inked(const GlyphBitmap& b) {
     return static_cast<std::size_t>(std::count_if(b.rgb.begin(), b.rgb.end(), [](std::uint8_t v) { return v != 0; }));
 }
 
-constexpr GlyphId notdef = 0, square = 1, bar = 3;  // test_fonts::far_reaching_notdef_font()
+constexpr GlyphId notdef = 0, square = 1, bar = 3, comb = 4;  // test_fonts::far_reaching_notdef_font()
 
 }  // namespace
 
@@ -117,6 +117,27 @@ TEST(GlyphRasterBound, TheClippedGlyphDrawsThePartWithinReachExactly) {
                 ASSERT_EQ(clipped.rgb[static_cast<std::size_t>(y) * clipped.width * 3 + s], 0);
                 ASSERT_EQ(clipped.rgb[(static_cast<std::size_t>(y) + 1) * clipped.width * 3 - 1 - s], 0);
             }
+    }
+}
+
+// 400 edges beside the bitmap, spanning all its rows: clipped to its columns
+// before stb sees them (text/column_clip.hpp), they add nothing inside, as
+// the closed spikes they belong to cover nothing there. (Unclipped, stb drew
+// each with a loop over the whole row, for every row: 6 s for 200 spikes at
+// 48 px; the pixels are what is asserted, not the time.)
+TEST(GlyphRasterBound, EdgesBesideTheBitmapAreClippedAwayExactly) {
+    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    for (RasterMode mode : {RasterMode::lcd, RasterMode::pixel}) {
+        const GlyphBitmap spikes = raster(font, comb, 31.25, mode);
+        const GlyphBitmap alone = raster(font, square, 31.25, mode);
+        EXPECT_EQ(spikes.left, -250 - glyph_pad_left_px);  // 8 em to the left, to the square's right edge
+        EXPECT_EQ(spikes.width, 250 + 19 + glyph_pad_left_px + glyph_pad_right_px);
+        ASSERT_GT(inked(alone), 0u);
+        EXPECT_EQ(inked(spikes), inked(alone));
+        for (int y = alone.top; y < alone.top + alone.height; ++y)
+            for (int x = alone.left; x < alone.left + alone.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_EQ(texel(spikes, x, y, c), texel(alone, x, y, c)) << "at " << x << ", " << y;
     }
 }
 

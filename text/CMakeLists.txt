@@ -12,6 +12,7 @@ lucid_library(lucid_text text
   stb_truetype_impl.cpp
   lcd_filter.cpp
   glyph_raster.cpp
+  column_clip.cpp
   glyph_outline.cpp
   missing_glyph_box.cpp
   atlas_allocator.cpp

@@ -10,6 +10,7 @@
 #include <stb/stb_truetype.h>
 
 #include "text/glyph_outline.hpp"
+#include "text/stb_raster_columns.hpp"
 
 namespace lucid {
 
@@ -177,9 +178,20 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     stbtt__bitmap target{raster_w, out.height, raster_w, coverage.data()};
     // stb divides the flatness by its smaller scale (the vertical one), so
     // passing it in pixels of that scale gives the same distance in pixels.
-    stbtt_Rasterize(&target, static_cast<float>(settings.curve_flatness_px), vertices, count,
-                    static_cast<float>(scale_x), static_cast<float>(scale), shift_x, 0.0f,
-                    out.left * samples_per_px, out.top, 1, info.userdata);
+    const float flatness = static_cast<float>(settings.curve_flatness_px);
+    const bool cut_sideways = b.x0 != outline.x0 || b.x1 != outline.x1 || kept_columns.lo != columns.lo ||
+                              kept_columns.hi != columns.hi;
+    if (cut_sideways) {
+        // Edges beside the bitmap would each cost stb a loop over the row,
+        // for every row (text/column_clip.hpp): the outline is clipped to
+        // the columns first, inside the padding, which is cleared below.
+        rasterize_in_columns(&target, flatness, vertices, count, static_cast<float>(scale_x), static_cast<float>(scale),
+                             shift_x, 0.0f, out.left * samples_per_px, out.top, 1, 1.0f,
+                             static_cast<float>(raster_w - 1), info.userdata);
+    } else {
+        stbtt_Rasterize(&target, flatness, vertices, count, static_cast<float>(scale_x), static_cast<float>(scale),
+                        shift_x, 0.0f, out.left * samples_per_px, out.top, 1, info.userdata);
+    }
     if (past_reach || capped) {
         // stb drew the outline across the padding too; it stays empty, as
         // the shader's shift and the filter's spill expect.
