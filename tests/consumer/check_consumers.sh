@@ -52,12 +52,15 @@ cmake -S "$src" -B "$work/shared" -G Ninja "${launcher[@]}" -DBUILD_SHARED_LIBS=
   -DLUCID_INSTALL=ON > "$work/shared.log"
 cmake --build "$work/shared" -j "$(nproc)" >> "$work/shared.log"
 cmake --install "$work/shared" --prefix "$work/shared_prefix" >> "$work/shared.log"
-leaked=$(nm -D --defined-only "$work"/shared_prefix/lib/liblucid_text.so | grep -c ' stbtt_' || true)
+leaked=$(nm -D --defined-only "$work"/shared_prefix/lib/liblucid_text.so | grep -c ' stbtt_' || true)  # -c reads all: no SIGPIPE
 if [ "$leaked" != 0 ]; then echo "liblucid_text.so exports $leaked stb_truetype symbols"; exit 1; fi
 cmake -S "$src/tests/consumer/find_package" -B "$work/shared_consumer" -G Ninja "${launcher[@]}" \
   -DCMAKE_PREFIX_PATH="$work/shared_prefix" > "$work/shared_consumer.log"
 cmake --build "$work/shared_consumer" >> "$work/shared_consumer.log"
-ldd "$work/shared_consumer/consumer" | grep -q 'liblucid_widgets.so' || { echo "the consumer did not link the shared Lucid"; exit 1; }
+# Not `ldd | grep -q`: under pipefail, grep leaving at its first match kills
+# ldd with SIGPIPE and the pipeline fails (this test failed now and then so).
+linked=$(ldd "$work/shared_consumer/consumer")
+grep -q 'liblucid_widgets.so' <<<"$linked" || { echo "the consumer did not link the shared Lucid"; exit 1; }
 "$work/shared_consumer/consumer" "$font" "$work/shared.png"
 
 echo "consumers: 4 passed, 0 failed"
