@@ -163,17 +163,19 @@ std::unique_ptr<Hud> ready(int n) {
     return hud;
 }
 
-void BM_AnchorsMove(benchmark::State& state) {
-    auto hud = ready(static_cast<int>(state.range(0)));
+// Every anchor moves every frame.
+void move_every_frame(benchmark::State& state, Hud& hud) {
     std::size_t bytes = 0;
     for (auto _ : state) {
-        ++hud->frame_no;
-        for (int i = 0; i < hud->count; ++i) (void)hud->world.move(hud->ids[i], hud->point(i, hud->frame_no));
-        must(hud->frame());
-        bytes = hud->take_dirty_bytes();
+        ++hud.frame_no;
+        for (int i = 0; i < hud.count; ++i) (void)hud.world.move(hud.ids[i], hud.point(i, hud.frame_no));
+        must(hud.frame());
+        bytes = hud.take_dirty_bytes();
     }
-    set_counters(state, *hud, static_cast<double>(bytes));
+    set_counters(state, hud, static_cast<double>(bytes));
 }
+
+void BM_AnchorsMove(benchmark::State& state) { move_every_frame(state, *ready(static_cast<int>(state.range(0)))); }
 
 void BM_AnchorsMoveOccluded(benchmark::State& state) {
     auto hud = ready(static_cast<int>(state.range(0)));
@@ -183,14 +185,7 @@ void BM_AnchorsMoveOccluded(benchmark::State& state) {
     for (auto id : hud->ids) (void)hud->world.set_options(id, occluded);
     must(hud->frame());
     hud->take_dirty_bytes();
-    std::size_t bytes = 0;
-    for (auto _ : state) {
-        ++hud->frame_no;
-        for (int i = 0; i < hud->count; ++i) (void)hud->world.move(hud->ids[i], hud->point(i, hud->frame_no));
-        must(hud->frame());
-        bytes = hud->take_dirty_bytes();
-    }
-    set_counters(state, *hud, static_cast<double>(bytes));
+    move_every_frame(state, *hud);
 }
 
 // The same screen positions, reached through layout offsets.

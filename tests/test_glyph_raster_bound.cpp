@@ -24,15 +24,6 @@ using namespace lucid;
 
 namespace {
 
-Font load(test_fonts::Bytes bytes, const char* name) {
-    auto font = Font::load_memory(std::move(bytes), 0, name);
-    if (!font) {
-        ADD_FAILURE() << font.error().message;
-        std::abort();
-    }
-    return std::move(font).value();
-}
-
 GlyphBitmap raster(const Font& font, GlyphId glyph, double size, RasterMode mode = RasterMode::lcd) {
     RasterSettings settings;
     settings.mode = mode;
@@ -63,7 +54,7 @@ constexpr GlyphId notdef = 0, square = 1, bar = 3, comb = 4;  // test_fonts::far
 // the box to whole pixels (0.048 px per unit is not exact in binary), plus
 // the padding; at 62.5 px (1/16 px per unit, exact) 1000 px exactly.
 TEST(GlyphRasterBound, AnOutlineSpanning64EmIsRasterizedWithin8EmOfItsOrigin) {
-    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    const Font font = test::load_font(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
     const unsigned asserts_before = stb_assertion_failures();
     const GlyphBitmap at48 = raster(font, notdef, 48);
     EXPECT_LE(at48.width, 2 * 384 + 2 + glyph_pad_left_px + glyph_pad_right_px);
@@ -83,7 +74,7 @@ TEST(GlyphRasterBound, AnOutlineSpanning64EmIsRasterizedWithin8EmOfItsOrigin) {
 }
 
 TEST(GlyphRasterBound, TheFontWarnsOnceForAllItsClippedGlyphs) {
-    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    const Font font = test::load_font(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
     EXPECT_TRUE(font.warnings().empty());
     raster(font, square, 48);
     EXPECT_TRUE(font.warnings().empty()) << "a glyph within reach draws as it is";
@@ -100,7 +91,7 @@ TEST(GlyphRasterBound, TheFontWarnsOnceForAllItsClippedGlyphs) {
 // the same square alone (glyph 1) is. At 31.25 px the scale is 1/32, so
 // every vertex lands exactly in float and both rasters see the same edges.
 TEST(GlyphRasterBound, TheClippedGlyphDrawsThePartWithinReachExactly) {
-    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    const Font font = test::load_font(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
     for (RasterMode mode : {RasterMode::lcd, RasterMode::pixel}) {
         const GlyphBitmap clipped = raster(font, notdef, 31.25, mode);
         const GlyphBitmap alone = raster(font, square, 31.25, mode);
@@ -126,7 +117,7 @@ TEST(GlyphRasterBound, TheClippedGlyphDrawsThePartWithinReachExactly) {
 // each with a loop over the whole row, for every row: 6 s for 200 spikes at
 // 48 px; the pixels are what is asserted, not the time.)
 TEST(GlyphRasterBound, EdgesBesideTheBitmapAreClippedAwayExactly) {
-    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    const Font font = test::load_font(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
     for (RasterMode mode : {RasterMode::lcd, RasterMode::pixel}) {
         const GlyphBitmap spikes = raster(font, comb, 31.25, mode);
         const GlyphBitmap alone = raster(font, square, 31.25, mode);
@@ -144,7 +135,7 @@ TEST(GlyphRasterBound, EdgesBesideTheBitmapAreClippedAwayExactly) {
 // Cut where the outline is filled: the clipped edge is a full-coverage
 // column, the padding beyond it stays empty.
 TEST(GlyphRasterBound, AnOutlineCutByTheBoundIsFilledUpToTheCut) {
-    const Font font = load(test_fonts::oversized_glyph_font(), "oversized.ttf");
+    const Font font = test::load_font(test_fonts::oversized_glyph_font(), "oversized.ttf");
     const GlyphBitmap b = raster(font, 3, 48, RasterMode::pixel);  // the 125 em bar, at 0.1875 px per unit
     EXPECT_EQ(b.left, -glyph_pad_left_px);
     EXPECT_EQ(b.width, 8 * 48 + glyph_pad_left_px + glyph_pad_right_px);
@@ -162,7 +153,7 @@ TEST(GlyphRasterBound, AnOutlineCutByTheBoundIsFilledUpToTheCut) {
 // Within reach but longer than a bitmap may be: the 4091 px (4095 with
 // padding) that hold the em square are kept. Scale 1.0 at 1000 px.
 TEST(GlyphRasterBound, AGlyphLongerThanTheLargestBitmapKeepsItsEmSquare) {
-    const Font font = load(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
+    const Font font = test::load_font(test_fonts::far_reaching_notdef_font(), "far-reaching.ttf");
     const GlyphBitmap long_bar = raster(font, bar, 1000);  // [0, 6000] x [0, 100] px
     EXPECT_EQ(long_bar.left, -glyph_pad_left_px);
     EXPECT_EQ(long_bar.width, max_glyph_bitmap_px);

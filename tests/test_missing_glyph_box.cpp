@@ -17,20 +17,12 @@
 #include <lucid/ui/ui.hpp>
 
 #include "support/atlas_read_back.hpp"
+#include "support/test_fonts.hpp"
 #include "tests/broken_fonts.hpp"
 
 using namespace lucid;
 
 namespace {
-
-Font load(test_fonts::Bytes bytes, const char* name) {
-    auto font = Font::load_memory(std::move(bytes), 0, name);
-    if (!font) {
-        ADD_FAILURE() << font.error().message;
-        std::abort();
-    }
-    return std::move(font).value();
-}
 
 std::size_t lit_pixels(const GlyphBitmap& b) {
     std::size_t n = 0;
@@ -69,7 +61,7 @@ TEST(MissingGlyphBox, IsAHollowEmSquareOnTheBaseline) {
 }
 
 TEST(MissingGlyphBox, StandsInForAGlyphNoAtlasPageHolds) {
-    const Font font = load(test_fonts::oversized_glyph_font(), "oversized.ttf");
+    const Font font = test::load_font(test_fonts::oversized_glyph_font(), "oversized.ttf");
     GlyphAtlas atlas(256, 256, 256);
     GlyphCache cache(atlas);
     auto c = cache.get_or_insert(font, long_bar, 48);
@@ -97,7 +89,7 @@ TEST(MissingGlyphBox, StandsInForAGlyphNoAtlasPageHolds) {
 }
 
 TEST(MissingGlyphBox, AGlyphWhoseBoxDoesNotFitEitherIsSkipped) {
-    const Font font = load(test_fonts::oversized_glyph_font(), "oversized.ttf");
+    const Font font = test::load_font(test_fonts::oversized_glyph_font(), "oversized.ttf");
     GlyphAtlas atlas(16, 16, 32);
     GlyphCache cache(atlas);
     auto c = cache.get_or_insert(font, long_bar, 48);  // the 52x48 box needs more than 32 texels too
@@ -115,7 +107,7 @@ TEST(MissingGlyphBox, AGlyphWhoseBoxDoesNotFitEitherIsSkipped) {
 // "ABCAB" at 48 px, pens 30 px apart from 8, baseline 60: the box where C
 // is, A and B around it as always.
 TEST(MissingGlyphBox, DrawListDrawsTheWholeTextAroundIt) {
-    const Font font = load(test_fonts::oversized_glyph_font(), "oversized.ttf");
+    const Font font = test::load_font(test_fonts::oversized_glyph_font(), "oversized.ttf");
     GlyphAtlas atlas(256, 256, 256);
     GlyphCache cache(atlas);
     DrawList list;
@@ -142,7 +134,7 @@ TEST(MissingGlyphBox, DrawListDrawsTheWholeTextAroundIt) {
 // The retained UI paints a label through the same cache: the frame
 // succeeds and the label has all three glyphs.
 TEST(MissingGlyphBox, TheUiPaintPassDrawsTheWholeLabel) {
-    const Font font = load(test_fonts::oversized_glyph_font(), "oversized.ttf");
+    const Font font = test::load_font(test_fonts::oversized_glyph_font(), "oversized.ttf");
     FontFallback fonts = FontFallback::create({&font}).value();
     GlyphAtlas atlas(256, 256, 256);
     GlyphCache cache(atlas);

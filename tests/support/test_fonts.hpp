@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include <lucid/text/font.hpp>
 
@@ -13,6 +14,16 @@ namespace lucid::test {
 inline std::string dejavu(const char* file) { return std::string(LUCID_DEJAVU_DIR) + "/" + file; }
 inline std::string liberation(const char* file) { return std::string(LUCID_LIBERATION_DIR) + "/" + file; }
 inline std::string dejavu_sans() { return dejavu("DejaVuSans.ttf"); }
+
+// A font made in memory (tests/broken_fonts), named for its messages.
+inline Font load_font(std::vector<std::uint8_t> bytes, const char* name) {
+    auto font = Font::load_memory(std::move(bytes), 0, name);
+    if (!font) {
+        ADD_FAILURE() << font.error().message;
+        std::abort();
+    }
+    return std::move(font).value();
+}
 
 inline Font load_font(const std::string& path) {
     auto font = Font::load_file(path);
