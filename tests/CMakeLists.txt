@@ -145,6 +145,8 @@ lucid_test(test_widget_world_anchor test_widget_world_anchor.cpp)
 lucid_test(test_glyph_raster_bound test_glyph_raster_bound.cpp broken_fonts.cpp)
 lucid_test(test_column_clip test_column_clip.cpp)
 lucid_test(test_missing_glyph_box test_missing_glyph_box.cpp broken_fonts.cpp)
+# The raster budget per frame: a text of costly glyphs is spread over frames.
+lucid_test(test_raster_budget test_raster_budget.cpp broken_fonts.cpp)
 lucid_test(test_lucid_render_hostile_fonts test_lucid_render_hostile_fonts.cpp broken_fonts.cpp)
 add_dependencies(test_lucid_render_hostile_fonts lucid-render)
 # lucid-render's scene parser, no GL: bad inputs, and mutated files through

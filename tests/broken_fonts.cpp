@@ -492,6 +492,16 @@ Bytes far_reaching_notdef_font() {
                                           simple_glyph({rectangle(0, 0, 6000, 100)}), simple_glyph(comb)}));
 }
 
+Bytes many_large_glyphs_font(int count) {
+    std::vector<Bytes> glyphs = {simple_glyph({rectangle(100, 0, 600, 500)})};
+    for (int i = 0; i < count; ++i) {
+        std::vector<Point> hole = rectangle(-100 - i, -100, 100, 100);
+        std::reverse(hole.begin(), hole.end());  // counter-clockwise: unfilled
+        glyphs.push_back(simple_glyph({rectangle(-7400, -7400, 7400, 7400), hole}));
+    }
+    return without_kerning(tiny_truetype(glyphs));
+}
+
 Bytes oversized_glyph_font() {
     Bytes font = without_kerning(tiny_truetype({simple_glyph({rectangle(16, 0, 112, 160)}),
                                                 simple_glyph({rectangle(32, 0, 160, 128)}),

@@ -108,6 +108,13 @@ Bytes far_reaching_notdef_font();
 // 125 em long: 6000 px at 48 px, more than any atlas page.
 Bytes oversized_glyph_font();
 
+// 1000 units per em; glyph 0 is the 'A' square of far_reaching_notdef_font,
+// glyphs 1..count are each a square [-7400, 7400]^2 with a hole: within
+// every per-glyph bound (7.4 em of the 8 em reach), and each a 712x710 px
+// bitmap at 48 px, about 50 ms to rasterize. A text of such glyphs is what
+// the glyph cache's raster budget per frame is for.
+Bytes many_large_glyphs_font(int count);
+
 // ---- mutants ---------------------------------------------------------------
 
 struct Mutant {

@@ -220,3 +220,22 @@ TEST(GlyphRasterBound, NoGlyphOfTheTestFontsComesNearTheBound) {
                 where.c_str());
     EXPECT_LT(farthest, max_glyph_reach_em / 2) << where;
 }
+
+// A glyph whose outline failed validation (here composites that contain
+// themselves) is drawn empty, and the font says so once for all of them.
+TEST(GlyphRasterBound, DamagedGlyphsAreDrawnEmptyWithOneWarning) {
+    using test_fonts::Point;
+    const std::vector<Point> square = {{100, 0}, {100, 500}, {600, 500}, {600, 0}};
+    const Font font = test::load_font(
+        test_fonts::tiny_truetype({test_fonts::simple_glyph({square}), test_fonts::simple_glyph({square}),
+                                   test_fonts::composite_glyph({{2}}), test_fonts::composite_glyph({{3}})}),
+        "self-containing.ttf");
+    ASSERT_TRUE(font.glyph_is_damaged(2));
+    ASSERT_TRUE(font.glyph_is_damaged(3));
+    EXPECT_TRUE(raster(font, 2, 48).empty());
+    EXPECT_TRUE(raster(font, 3, 48).empty());
+    EXPECT_FALSE(raster(font, 1, 48).empty());
+    ASSERT_EQ(font.warnings().size(), 1u);
+    EXPECT_EQ(font.warnings()[0], "'self-containing.ttf': glyph 2's outline failed validation: it is drawn empty "
+                                  "(the font's other damaged glyphs are skipped without another warning)");
+}

@@ -60,3 +60,31 @@ TEST(LcdFilter, RowsAreIndependent) {
     EXPECT_EQ(dst[2], 8);  // row 0's impulse at 0 reaches 2 but not row 1
     EXPECT_EQ(dst[3], 8);  // row 1's impulse at 5 reaches 3 but not row 0
 }
+
+// The interior is computed in 16 bits without bounds checks: every width
+// from 0 to 40, random coverage, and weights summing to 256 or more (which
+// take the checked path), against the definition computed tap by tap.
+TEST(LcdFilter, EqualsTheDefinitionAtEveryWidthAndForAnyWeights) {
+    std::uint32_t state = 12345;
+    auto next = [&] { return state = state * 1664525u + 1013904223u; };
+    const LcdFilterWeights heavy{0x40, 0x80, 0x80, 0x80, 0x40};  // sums to 640: clamps
+    for (const LcdFilterWeights& w : {lcd_filter_default, lcd_filter_light, heavy}) {
+        for (int width = 0; width <= 40; ++width) {
+            const int height = 3;
+            std::vector<std::uint8_t> src(static_cast<std::size_t>(width) * height), dst(src.size());
+            for (auto& v : src) v = (next() >> 24) % 3 == 0 ? 255 : static_cast<std::uint8_t>(next() >> 24);
+            apply_lcd_filter(src, dst, width, height, w);
+            for (int y = 0; y < height; ++y) {
+                for (int x = 0; x < width; ++x) {
+                    unsigned sum = 128;
+                    for (int k = 0; k < 5; ++k) {
+                        const int sx = x + k - 2;
+                        if (sx >= 0 && sx < width) sum += w[k] * src[static_cast<std::size_t>(y) * width + sx];
+                    }
+                    ASSERT_EQ(dst[static_cast<std::size_t>(y) * width + x], std::min(sum >> 8, 255u))
+                        << "width " << width << " row " << y << " subpixel " << x;
+                }
+            }
+        }
+    }
+}

@@ -1,10 +1,13 @@
 #include <lucid/text/glyph_cache.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include <lucid/text/missing_glyph_box.hpp>
+
+#include "text/glyph_raster_plan.hpp"
 
 namespace lucid {
 
@@ -75,29 +78,60 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         }
         return e.glyph;
     }
-    ++stats_.misses;
+    // A frame whose budget is spent defers its other misses unread; one
+    // with budget left reads the outline to know the cost, and a deferred
+    // glyph is charged for that reading, so misses stop being read once
+    // the budget is gone. The first miss of a frame is never deferred.
+    const bool budgeted = frame_ > 0 && raster_budget_ != no_raster_budget;
+    if (budgeted && frame_work_ >= raster_budget_) return defer();
     const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
-    auto bitmap = rasterize_glyph(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
-    if (!bitmap) return bitmap.error();
+    auto plan = plan_glyph_raster(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
+    if (!plan) return plan.error();
+    const std::uint64_t work = plan->work();
+    if (budgeted && work <= raster_budget_ && frame_work_ > 0 && work > raster_budget_ - frame_work_) {
+        frame_work_ += std::min({work, glyph_raster_overhead_work, raster_budget_ - frame_work_});
+        return defer();
+    }
+    ++stats_.misses;
     Entry entry;
     entry.key = key;
     entry.last_frame = frame_;
-    entry.glyph.left = bitmap->left;
-    entry.glyph.top = bitmap->top;
-    if (!bitmap->empty()) {
-        auto placed = insert_evicting(*bitmap);
-        if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
-            if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
-        } else if (!placed) {
-            return placed.error();
-        } else {
-            entry.glyph.rect = placed->rect;
-            entry.atlas_id = placed->id;
+    if (raster_budget_ != no_raster_budget && work > raster_budget_) {
+        if (auto ok = insert_replacement(font, glyph, quantized_size,
+                                         Error{ErrorCode::glyph_too_large, "its raster would cost " + std::to_string(work) +
+                                                                               ", more than a frame's budget of " +
+                                                                               std::to_string(raster_budget_)},
+                                         entry);
+            !ok)
+            return ok.error();
+    } else {
+        frame_work_ += work;
+        stats_.raster_work += work;
+        const GlyphBitmap bitmap = plan->rasterize();
+        entry.glyph.left = bitmap.left;
+        entry.glyph.top = bitmap.top;
+        if (!bitmap.empty()) {
+            auto placed = insert_evicting(bitmap);
+            if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
+                if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
+            } else if (!placed) {
+                return placed.error();
+            } else {
+                entry.glyph.rect = placed->rect;
+                entry.atlas_id = placed->id;
+            }
         }
     }
     Entry& stored = entries_.emplace(key, entry).first->second;
     if (!stored.glyph.empty()) link_newest(stored);
     return stored.glyph;
+}
+
+CachedGlyph GlyphCache::defer() {
+    ++stats_.deferred;
+    CachedGlyph later;
+    later.deferred = true;
+    return later;
 }
 
 // Cached like the glyph itself would be, so the rest of the text is drawn

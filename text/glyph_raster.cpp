@@ -10,6 +10,7 @@
 #include <stb/stb_truetype.h>
 
 #include "text/glyph_outline.hpp"
+#include "text/glyph_raster_plan.hpp"
 #include "text/stb_raster_columns.hpp"
 
 namespace lucid {
@@ -80,6 +81,13 @@ void warn_capped(const Font& font, GlyphId glyph, double size_px, int width, int
     font.warn_once(FontWarning::glyph_clipped, "'" + font.name() + "': " + text);
 }
 
+void warn_damaged(const Font& font, GlyphId glyph) {
+    font.warn_once(FontWarning::glyph_damaged,
+                   "'" + font.name() + "': glyph " + std::to_string(glyph) +
+                       "'s outline failed validation: it is drawn empty (the font's other damaged glyphs are "
+                       "skipped without another warning)");
+}
+
 }  // namespace
 
 double shift_variant_offset_px(ShiftVariant v) {
@@ -99,8 +107,8 @@ SplitShift split_shift(float shift, int variants, ShiftSpacing spacing) {
     return {v, static_cast<float>(std::max(s - shift_variant_offset_px(v), 0.0))};
 }
 
-Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
-                                    const RasterSettings& settings, double offset_px) {
+Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, double size_px,
+                                          const RasterSettings& settings, double offset_px) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
     if (!std::isfinite(settings.curve_flatness_px) || settings.curve_flatness_px <= 0.0 ||
         settings.curve_flatness_px > 10.0) {
@@ -114,33 +122,36 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
         return make_error(ErrorCode::invalid_argument,
                           "glyph id " + std::to_string(glyph) + " is not in font '" + font.name() + "'");
     }
-    GlyphBitmap out;
-    if (font.glyph_is_damaged(glyph)) return out;  // skipped: drawn as empty
+    GlyphRasterPlan plan;
+    plan.font_ = &font;
+    plan.glyph_ = glyph;
+    plan.size_px_ = size_px;
+    plan.settings_ = settings;
+    if (font.glyph_is_damaged(glyph)) {  // skipped: drawn as empty
+        warn_damaged(font, glyph);
+        return plan;
+    }
 
     // The outline in half font units with its implied points exact
     // (text/glyph_outline.hpp), rasterized at half the scale; stb's own for
     // what that does not handle.
     const stbtt_fontinfo& info = font.stb_info();
-    std::optional<std::vector<stbtt_vertex>> exact = half_unit_outline(font, glyph);
-    std::unique_ptr<stbtt_vertex, ShapeDeleter> shape(nullptr, ShapeDeleter{&info});
-    stbtt_vertex* vertices = nullptr;
-    int count = 0;
-    double unit = 1.0;  // font units per vertex unit
-    if (exact) {
-        vertices = exact->data();
-        count = static_cast<int>(exact->size());
-        unit = 0.5;
+    if (std::optional<std::vector<stbtt_vertex>> exact = half_unit_outline(font, glyph)) {
+        plan.vertices_ = std::move(*exact);
+        plan.unit_ = 0.5;
     } else {
-        count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &vertices);
-        shape.reset(vertices);
+        stbtt_vertex* shape = nullptr;
+        const int count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &shape);
+        std::unique_ptr<stbtt_vertex, ShapeDeleter> owned(shape, ShapeDeleter{&info});
+        if (count > 0 && shape) plan.vertices_.assign(shape, shape + count);
     }
-    if (count <= 0 || !vertices) return out;
+    if (plan.vertices_.empty()) return plan;
 
-    const bool lcd = settings.mode != RasterMode::pixel;
-    const int samples_per_px = lcd ? 3 : 1;
+    const double unit = plan.unit_;  // font units per vertex unit
+    const int samples_per_px = settings.mode != RasterMode::pixel ? 3 : 1;
     const double scale = font.scale_for_size(size_px) * unit;  // per vertex unit
     const double scale_x = scale * samples_per_px;
-    const Bounds outline = shape_bounds(vertices, count);
+    const Bounds outline = shape_bounds(plan.vertices_.data(), static_cast<int>(plan.vertices_.size()));
     // In vertex units around the origin: the part of the outline rasterized.
     const double reach = max_glyph_reach_em * font.metrics().units_per_em / unit;
     Bounds b = outline;
@@ -149,14 +160,15 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     const bool past_reach = b.x0 != outline.x0 || b.x1 != outline.x1 || b.y0 != outline.y0 || b.y1 != outline.y1;
     if (past_reach && (b.x0 >= b.x1 || b.y0 >= b.y1)) {  // all of it out of reach
         warn_clipped(font, glyph, outline, unit);
-        return out;
+        plan.vertices_.clear();
+        return plan;
     }
     // In raster samples, and as the float stb adds to every vertex.
-    const float shift_x = static_cast<float>(offset_px * samples_per_px);
+    plan.shift_x_ = static_cast<float>(offset_px * samples_per_px);
 
     // Box in raster samples, then widened to whole pixels so each atlas pixel
     // holds exactly one screen pixel's R, G and B subpixels.
-    const double sx0 = std::floor(b.x0 * scale_x + shift_x), sx1 = std::ceil(b.x1 * scale_x + shift_x);
+    const double sx0 = std::floor(b.x0 * scale_x + plan.shift_x_), sx1 = std::ceil(b.x1 * scale_x + plan.shift_x_);
     const double ty = std::floor(-b.y1 * scale), by = std::ceil(-b.y0 * scale);
     const Span columns{floor_div(static_cast<int>(sx0), samples_per_px),
                        -floor_div(-static_cast<int>(sx1), samples_per_px)};
@@ -168,31 +180,56 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
     const Span kept_rows = cap_span(rows, max_glyph_bitmap_px, {-em_px, 0});
     const bool capped = kept_columns.lo != columns.lo || kept_columns.hi != columns.hi || kept_rows.lo != rows.lo ||
                         kept_rows.hi != rows.hi;
-    out.left = kept_columns.lo - glyph_pad_left_px;
-    out.top = kept_rows.lo;
-    out.width = kept_columns.hi - kept_columns.lo + glyph_pad_left_px + glyph_pad_right_px;
-    out.height = kept_rows.hi - kept_rows.lo;
+    plan.left_ = kept_columns.lo - glyph_pad_left_px;
+    plan.top_ = kept_rows.lo;
+    plan.width_ = kept_columns.hi - kept_columns.lo + glyph_pad_left_px + glyph_pad_right_px;
+    plan.height_ = kept_rows.hi - kept_rows.lo;
+    plan.scale_ = scale;
+    plan.cut_sideways_ = b.x0 != outline.x0 || b.x1 != outline.x1 || kept_columns.lo != columns.lo ||
+                         kept_columns.hi != columns.hi;
+    plan.clear_padding_ = past_reach || capped;
+    if (past_reach) warn_clipped(font, glyph, outline, unit);
+    else if (capped) warn_capped(font, glyph, size_px, columns.hi - columns.lo, rows.hi - rows.lo);
+    return plan;
+}
 
+std::uint64_t GlyphRasterPlan::work() const {
+    if (vertices_.empty()) return 0;
+    const std::uint64_t samples_per_px = settings_.mode != RasterMode::pixel ? 3 : 1;
+    return glyph_raster_overhead_work +
+           samples_per_px * static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(height_);
+}
+
+GlyphBitmap GlyphRasterPlan::rasterize() const {
+    GlyphBitmap out;
+    if (vertices_.empty()) return out;
+    out.left = left_;
+    out.top = top_;
+    out.width = width_;
+    out.height = height_;
+    const int samples_per_px = settings_.mode != RasterMode::pixel ? 3 : 1;
     const int raster_w = out.width * samples_per_px;
     std::vector<std::uint8_t> coverage(static_cast<std::size_t>(raster_w) * out.height, 0);
     stbtt__bitmap target{raster_w, out.height, raster_w, coverage.data()};
     // stb divides the flatness by its smaller scale (the vertical one), so
     // passing it in pixels of that scale gives the same distance in pixels.
-    const float flatness = static_cast<float>(settings.curve_flatness_px);
-    const bool cut_sideways = b.x0 != outline.x0 || b.x1 != outline.x1 || kept_columns.lo != columns.lo ||
-                              kept_columns.hi != columns.hi;
-    if (cut_sideways) {
+    const float flatness = static_cast<float>(settings_.curve_flatness_px);
+    // stb only reads the vertices; its signature predates const.
+    auto* vertices = const_cast<stbtt_vertex*>(vertices_.data());
+    const int count = static_cast<int>(vertices_.size());
+    const auto scale_x = static_cast<float>(scale_ * samples_per_px), scale = static_cast<float>(scale_);
+    void* userdata = font_->stb_info().userdata;
+    if (cut_sideways_) {
         // Edges beside the bitmap would each cost stb a loop over the row,
         // for every row (text/column_clip.hpp): the outline is clipped to
         // the columns first, inside the padding, which is cleared below.
-        rasterize_in_columns(&target, flatness, vertices, count, static_cast<float>(scale_x), static_cast<float>(scale),
-                             shift_x, 0.0f, out.left * samples_per_px, out.top, 1, 1.0f,
-                             static_cast<float>(raster_w - 1), info.userdata);
+        rasterize_in_columns(&target, flatness, vertices, count, scale_x, scale, shift_x_, 0.0f,
+                             out.left * samples_per_px, out.top, 1, 1.0f, static_cast<float>(raster_w - 1), userdata);
     } else {
-        stbtt_Rasterize(&target, flatness, vertices, count, static_cast<float>(scale_x), static_cast<float>(scale),
-                        shift_x, 0.0f, out.left * samples_per_px, out.top, 1, info.userdata);
+        stbtt_Rasterize(&target, flatness, vertices, count, scale_x, scale, shift_x_, 0.0f,
+                        out.left * samples_per_px, out.top, 1, userdata);
     }
-    if (past_reach || capped) {
+    if (clear_padding_) {
         // stb drew the outline across the padding too; it stays empty, as
         // the shader's shift and the filter's spill expect.
         for (int y = 0; y < out.height; ++y) {
@@ -200,12 +237,10 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
             std::fill(row, row + glyph_pad_left_px * samples_per_px, std::uint8_t{0});
             std::fill(row + raster_w - glyph_pad_right_px * samples_per_px, row + raster_w, std::uint8_t{0});
         }
-        if (past_reach) warn_clipped(font, glyph, outline, unit);
-        else warn_capped(font, glyph, size_px, columns.hi - columns.lo, rows.hi - rows.lo);
     }
 
     out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
-    switch (settings.mode) {
+    switch (settings_.mode) {
         case RasterMode::lcd:
             apply_lcd_filter(coverage, out.rgb, raster_w, out.height, lcd_filter_default);
             break;
@@ -222,6 +257,13 @@ Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size
             break;
     }
     return out;
+}
+
+Result<GlyphBitmap> rasterize_glyph(const Font& font, GlyphId glyph, double size_px,
+                                    const RasterSettings& settings, double offset_px) {
+    auto plan = plan_glyph_raster(font, glyph, size_px, settings, offset_px);
+    if (!plan) return plan.error();
+    return plan->rasterize();
 }
 
 }  // namespace lucid

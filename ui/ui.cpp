@@ -1,5 +1,6 @@
 #include <lucid/ui/ui.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -62,6 +63,7 @@ Status Ui::run_before_paint() {
 }
 
 Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
+    const bool last_frame_deferred = glyphs_pending();
     std::uint32_t layout_calls = 0;
     if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
     if (!before_paint_.empty()) {
@@ -83,8 +85,13 @@ Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     // room), their rects may hold other glyphs: everything repaints and looks
     // its glyphs up again. Glyphs looked up in this frame are never evicted
     // under it, so one repaint is enough.
-    if (cache.stats().evictions != evictions_seen_) tree_.mark_paint_subtree(0);
+    // Glyphs the raster budget deferred were drawn empty: everything repaints
+    // with this frame's budget (only while a backlog lasts).
+    if (cache.stats().evictions != evictions_seen_ || last_frame_deferred) {
+        tree_.mark_paint_subtree(0);
+    }
     evictions_seen_ = cache.stats().evictions;
+    const std::uint64_t deferred_before = cache.stats().deferred;
     auto changed = paint_.run(tree_, fonts_, list, cache);
     std::uint32_t paint_calls = paint_.stats.paint_calls;
     std::uint32_t translated = paint_.stats.translated, recoloured = paint_.stats.recoloured;
@@ -97,6 +104,8 @@ Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
         if (changed) *changed = true;
     }
     evictions_seen_ = cache.stats().evictions;
+    stats_.glyphs_deferred =
+        static_cast<std::uint32_t>(std::min<std::uint64_t>(cache.stats().deferred - deferred_before, UINT32_MAX));
     stats_.paint_calls = paint_calls;
     stats_.translated = translated;
     stats_.recoloured = recoloured;

@@ -94,9 +94,10 @@ Result<RunSummary> run_loop(GLFWwindow* window, const InspectorOptions& options)
             std::printf("screenshot: %s\n", path.c_str());
         }
         if (finished || ui.quit_requested()) break;
-        // Scripted input is due, or a frame count is to be reached: keep
-        // going. Otherwise sleep until the next event.
-        if (!player.done() || last_frame) glfwPollEvents();
+        // Scripted input is due, a frame count is to be reached, or glyphs
+        // the raster budget deferred are still to be drawn: keep going.
+        // Otherwise sleep until the next event.
+        if (!player.done() || last_frame || (*app)->context().ui().glyphs_pending()) glfwPollEvents();
         else if (adapter.gamepad_connected()) glfwWaitEventsTimeout(gamepad_poll_seconds);
         else glfwWaitEvents();
     }

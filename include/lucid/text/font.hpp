@@ -43,7 +43,8 @@ LUCID_API Status check_font_size(double size_px);
 // fonts"). Each kind is reported once per font, by the first glyph it happens to.
 enum class FontWarning : std::uint8_t {
     glyph_clipped,   // an outline reaching past max_glyph_reach_em or max_glyph_bitmap_px: drawn clipped
-    glyph_replaced,  // a glyph no atlas page can hold: drawn as a missing-glyph box, or skipped
+    glyph_replaced,  // a glyph no atlas page or frame's raster budget can hold: drawn as a missing-glyph box, or skipped
+    glyph_damaged,   // an outline that failed validation: drawn empty
 };
 
 class LUCID_API Font {

@@ -1,7 +1,9 @@
 // The glyph cache: (font, size, glyph, raster settings, shift variant) -> atlas entry and
 // placement box. A hit is one hash lookup and allocates nothing. When the
 // atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
-// but never one used in the current frame (see begin_frame()).
+// but never one used in the current frame (see begin_frame()). The raster
+// work of new glyphs is budgeted per frame, so that no font, however hostile,
+// makes a frame take seconds (see set_raster_budget()).
 #pragma once
 
 #include <lucid/export.hpp>
@@ -26,6 +28,7 @@ struct LUCID_API CachedGlyph {
     AtlasRect rect;   // where the RGB bitmap lives; width 0 for empty glyphs
     int left = 0;     // bitmap box relative to the glyph origin (see GlyphBitmap)
     int top = 0;
+    bool deferred = false;  // empty for now: this frame's raster budget is spent (see set_raster_budget)
     bool empty() const { return rect.width == 0; }
 };
 
@@ -33,7 +36,16 @@ struct GlyphCacheStats {
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t evictions = 0;  // entries dropped to make room: their atlas rects are reused
     std::uint64_t flushes = 0;    // EvictionPolicy::flush_stale: times the atlas was emptied of stale glyphs
+    std::uint64_t deferred = 0;   // misses left to a later frame by the raster budget
+    std::uint64_t raster_work = 0;  // rasterize work of every miss (glyph_raster_overhead_work + samples)
 };
+
+// Raster work (lucid/text/glyph_raster.hpp) the new glyphs of one frame may
+// cost: about 0.15 s at the 10 ns a sample measured for large glyphs. A
+// real UI's first frame stays below it (3,000 distinct CJK glyphs at
+// 16 px are about 9.4 million), while a hostile font whose every glyph is a
+// 16 em square (1.8 million each at 48 px, 50 ms) stalls no frame by more.
+inline constexpr std::uint64_t default_raster_budget = 16'000'000;
 
 // What a full atlas gives up. Measured on a scrolling workload in
 // docs/PERFORMANCE.md ("Atlas page size and eviction policy").
@@ -42,6 +54,7 @@ enum class EvictionPolicy : std::uint8_t {
     flush_stale,  // every glyph not used this frame at once, as simple renderers flush a full atlas
 };
 inline constexpr EvictionPolicy default_eviction_policy = EvictionPolicy::lru;
+inline constexpr std::uint64_t no_raster_budget = UINT64_MAX;
 
 class LUCID_API GlyphCache {
 public:
@@ -56,7 +69,10 @@ public:
     // any call nothing is ever evicted (a full atlas is then atlas_full).
     // A DrawList kept from an earlier frame must look its glyphs up again
     // (or be rebuilt when stats().evictions changed) before it is drawn.
-    void begin_frame() { ++frame_; }
+    void begin_frame() {
+        ++frame_;
+        frame_work_ = 0;
+    }
     std::uint64_t frame() const { return frame_; }
 
     // Errors: those of rasterize_glyph and GlyphAtlas::insert; atlas_full
@@ -68,8 +84,21 @@ public:
     // is the missing-glyph box (lucid/text/missing_glyph_box.hpp), or empty
     // when the box does not fit either, and the font warns once
     // (FontWarning::glyph_replaced), so one glyph never fails a whole text.
+    // So is a glyph whose raster alone would cost more than the budget.
+    // Once begin_frame() has been called, a miss that would take this
+    // frame's raster work past the budget is not rasterized: it returns an
+    // empty glyph marked `deferred`, is not cached, and counts in
+    // stats().deferred; looked up again in a later frame it is drawn (the
+    // UI repaints for it: lucid/ui/ui.hpp). The first miss of a frame always
+    // fits, so every frame makes progress.
     Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
                                       const RasterSettings& settings = {}, ShiftVariant variant = {});
+
+    // Raster work per frame (default_raster_budget); no_raster_budget turns
+    // both the deferral and the per-glyph limit off. Cached glyphs stay.
+    void set_raster_budget(std::uint64_t work_per_frame) { raster_budget_ = work_per_frame; }
+    std::uint64_t raster_budget() const { return raster_budget_; }
+    std::uint64_t frame_work() const { return frame_work_; }  // raster work since begin_frame()
 
     // Takes effect at the next eviction; cached glyphs stay.
     void set_eviction(EvictionPolicy eviction) { eviction_ = eviction; }
@@ -101,6 +130,7 @@ private:
         Entry* older = nullptr;
     };
 
+    CachedGlyph defer();  // a miss left to a later frame
     Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
     // For a glyph no atlas page can hold (`why`): the missing-glyph box, or nothing.
     Status insert_replacement(const Font& font, GlyphId glyph, double size_px, const Error& why, Entry& entry);
@@ -114,6 +144,8 @@ private:
     Entry* newest_ = nullptr;
     Entry* oldest_ = nullptr;
     std::uint64_t frame_ = 0;
+    std::uint64_t raster_budget_ = default_raster_budget;
+    std::uint64_t frame_work_ = 0;
     GlyphCacheStats stats_;
 };
 

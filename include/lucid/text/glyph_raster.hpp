@@ -59,6 +59,13 @@ inline constexpr double max_glyph_reach_em = 8.0;
 // gap, and is about what a 4K screen shows. A 1024 px letter is ~1100 px.
 inline constexpr int max_glyph_bitmap_px = 4095;
 
+// What rasterizing a glyph costs, in units of one raster sample (3 per
+// pixel in the LCD modes, 1 in pixel mode), plus this much for reading and
+// flattening its outline: about the 20 us a small glyph takes at 10 ns a
+// sample on the machines of docs/PERFORMANCE.md. The glyph cache budgets it
+// per frame.
+inline constexpr std::uint64_t glyph_raster_overhead_work = 2048;
+
 struct LUCID_API GlyphBitmap {
     int width = 0;    // pixels; 0 for glyphs without an outline (space)
     int height = 0;

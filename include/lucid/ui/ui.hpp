@@ -23,6 +23,7 @@ struct FrameStats {
     std::uint32_t recoloured = 0;         // nodes whose opacity alone changed
     std::uint32_t instances_updated = 0;  // replaced in place
     bool rebuilt = false;                 // the content layer was rebuilt
+    std::uint32_t glyphs_deferred = 0;    // left to the next frame by the glyph cache's raster budget
 };
 
 class LUCID_API Ui {
@@ -59,8 +60,14 @@ public:
     // Layout alone (tests stop the pipeline here).
     Status layout();
     // Layout, then paint into `list`. false: nothing changed and `list` was
-    // not touched (the application may sleep until the next event).
+    // not touched (the application may sleep until the next event, unless
+    // glyphs_pending()).
     Result<bool> frame(DrawList& list, GlyphCache& cache);
+    // The last frame drew some glyphs empty because the glyph cache's raster
+    // budget was spent (lucid/text/glyph_cache.hpp): the next frame repaints
+    // and draws them, so the application should run one soon even without
+    // input.
+    bool glyphs_pending() const { return stats_.glyphs_deferred > 0; }
 
     const FrameStats& stats() const { return stats_; }
 
