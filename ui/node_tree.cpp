@@ -2,7 +2,9 @@
 // what makes an old handle detectably stale.
 #include <lucid/ui/node_tree.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace lucid::ui {
 namespace {
@@ -124,6 +126,30 @@ void NodeTree::link_before(std::uint32_t parent, std::uint32_t child, std::uint3
     mark_structure_changed();
 }
 
+// Levels below node i in its subtree (0 for a leaf), without recursion:
+// a preorder walk over the sibling links that keeps the current depth.
+std::uint32_t NodeTree::subtree_height(std::uint32_t i) const {
+    std::uint32_t depth = 0, height = 0;
+    std::uint32_t n = nodes_[i].first_child;
+    if (n == none) return 0;
+    depth = 1;
+    while (n != none) {
+        height = std::max(height, depth);
+        if (nodes_[n].first_child != none) {
+            n = nodes_[n].first_child;
+            ++depth;
+            continue;
+        }
+        while (n != i && nodes_[n].next == none) {
+            n = nodes_[n].parent;
+            --depth;
+        }
+        if (n == i) break;
+        n = nodes_[n].next;
+    }
+    return height;
+}
+
 Status NodeTree::append_child(NodeId parent, NodeId child) {
     return insert_child(parent, std::numeric_limits<std::size_t>::max(), child);
 }
@@ -132,8 +158,16 @@ Status NodeTree::insert_child(NodeId parent, std::size_t index, NodeId child) {
     if (!find(parent) || !find(child)) return stale("insert_child");
     if (child.index == 0) return bad("insert_child: the root cannot be a child");
     if (nodes_[child.index].parent != none) return bad("insert_child: the child already has a parent");
+    std::uint32_t parent_depth = 0;  // levels below the root
     for (std::uint32_t a = parent.index; a != none; a = nodes_[a].parent) {
         if (a == child.index) return bad("insert_child: a node cannot become its own descendant");
+        if (nodes_[a].parent != none) ++parent_depth;
+    }
+    if (parent_depth + 1 + subtree_height(child.index) > max_depth) {
+        return make_error(ErrorCode::invalid_argument,
+                          "insert_child: the tree would be deeper than NodeTree::max_depth (" +
+                              std::to_string(max_depth) + " levels below the root; the parent is at level " +
+                              std::to_string(parent_depth) + ")");
     }
     std::uint32_t before = nodes_[parent.index].first_child;
     for (std::size_t k = 0; k < index && before != none; ++k) before = nodes_[before].next;

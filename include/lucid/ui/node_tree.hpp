@@ -200,6 +200,13 @@ public:
     Status destroy(NodeId node);                 // the node and its subtree; not the root
     bool valid(NodeId node) const;
 
+    // Layout, paint and hit testing walk the tree recursively, so its depth
+    // is bounded: a child (with its subtree) whose deepest node would lie
+    // more than max_depth levels below the root is refused with
+    // invalid_argument. 1024 levels take about 0.4 MB of stack in a release
+    // build (a few times that under the sanitizers); real UIs nest tens.
+    static constexpr std::uint32_t max_depth = 1024;
+
     Status append_child(NodeId parent, NodeId child);  // child must be detached
     Status insert_child(NodeId parent, std::size_t index, NodeId child);
     Status remove_child(NodeId parent, NodeId child);  // detaches it; it stays alive
@@ -284,6 +291,7 @@ private:
     void mark_layout(std::uint32_t index);
     void mark_layout_and_parent(std::uint32_t index);
     void detach(std::uint32_t index);
+    std::uint32_t subtree_height(std::uint32_t index) const;
     void link_before(std::uint32_t parent, std::uint32_t child, std::uint32_t before);
     template <typename T>
     Status set_layout(NodeId node, T LayoutStyle::*field, T value, bool affects_own_size);
