@@ -1,5 +1,7 @@
 #include "gfx/atlas_texture.hpp"
 
+#include <string>
+
 #include <epoxy/gl.h>
 
 namespace lucid {
@@ -10,14 +12,29 @@ AtlasTexture::~AtlasTexture() {
     if (texture_) glDeleteTextures(1, &texture_);
 }
 
-std::size_t AtlasTexture::update(const std::optional<GlyphAtlas::Dirty>& dirty, std::span<const std::uint8_t> pixels,
-                                 int width, int height) {
-    if (!dirty && texture_) return 0;
+Result<std::size_t> AtlasTexture::update(const std::optional<GlyphAtlas::Dirty>& dirty,
+                                         std::span<const std::uint8_t> pixels, int width, int height) {
+    if (!dirty && texture_ && width == width_ && height == height_) return std::size_t{0};
     AtlasRect rect = dirty ? dirty->rect : AtlasRect{};
     if (!texture_ || width != width_ || height != height_) {
+        // The new texture first: if the driver refuses its storage, the old
+        // one (and what it holds) is still there. Whether storage came is
+        // read from the texture, not from glGetError, whose flags belong to
+        // the application whose frame this is.
+        GLuint grown = 0;
+        glCreateTextures(GL_TEXTURE_2D, 1, &grown);
+        glTextureStorage2D(grown, 1, channels_ == 3 ? GL_RGB8 : GL_RGBA8, width, height);
+        GLint got_width = 0, got_height = 0;
+        glGetTextureLevelParameteriv(grown, 0, GL_TEXTURE_WIDTH, &got_width);
+        glGetTextureLevelParameteriv(grown, 0, GL_TEXTURE_HEIGHT, &got_height);
+        if (got_width != width || got_height != height) {
+            glDeleteTextures(1, &grown);
+            return make_error(ErrorCode::gl_texture, "the driver gave no storage for a " + std::to_string(width) +
+                                                         "x" + std::to_string(height) +
+                                                         (channels_ == 3 ? " RGB8" : " RGBA8") + " atlas texture");
+        }
         if (texture_) glDeleteTextures(1, &texture_);
-        glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
-        glTextureStorage2D(texture_, 1, channels_ == 3 ? GL_RGB8 : GL_RGBA8, width, height);
+        texture_ = grown;
         const GLint filter = linear_filter_ ? GL_LINEAR : GL_NEAREST;
         glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, filter);
         glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, filter);

@@ -19,9 +19,11 @@ public:
     AtlasTexture& operator=(const AtlasTexture&) = delete;
     ~AtlasTexture();
 
-    // Returns the bytes uploaded.
-    std::size_t update(const std::optional<GlyphAtlas::Dirty>& dirty, std::span<const std::uint8_t> pixels,
-                       int width, int height);
+    // Returns the bytes uploaded. A new size whose storage the driver does
+    // not give (beyond GL_MAX_TEXTURE_SIZE, out of memory) is gl_texture:
+    // the texture of the old size stays, and the next call tries again.
+    Result<std::size_t> update(const std::optional<GlyphAtlas::Dirty>& dirty, std::span<const std::uint8_t> pixels,
+                               int width, int height);
     std::uint32_t id() const { return texture_; }
 
 private:

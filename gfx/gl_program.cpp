@@ -11,6 +11,9 @@ namespace lucid {
 
 namespace {
 
+thread_local const char* vert_override = nullptr;
+thread_local const char* frag_override = nullptr;
+
 std::string info_log(GLuint object, bool is_program) {
     GLint length = 0;
     is_program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
@@ -37,9 +40,9 @@ Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name
 }  // namespace
 
 Result<std::uint32_t> build_ui_program() {
-    auto vs = compile_shader(GL_VERTEX_SHADER, shaders::ui_vert, "ui.vert");
+    auto vs = compile_shader(GL_VERTEX_SHADER, vert_override ? vert_override : shaders::ui_vert, "ui.vert");
     if (!vs) return vs.error();
-    auto fs = compile_shader(GL_FRAGMENT_SHADER, shaders::ui_frag, "ui.frag");
+    auto fs = compile_shader(GL_FRAGMENT_SHADER, frag_override ? frag_override : shaders::ui_frag, "ui.frag");
     if (!fs) {
         glDeleteShader(*vs);
         return fs.error();
@@ -58,6 +61,17 @@ Result<std::uint32_t> build_ui_program() {
         return make_error(ErrorCode::gl_shader, "shader program failed to link: " + log);
     }
     return program;
+}
+
+ScopedUiShaderSources::ScopedUiShaderSources(const char* vert, const char* frag)
+    : previous_vert_(vert_override), previous_frag_(frag_override) {
+    vert_override = vert;
+    frag_override = frag;
+}
+
+ScopedUiShaderSources::~ScopedUiShaderSources() {
+    vert_override = previous_vert_;
+    frag_override = previous_frag_;
 }
 
 }  // namespace lucid

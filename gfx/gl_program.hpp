@@ -7,7 +7,24 @@
 
 namespace lucid {
 
-// Compiles and links; gl_shader with the driver's log on failure.
+// Compiles and links; gl_shader with the driver's log on failure. Nothing
+// is left behind on failure (no shader or program objects) and no binding
+// changes.
 Result<std::uint32_t> build_ui_program();
+
+// For tests of a shader that does not build: while one lives,
+// build_ui_program on this thread uses these sources instead of the
+// embedded ones (null: keep that stage's embedded source).
+class ScopedUiShaderSources {
+public:
+    ScopedUiShaderSources(const char* vert, const char* frag);
+    ScopedUiShaderSources(const ScopedUiShaderSources&) = delete;
+    ScopedUiShaderSources& operator=(const ScopedUiShaderSources&) = delete;
+    ~ScopedUiShaderSources();
+
+private:
+    const char* previous_vert_;
+    const char* previous_frag_;
+};
 
 }  // namespace lucid

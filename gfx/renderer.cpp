@@ -121,7 +121,8 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
         GlStateGuard guard;  // the upload's unpack state is the application's
         guard.prepare_upload();
         const std::uint8_t transparent[4] = {0, 0, 0, 0};
-        r.empty_image.update(GlyphAtlas::Dirty{{0, 0, 1, 1}, true}, transparent, 1, 1);
+        auto uploaded = r.empty_image.update(GlyphAtlas::Dirty{{0, 0, 1, 1}, true}, transparent, 1, 1);
+        if (!uploaded) return uploaded.error();
     }
     if (r.desc.debug_log) {
         glEnable(GL_DEBUG_OUTPUT);
@@ -146,6 +147,23 @@ std::uint64_t Renderer::wait_for_gpu_time_ns() {
 }
 
 namespace {
+
+// An atlas the context cannot hold as one texture fails the frame before
+// its dirty rectangles are taken, so a later frame still uploads them.
+Status check_atlas_size(const char* what, int width, int height, int max_side) {
+    if (width <= max_side && height <= max_side) return Ok{};
+    return make_error(ErrorCode::gl_texture, std::string(what) + " of " + std::to_string(width) + "x" +
+                                                 std::to_string(height) +
+                                                 " texels exceeds the context's GL_MAX_TEXTURE_SIZE of " +
+                                                 std::to_string(max_side) +
+                                                 " (give the atlas a max_side of at most that); nothing was drawn");
+}
+
+Status check_atlases(const GlyphAtlas& glyphs, const ImageAtlas* images, int max_side) {
+    if (auto ok = check_atlas_size("the glyph atlas", glyphs.width(), glyphs.height(), max_side); !ok) return ok;
+    if (images) return check_atlas_size("the image atlas", images->width(), images->height(), max_side);
+    return Ok{};
+}
 
 Status check_frame(const FrameDesc& frame) {
     if (frame.width < 1 || frame.height < 1) {
@@ -238,18 +256,28 @@ GLint decode_uniform(BlendSpace space) {
 // Everything but the instance upload, shared by both entry points.
 class FrameScope {
 public:
-    FrameScope(Renderer::Impl& r, FrameStats& stats, GlyphAtlas& glyphs, ImageAtlas* images)
-        : r_(r), stats_(stats) {
-        stats_ = FrameStats{};
+    FrameScope(Renderer::Impl& r, FrameStats& stats) : r_(r), stats_(stats) {}
+
+    // Before anything else of the frame: an error leaves the renderer's
+    // buffers, the list, the target and last_frame() as the previous frame
+    // left them (an atlas texture refused storage is tried again next frame).
+    Status upload_atlases(GlyphAtlas& glyphs, ImageAtlas* images) {
         guard_.prepare_upload();
-        stats_.atlas_bytes_uploaded += r_.glyph_texture.update(glyphs.take_dirty(), glyphs.pixels(), glyphs.width(), glyphs.height());
+        auto glyph_bytes = r_.glyph_texture.update(glyphs.take_dirty(), glyphs.pixels(), glyphs.width(), glyphs.height());
+        if (!glyph_bytes) return glyph_bytes.error();
+        std::size_t bytes = *glyph_bytes;
         if (images) {
-            stats_.atlas_bytes_uploaded +=
+            auto image_bytes =
                 r_.image_texture.update(images->take_dirty(), images->pixels(), images->width(), images->height());
+            if (!image_bytes) return image_bytes.error();
+            bytes += *image_bytes;
         }
+        stats_ = FrameStats{};
+        stats_.atlas_bytes_uploaded = bytes;
         image_texture_ = images ? r_.image_texture.id() : r_.empty_image.id();
         stats_.atlas_occupancy = glyphs.occupancy();
         r_.instances.begin_writes();
+        return Ok{};
     }
 
     void draw(std::size_t count, const FrameDesc& frame, const DepthBinding& depth) {
@@ -310,7 +338,9 @@ Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs,
     auto depth = resolve_scene_depth(frame);
     if (!depth) return depth.error();
     Impl& r = *impl_;
-    FrameScope scope(r, stats_, glyphs, images);
+    if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
+    FrameScope scope(r, stats_);
+    if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     r.instances.reserve(instances.size_bytes());
     r.instances.write(0, instances.data(), instances.size_bytes());
     r.layers_valid = false;  // the buffer no longer holds a DrawList's layers
@@ -325,7 +355,9 @@ Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& fra
     auto depth = resolve_scene_depth(frame);
     if (!depth) return depth.error();
     Impl& r = *impl_;
-    FrameScope scope(r, stats_, glyphs, images);
+    if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
+    FrameScope scope(r, stats_);
+    if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     // Another list than last time: nothing on the GPU belongs to it yet.
     const bool recreated = r.instances.reserve(list.size() * sizeof(Instance)) || r.last_list != list.id();
     r.last_list = list.id();

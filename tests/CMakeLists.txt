@@ -226,3 +226,4 @@ endif()
 # loaded font or image, atlases that cannot grow, and scale (100,000 nodes,
 # a 10 MB text area); docs/RELIABILITY.md has the figures.
 lucid_test(test_fault_scale test_fault_scale.cpp)
+lucid_test(test_fault_gl test_fault_gl.cpp)

@@ -18,6 +18,7 @@
 #include <lucid/text/line_layout.hpp>
 #include <lucid/text/utf8.hpp>
 
+#include "gfx/gl_program.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/test_fonts.hpp"
 
@@ -585,4 +586,42 @@ TEST_F(GlGuestState, TimerReadsLeaveTheHostsQueryBufferAlone) {
     std::vector<std::uint8_t> contents(4096);
     glGetNamedBufferSubData(host.buffers[10], 0, static_cast<GLsizeiptr>(contents.size()), contents.data());
     for (std::size_t i = 0; i < contents.size(); ++i) ASSERT_EQ(contents[i], 0xA5) << "query buffer byte " << i;
+}
+
+// Issue #17's GL faults (tests/test_fault_gl.cpp has their errors and
+// pixels): a frame refused for an atlas beyond GL_MAX_TEXTURE_SIZE and a
+// renderer whose shaders do not build leave every host state as it was,
+// raise no GL error, and the host's target keeps what was drawn before.
+TEST_F(GlGuestState, FailingFramesAndShadersLeaveEveryHostStateAlone) {
+    const Font font = test::load_font(test::dejavu_sans());
+    Host host;
+    host.clear_target(1.0f, 0);
+    host.set_hostile_state(true);
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "setting the host's state";
+    const Snapshot hostile = snapshot();
+    GlyphAtlas atlas(256, 64, 65535);
+    GlyphCache cache(atlas);
+    DrawList list;
+    build_scene(list, cache, font, "Before the fault", nullptr);
+    ASSERT_TRUE(renderer_->render(list, atlas, frame));
+    expect_state_kept(hostile, "a frame before the fault");
+    const auto before = host.read_target();
+    host.set_hostile_state(false);  // reading the target moved the host's pack state: set it again
+
+    const int wide = renderer_->capabilities().max_texture_size + 1;
+    ASSERT_TRUE(atlas.insert(wide, 1, std::vector<std::uint8_t>(static_cast<std::size_t>(wide) * 3, 255)));
+    auto refused = renderer_->render(list, atlas, frame);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().code, ErrorCode::gl_texture);
+    expect_state_kept(hostile, "a frame refused for an atlas beyond GL_MAX_TEXTURE_SIZE");
+    {
+        ScopedUiShaderSources broken(nullptr, "#version 450 core\nvoid main() { broken }\n");
+        auto r = Renderer::create();
+        ASSERT_FALSE(r);
+        EXPECT_EQ(r.error().code, ErrorCode::gl_shader);
+    }
+    expect_state_kept(hostile, "a renderer whose shader does not compile");
+    EXPECT_EQ(host.read_target(), before);
+    glEndQuery(GL_TIME_ELAPSED);  // the host's timer ran throughout
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }

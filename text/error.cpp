@@ -16,6 +16,7 @@ const char* error_code_name(ErrorCode code) {
         case ErrorCode::gl_missing_capability: return "gl_missing_capability";
         case ErrorCode::gl_shader: return "gl_shader";
         case ErrorCode::gl_framebuffer: return "gl_framebuffer";
+        case ErrorCode::gl_texture: return "gl_texture";
     }
     return "unknown";
 }

@@ -23,6 +23,7 @@ enum class ErrorCode {
     gl_missing_capability,// GL 4.5 or dual-source blending is missing
     gl_shader,            // an embedded shader failed to compile or link
     gl_framebuffer,       // a framebuffer could not be completed
+    gl_texture,           // a texture larger than GL_MAX_TEXTURE_SIZE, or one the driver could not allocate
 };
 
 // Stable short name of a code, for messages and logs.
