@@ -227,3 +227,4 @@ endif()
 # a 10 MB text area); docs/RELIABILITY.md has the figures.
 lucid_test(test_fault_scale test_fault_scale.cpp)
 lucid_test(test_fault_gl test_fault_gl.cpp)
+lucid_test(test_fault_files test_fault_files.cpp)
