@@ -354,13 +354,17 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     const std::size_t pass_count = glyph_passes(style, passes);
     const double baseline = std::floor(baseline_y * scale_ + 0.5);
     const double origin = origin_x * scale_;
+    Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
     for (std::size_t p = 0; p < pass_count; ++p) {
         for (const PositionedGlyph& g : line.glyphs) {
             const double pen = origin + g.x * scale_;
-            if (auto ok = push_glyph(cache, font, target_size, g.glyph, pen, baseline, style, passes[p]); !ok) return ok;
+            if (auto ok = push_glyph(cache, font, target_size, g.glyph, pen, baseline, style, passes[p]); !ok) {
+                if (ok.error().code != ErrorCode::atlas_full) return ok;
+                if (full) full = ok;
+            }
         }
     }
-    return Ok{};
+    return full;
 }
 
 Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px,
@@ -375,6 +379,7 @@ Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, d
     const std::size_t pass_count = glyph_passes(style, passes);
     // Glyph positions (alignment included) are relative to the layout
     // origin; baselines snap to whole target pixels, pens keep their fractions.
+    Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
     for (std::size_t p = 0; p < pass_count; ++p) {
         for (const TextGlyph& g : layout.glyphs) {
             if (g.font >= fonts.size()) {
@@ -384,11 +389,12 @@ Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, d
             const double pen = (origin_x + g.x) * scale_;
             if (auto ok = push_glyph(cache, fonts.font(g.font), target_size, g.glyph, pen, baseline, style, passes[p]);
                 !ok) {
-                return ok;
+                if (ok.error().code != ErrorCode::atlas_full) return ok;
+                if (full) full = ok;
             }
         }
     }
-    return Ok{};
+    return full;
 }
 
 }  // namespace lucid

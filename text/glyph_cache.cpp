@@ -76,7 +76,16 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         return e.glyph;
     }
     ++stats_.misses;
+    if (!failed_.empty()) {
+        if (failed_epoch_ != epoch()) {
+            failed_.clear();
+        } else if (auto it = failed_.find(key); it != failed_.end()) {
+            ++stats_.remembered_failures;
+            return it->second;
+        }
+    }
     const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
+    ++stats_.rasterizations;
     auto bitmap = rasterize_glyph(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
     if (!bitmap) return bitmap.error();
     Entry entry;
@@ -89,6 +98,10 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
             if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
         } else if (!placed) {
+            if (placed.error().code == ErrorCode::atlas_full) {
+                if (failed_.empty()) failed_epoch_ = epoch();
+                if (failed_epoch_ == epoch()) failed_.emplace(key, placed.error());
+            }
             return placed.error();
         } else {
             entry.glyph.rect = placed->rect;

@@ -138,6 +138,9 @@ public:
     Status add_image(double x, double y, double width, double height, const ImageEntry& image,
                      Rgba8 tint = {255, 255, 255, 255});
 
+    // For both text calls: a glyph the cache cannot place (atlas_full) is
+    // left out, the rest of the text is still added, and the first such
+    // error is returned after it; any other error stops at once.
     // One line of laid-out text with its origin at (origin_x, baseline_y);
     // the baseline is rounded to a whole target pixel (no vertical shift exists).
     Status add_text(GlyphCache& cache, const Font& font, double size_px, const LineLayout& line,

@@ -33,6 +33,8 @@ struct GlyphCacheStats {
     std::uint64_t hits = 0, misses = 0;
     std::uint64_t evictions = 0;  // entries dropped to make room: their atlas rects are reused
     std::uint64_t flushes = 0;    // EvictionPolicy::flush_stale: times the atlas was emptied of stale glyphs
+    std::uint64_t rasterizations = 0;     // glyphs rasterized (misses not answered by a remembered failure)
+    std::uint64_t remembered_failures = 0;  // misses answered atlas_full again without rasterizing
 };
 
 // What a full atlas gives up. Measured on a scrolling workload in
@@ -62,7 +64,11 @@ public:
     // Errors: those of rasterize_glyph and GlyphAtlas::insert; atlas_full
     // only once every glyph unused this frame has been evicted;
     // invalid_argument for a variant outside its count or a count outside
-    // 1..max_shift_variants. Variants at the same offset share an entry
+    // 1..max_shift_variants. A glyph that failed with atlas_full fails again
+    // at once, without being rasterized, until the atlas can have changed
+    // (the next begin_frame(), an eviction, or an entry count that differs):
+    // a text repeating it, or a UI redrawn without new frames, does not
+    // rasterize it again and again. Variants at the same offset share an entry
     // (index 1 of 2 is index 2 of 4, at either spacing).
     // A glyph whose bitmap no atlas page can hold is not an error: its entry
     // is the missing-glyph box (lucid/text/missing_glyph_box.hpp), or empty
@@ -102,6 +108,13 @@ private:
     };
 
     Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
+    // What could have made room since the remembered failures (see get_or_insert).
+    struct AtlasEpoch {
+        std::uint64_t frame = 0, evictions = 0;
+        std::size_t entries = 0;
+        bool operator==(const AtlasEpoch&) const = default;
+    };
+    AtlasEpoch epoch() const { return {frame_, stats_.evictions, atlas_.entry_count()}; }
     // For a glyph no atlas page can hold (`why`): the missing-glyph box, or nothing.
     Status insert_replacement(const Font& font, GlyphId glyph, double size_px, const Error& why, Entry& entry);
     void link_newest(Entry& entry);
@@ -111,6 +124,8 @@ private:
     GlyphAtlas& atlas_;
     EvictionPolicy eviction_;
     std::unordered_map<Key, Entry, KeyHash> entries_;
+    std::unordered_map<Key, Error, KeyHash> failed_;  // atlas_full in failed_epoch_; cleared when it passes
+    AtlasEpoch failed_epoch_;
     Entry* newest_ = nullptr;
     Entry* oldest_ = nullptr;
     std::uint64_t frame_ = 0;
