@@ -138,7 +138,6 @@ TEST_F(FaultGl, ATextureTheDriverGivesNoStorageKeepsTheOldTexture) {
     GLint w = 0;
     glGetTextureLevelParameteriv(id, 0, GL_TEXTURE_WIDTH, &w);
     EXPECT_EQ(w, 8);
-    EXPECT_EQ(live_shaders_and_programs(), live_shaders_and_programs());  // (no texture names leak either:)
     GLuint probe = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &probe);
     EXPECT_LE(probe, id + 2);  // the refused texture's name was freed and is handed out again
