@@ -5,7 +5,11 @@
 //                                   coloured cells (layout + paint into the
 //                                   DrawList) and its one draw call;
 //   BM_HundredThousandNodes/idle    a frame in which nothing changed;
-//   BM_HundredThousandNodes/one     one cell's colour changed, then drawn.
+//   BM_HundredThousandNodes/one     one cell's colour changed, then drawn;
+//   (args 3 and 4: the idle and the one-change frame without the draw,
+//   Ui::frame alone; llvmpipe rasterizing 100,000 quads on its own threads
+//   is most of a drawn frame's wall time).
+// first_idle_one 0 to 2 include Renderer::render and waiting for llvmpipe.
 //   BM_TextAreaKeystroke/BYTES      one typed character in the middle of a
 //                                   TextArea holding BYTES of text, and the
 //                                   frame that shows it (Context::frame);
@@ -96,7 +100,7 @@ void draw(Grid& g, RenderTarget& target) {
 }
 
 void BM_HundredThousandNodes(benchmark::State& state) {
-    const int mode = static_cast<int>(state.range(0));  // 0 first, 1 idle, 2 one change
+    const int mode = static_cast<int>(state.range(0));  // 0 first, 1 idle, 2 one change (3, 4: undrawn)
     (void)session();  // the GL context first
     auto target = RenderTarget::create(columns * cell, rows * cell, BlendSpace::perceptual);
     if (!target) fail(target.error().message);
@@ -115,22 +119,22 @@ void BM_HundredThousandNodes(benchmark::State& state) {
             state.ResumeTiming();
             grid->frame();
             draw(*grid, *target);
-        } else if (mode == 1) {
+        } else if (mode == 1 || mode == 3) {
             grid->frame();
-            draw(*grid, *target);
+            if (mode == 1) draw(*grid, *target);
         } else {
             ++step;
             (void)grid->ui.tree().set_fill(grid->cells[(step * 7919) % grid->cells.size()],
                                            Rgba8{255, static_cast<std::uint8_t>(step), 0, 255});
             grid->frame();
-            draw(*grid, *target);
+            if (mode == 2) draw(*grid, *target);
         }
     }
     state.counters["instances"] = static_cast<double>(session().renderer.last_frame().instances);
     state.counters["bytes_uploaded"] = static_cast<double>(session().renderer.last_frame().bytes_uploaded());
     state.counters["draw_calls"] = static_cast<double>(session().renderer.last_frame().draw_calls);
 }
-BENCHMARK(BM_HundredThousandNodes)->Arg(0)->Arg(1)->Arg(2)->ArgName("first_idle_one")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HundredThousandNodes)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->ArgName("first_idle_one")->Unit(benchmark::kMillisecond);
 
 // ---- a large text area ---------------------------------------------------------
 
