@@ -19,7 +19,7 @@
 namespace lucid::ui {
 namespace {
 
-struct Chain : ::testing::Test {
+struct FaultScaleChain : ::testing::Test {
     Font font = test::load_font(test::dejavu_sans());
     FontFallback fonts = FontFallback::create({&font}).value();
     GlyphAtlas atlas;
@@ -34,7 +34,7 @@ struct Chain : ::testing::Test {
     NodeId node() { return ui.tree().create().value(); }
 };
 
-TEST_F(Chain, AHundredThousandDeepChainStopsAtMaxDepthWithAClearError) {
+TEST_F(FaultScaleChain, AHundredThousandDeepChainStopsAtMaxDepthWithAClearError) {
     NodeTree& t = ui.tree();
     NodeId parent = t.root();
     std::uint32_t depth = 0;
@@ -71,7 +71,7 @@ TEST_F(Chain, AHundredThousandDeepChainStopsAtMaxDepthWithAClearError) {
     EXPECT_FALSE(t.valid(parent));
 }
 
-TEST_F(Chain, ASubtreeIsMeasuredWhereItIsAttached) {
+TEST_F(FaultScaleChain, ASubtreeIsMeasuredWhereItIsAttached) {
     NodeTree& t = ui.tree();
     // A detached chain of 10 under a node at level max_depth - 9: its leaf
     // would be one level too deep.
@@ -97,7 +97,7 @@ TEST_F(Chain, ASubtreeIsMeasuredWhereItIsAttached) {
 }
 
 // 100,000 coloured 2x2 px cells in 250 rows of 400, drawn by the renderer.
-struct HundredThousand : test::GlTest {
+struct FaultScaleHundredThousand : test::GlTest {
     static constexpr int rows = 250, columns = 400, cell = 2;
     static constexpr int width = columns * cell, height = rows * cell;
     GlyphAtlas atlas;
@@ -153,7 +153,7 @@ struct HundredThousand : test::GlTest {
     }
 };
 
-TEST_F(HundredThousand, BuildsLaysOutPaintsAndDrawsInOneCall) {
+TEST_F(FaultScaleHundredThousand, BuildsLaysOutPaintsAndDrawsInOneCall) {
     ASSERT_EQ(cells.size(), 100000u);
     ASSERT_TRUE(frame());
     EXPECT_EQ(ui.stats().paint_calls, 100000u + rows + 1);
@@ -174,7 +174,7 @@ TEST_F(HundredThousand, BuildsLaysOutPaintsAndDrawsInOneCall) {
     }
 }
 
-TEST_F(HundredThousand, AnIdleFrameUploadsNothingAndOneChangeUploadsOneInstance) {
+TEST_F(FaultScaleHundredThousand, AnIdleFrameUploadsNothingAndOneChangeUploadsOneInstance) {
     ASSERT_TRUE(frame());
     (void)draw();
     EXPECT_FALSE(frame());  // nothing changed: the list is untouched

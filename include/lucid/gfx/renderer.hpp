@@ -79,7 +79,11 @@ public:
     // Draws the list into the currently bound draw framebuffer, uploading
     // only its dirty ranges, then marks it uploaded. linear_light and
     // gamma22 expect an sRGB framebuffer and enable GL_FRAMEBUFFER_SRGB for
-    // the draw. A blend space outside the enum is invalid_argument.
+    // the draw. A blend space outside the enum is invalid_argument. An atlas
+    // larger than GL_MAX_TEXTURE_SIZE, or an atlas texture the driver gives
+    // no storage, is gl_texture; a frame that fails draws nothing and leaves
+    // the list's and atlases' pending uploads, last_frame() and the target
+    // as they were (docs/RELIABILITY.md, "Faults").
     Status render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& frame, ImageAtlas* images = nullptr);
 
     // Draws raw instances (uploaded whole) with their clip table.
