@@ -78,6 +78,17 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         }
         return e.glyph;
     }
+    // A glyph that failed with atlas_full is answered so again, unread,
+    // until the atlas can have changed.
+    if (!failed_.empty()) {
+        if (failed_epoch_ != epoch()) {
+            failed_.clear();
+        } else if (auto it = failed_.find(key); it != failed_.end()) {
+            ++stats_.misses;
+            ++stats_.remembered_failures;
+            return it->second;
+        }
+    }
     // A frame whose budget is spent defers its other misses unread; one
     // with budget left reads the outline to know the cost, and a deferred
     // glyph is charged for that reading, so misses stop being read once
@@ -107,6 +118,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     } else {
         frame_work_ += work;
         stats_.raster_work += work;
+        ++stats_.rasterizations;
         const GlyphBitmap bitmap = plan->rasterize();
         entry.glyph.left = bitmap.left;
         entry.glyph.top = bitmap.top;
@@ -115,6 +127,10 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
             if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
                 if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
             } else if (!placed) {
+                if (placed.error().code == ErrorCode::atlas_full) {
+                    if (failed_.empty()) failed_epoch_ = epoch();
+                    if (failed_epoch_ == epoch()) failed_.emplace(key, placed.error());
+                }
                 return placed.error();
             } else {
                 entry.glyph.rect = placed->rect;
