@@ -116,7 +116,10 @@ double Font::scale_for_size(double size_px) const {
 
 GlyphId Font::glyph_for(char32_t code_point) const {
     if (code_point > 0x10FFFF) return 0;
-    return static_cast<GlyphId>(stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(code_point)));
+    // A cmap may map a code point past maxp.numGlyphs; such an id has no
+    // advance, no outline, and the rasterizer refuses it, so it is .notdef.
+    const int glyph = stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(code_point));
+    return glyph > 0 && glyph < impl_->info.numGlyphs ? static_cast<GlyphId>(glyph) : 0;
 }
 
 int Font::advance_units(GlyphId glyph) const {
