@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
@@ -24,7 +27,7 @@
 
 namespace lucid {
 
-Status write_png(const std::string& path, const ImageRgba8& image) {
+Result<std::vector<std::uint8_t>> encode_png(const ImageRgba8& image) {
     if (image.width < 1 || image.height < 1 ||
         image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
         return make_error(ErrorCode::invalid_argument, "image to write has an inconsistent size");
@@ -32,15 +35,22 @@ Status write_png(const std::string& path, const ImageRgba8& image) {
     int length = 0;
     unsigned char* png = stbi_write_png_to_mem(image.pixels.data(), image.width * 4, image.width,
                                                image.height, 4, &length);
-    if (!png) return make_error(ErrorCode::file_unwritable, "PNG encoding failed for '" + path + "'");
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) {
-        STBIW_FREE(png);
-        return make_error(ErrorCode::file_unwritable, "cannot create '" + path + "'");
-    }
-    const bool written = std::fwrite(png, 1, static_cast<std::size_t>(length), f) == static_cast<std::size_t>(length);
-    const bool closed = std::fclose(f) == 0;
+    if (!png) return make_error(ErrorCode::file_unwritable, "PNG encoding failed");
+    std::vector<std::uint8_t> out(png, png + length);
     STBIW_FREE(png);
+    return out;
+}
+
+Status write_png(const std::string& path, const ImageRgba8& image) {
+    auto png = encode_png(image);
+    if (!png && png.error().code == ErrorCode::file_unwritable) {
+        return make_error(ErrorCode::file_unwritable, "PNG encoding failed for '" + path + "'");
+    }
+    if (!png) return png.error();
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return make_error(ErrorCode::file_unwritable, "cannot create '" + path + "'");
+    const bool written = std::fwrite(png->data(), 1, png->size(), f) == png->size();
+    const bool closed = std::fclose(f) == 0;
     if (!written || !closed) {
         std::error_code ec;
         std::filesystem::remove(path, ec);
@@ -49,19 +59,40 @@ Status write_png(const std::string& path, const ImageRgba8& image) {
     return Ok{};
 }
 
-Result<ImageRgba8> read_png(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return make_error(ErrorCode::file_not_found, "cannot open '" + path + "'");
+Result<ImageRgba8> decode_png(std::span<const std::uint8_t> png, const std::string& name) {
+    if (png.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        return make_error(ErrorCode::file_unreadable, "'" + name + "' is too large to be a PNG Lucid reads");
+    }
+    const auto size = static_cast<int>(png.size());
     int w = 0, h = 0, channels = 0;
-    unsigned char* data = stbi_load_from_file(f, &w, &h, &channels, 4);
-    std::fclose(f);
+    // The header's size first: stb would allocate whatever it declares.
+    if (!stbi_info_from_memory(png.data(), size, &w, &h, &channels)) {
+        return make_error(ErrorCode::file_unreadable,
+                          "'" + name + "' is not a readable PNG (" + stbi_failure_reason() + ")");
+    }
+    if (w < 1 || h < 1 || w > max_png_side_px || h > max_png_side_px ||
+        static_cast<std::int64_t>(w) * h > max_png_pixels) {
+        return make_error(ErrorCode::file_unreadable,
+                          "'" + name + "' is " + std::to_string(w) + "x" + std::to_string(h) +
+                              " px, larger than Lucid reads (" + std::to_string(max_png_side_px) + " px a side, " +
+                              std::to_string(max_png_pixels) + " px in all)");
+    }
+    unsigned char* data = stbi_load_from_memory(png.data(), size, &w, &h, &channels, 4);
     if (!data) {
         return make_error(ErrorCode::file_unreadable,
-                          "'" + path + "' is not a readable PNG (" + stbi_failure_reason() + ")");
+                          "'" + name + "' is not a readable PNG (" + stbi_failure_reason() + ")");
     }
     ImageRgba8 image{w, h, std::vector<std::uint8_t>(data, data + static_cast<std::size_t>(w) * h * 4)};
     stbi_image_free(data);
     return image;
+}
+
+Result<ImageRgba8> read_png(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return make_error(ErrorCode::file_not_found, "cannot open '" + path + "'");
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) return make_error(ErrorCode::file_unreadable, "reading '" + path + "' failed");
+    return decode_png(bytes, path);
 }
 
 }  // namespace lucid

@@ -4,6 +4,7 @@
 #include <lucid/export.hpp>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,20 @@ struct ImageRgba8 {
     int width = 0, height = 0;
     std::vector<std::uint8_t> pixels;  // RGBA, top row first
 };
+
+// Largest image read: a side of max_png_side_px and max_png_pixels in all
+// (256 MiB of RGBA). A PNG's header may declare any size up to 2^31 a side;
+// one that declares more than this is refused before anything is allocated
+// for its pixels, so a 60-byte file cannot ask for gigabytes.
+inline constexpr int max_png_side_px = 16384;
+inline constexpr std::int64_t max_png_pixels = std::int64_t{1} << 26;
+
+// A PNG file's bytes to RGBA (any bit depth, palette, grey or alpha is
+// expanded); `name` is used in messages. Errors: file_unreadable.
+LUCID_API Result<ImageRgba8> decode_png(std::span<const std::uint8_t> png, const std::string& name = "PNG in memory");
+// RGBA to a PNG file's bytes; invalid_argument for an inconsistent image,
+// file_unwritable when encoding fails.
+LUCID_API Result<std::vector<std::uint8_t>> encode_png(const ImageRgba8& image);
 
 // Encodes in memory first and writes the file only when that succeeded;
 // a failed write removes the partial file, so no garbage is left behind.
