@@ -1,4 +1,4 @@
-# Lucid's warnings and sanitizer options, set on Lucid's own targets only, so
+# Lucid's warnings and sanitizer options (LUCID_SANITIZE; LUCID_FUZZ's too), set on Lucid's own targets only, so
 # that a parent project which adds Lucid with add_subdirectory keeps its flags.
 #
 #   lucid_apply_build_flags()   applies them to every target the calling
@@ -16,6 +16,13 @@ function(lucid_target_build_flags target)
   if(LUCID_SANITIZE)
     target_compile_options(${target} PRIVATE
       -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(LUCID_FUZZ)
+    # Coverage for libFuzzer without its main(); the fuzz targets link it
+    # (tests/fuzz/CMakeLists.txt).
+    target_compile_options(${target} PRIVATE
+      -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -148,15 +148,8 @@ lucid_test(test_missing_glyph_box test_missing_glyph_box.cpp broken_fonts.cpp)
 lucid_test(test_lucid_render_hostile_fonts test_lucid_render_hostile_fonts.cpp broken_fonts.cpp)
 add_dependencies(test_lucid_render_hostile_fonts lucid-render)
 # lucid-render's scene parser, no GL: bad inputs, and mutated files through
-# the fuzz entry point; with clang, the entry point as a libFuzzer target
-# (not run by ctest).
+# the fuzz entry point (the libFuzzer target: LUCID_FUZZ, tests/fuzz).
 lucid_test(test_scene_parser test_scene_parser.cpp fuzz/fuzz_scene_file.cpp)
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_scene_file fuzz/fuzz_scene_file.cpp)
-  target_link_libraries(fuzz_scene_file PRIVATE lucid_render_lib)
-  target_compile_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_scene_file PRIVATE -fsanitize=fuzzer,address)
-endif()
 # The glTF scene host (examples/scene_host): Debian's assimp glTF 2.0 test
 # models (assimp-testmodels, installed by tools/dev.sh; without it the tests
 # fail naming the package), the generated harbour, and mutated files.
@@ -176,13 +169,7 @@ if(LUCID_BUILD_EXAMPLES)
     add_dependencies(${t} lucid_harbour_glb)
   endforeach()
   target_link_libraries(test_scene_renderer PRIVATE PkgConfig::EPOXY)
-  # With clang, the same entry point as a libFuzzer target (not run by ctest).
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(fuzz_scene_loader fuzz/fuzz_scene_loader.cpp)
-    target_link_libraries(fuzz_scene_loader PRIVATE lucid_scene_host)
-    target_compile_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
-    target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer,address)
-  endif()
+  # The same entry point is a libFuzzer target with LUCID_FUZZ (tests/fuzz).
 
   # Lucid's HUD over the scene host's 3D frame: pixels against the CPU model,
   # and lucid-hud run as a program.
@@ -203,6 +190,9 @@ if(LUCID_BUILD_EXAMPLES)
     LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}")
   add_dependencies(test_hud_exe lucid-hud)
 endif()
+
+# The fuzz targets' ctest drivers (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 
 lucid_apply_build_flags()
 

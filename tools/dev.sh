@@ -3,6 +3,12 @@
 #   bash tools/dev.sh showcase   install what is missing, build, run the showcase (lucid-inspector)
 #   bash tools/dev.sh test       install what is missing, build, run the whole suite
 #   bash tools/dev.sh sanitize   the suite again under AddressSanitizer + UBSan
+#   bash tools/dev.sh fuzz [SECONDS]
+#                                build the fuzz targets (tests/fuzz: clang, libFuzzer +
+#                                ASan + UBSan) in build-fuzz and run each for SECONDS
+#                                (default 30), two at a time, on a copy of its seeds;
+#                                non-zero on any finding, whose input is kept in
+#                                build-fuzz/findings/TARGET/ (docs/RELIABILITY.md)
 #   bash tools/dev.sh deps       only install what is missing
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,10 +21,12 @@ packages=(
   libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
 )
+# Only for `fuzz`: Debian's clang and its libFuzzer runtime.
+fuzz_packages=(clang libclang-rt-14-dev)
 
-install_deps() {
+install_deps() {  # install_deps [more packages...]
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -42,6 +50,39 @@ run_tests() {  # run_tests DIR
   ctest --test-dir "$1" --output-on-failure -j "$(nproc)"
 }
 
+# One fuzz target for $seconds on a copy of its seeds (build-fuzz/fuzz/T.seeds:
+# files and folders, one a line); its result goes to build-fuzz/fuzz-run/T.result.
+fuzz_one() {  # fuzz_one TARGET SECONDS
+  local t=$1 seconds=$2 run=build-fuzz/fuzz-run/$1
+  local findings=build-fuzz/findings/$t
+  rm -rf "$run" && mkdir -p "$run/corpus" "$findings"
+  while IFS= read -r seed; do
+    [ -z "$seed" ] && continue
+    if [ -d "$seed" ]; then cp "$seed"/* "$run/corpus/" 2>/dev/null || true
+    elif [ -f "$seed" ]; then cp "$seed" "$run/corpus/$(basename "$(dirname "$seed")")-$(basename "$seed")"
+    else echo "$t: seed $seed is missing" >&2; fi
+  done < "build-fuzz/fuzz/$t.seeds"
+  local options=(-max_total_time="$seconds" -timeout=10 -print_final_stats=1 -artifact_prefix="$findings/")
+  [ -f "tests/fuzz/dict/$t.dict" ] && options+=(-dict="tests/fuzz/dict/$t.dict")
+  # The font target ignores inputs above 64 KB (tests/fuzz/fuzz_font.cpp).
+  [ "$t" = fuzz_font ] && options+=(-max_len=65536)
+  local rc=0
+  ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1} \
+  UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+    nice -n 10 "build-fuzz/tests/fuzz/$t" "${options[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
+  local runs rate cov files result=ok
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$run/log" | tail -1)
+  cov=$( (grep -o 'cov: [0-9]*' "$run/log" || true) | tail -1 | cut -d' ' -f2)
+  files=$(find "$run/corpus" -type f | wc -l)
+  if [ "$rc" -ne 0 ]; then
+    result="FINDING (exit $rc): input in $findings/, log in $run/log"
+  fi
+  printf '%-20s %10s runs %7s/s  corpus %5s files  cov %6s  %s\n' "$t" "${runs:-?}" "${rate:-?}" "$files" \
+    "${cov:-?}" "$result" >"$run.result"
+  [ "$rc" -eq 0 ]
+}
+
 case "${1:-}" in
   deps)
     install_deps ;;
@@ -62,7 +103,26 @@ case "${1:-}" in
     ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
     UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
       run_tests build-asan ;;
+  fuzz)
+    seconds=${2:-30}
+    install_deps "${fuzz_packages[@]}"
+    build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DLUCID_FUZZ=ON
+    targets=()
+    for f in build-fuzz/fuzz/*.seeds; do targets+=("$(basename "$f" .seeds)"); done
+    rm -rf build-fuzz/fuzz-run && mkdir -p build-fuzz/fuzz-run
+    failed=0
+    for t in "${targets[@]}"; do  # two at a time: one a core
+      fuzz_one "$t" "$seconds" &
+      while [ "$(jobs -rp | wc -l)" -ge 2 ]; do wait -n || failed=1; done
+    done
+    while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
+    for t in "${targets[@]}"; do
+      cat "build-fuzz/fuzz-run/$t.result" 2>/dev/null || { echo "$t: no result (log: build-fuzz/fuzz-run/$t/log)"; failed=1; }
+    done
+    grep -q FINDING build-fuzz/fuzz-run/*.result && failed=1
+    exit $failed ;;
   *)
-    echo "usage: bash tools/dev.sh showcase|test|sanitize|deps" >&2
+    echo "usage: bash tools/dev.sh showcase|test|sanitize|fuzz [SECONDS]|deps" >&2
     exit 2 ;;
 esac

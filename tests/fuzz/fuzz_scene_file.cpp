@@ -16,26 +16,22 @@
 
 #include "tools/lucid_render/scene_parser.hpp"
 #include "tools/lucid_render/text_render_job.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
 
 namespace {
 
 using namespace lucid;
 
-// What libFuzzer reports as a crash, with the input that caused it.
-void require(bool holds) {
-    if (!holds) std::abort();
-}
-
 bool coordinate(double v) { return std::isfinite(v) && std::fabs(v) <= max_scene_coordinate; }
 
 void check_box(const scene_file::Box& b) {
-    require(coordinate(b.x) && coordinate(b.y) && coordinate(b.w) && coordinate(b.h));
-    require(b.w >= 0 && b.h >= 0);
+    LUCID_REQUIRE(coordinate(b.x) && coordinate(b.y) && coordinate(b.w) && coordinate(b.h));
+    LUCID_REQUIRE(b.w >= 0 && b.h >= 0);
 }
 
 void check_radii(const CornerRadii& r) {
     for (float v : {r.top_left, r.top_right, r.bottom_right, r.bottom_left})
-        require(v >= 0 && v <= max_corner_radius_px);
+        LUCID_REQUIRE(v >= 0 && v <= max_corner_radius_px);
 }
 
 struct ItemCheck {
@@ -45,32 +41,32 @@ struct ItemCheck {
     void operator()(const scene_file::Rect& r) const {
         check_box(r.box);
         check_radii(r.style.radii);
-        require(std::isfinite(r.style.border_width) && r.style.border_width >= 0);
+        LUCID_REQUIRE(std::isfinite(r.style.border_width) && r.style.border_width >= 0);
     }
     void operator()(const scene_file::Shadow& s) const {
         check_box(s.box);
         check_radii(s.style.radii);
-        require(s.style.blur >= 0 && s.style.blur <= max_shadow_blur_px);
-        require(coordinate(s.style.spread) && coordinate(s.style.offset_x) && coordinate(s.style.offset_y));
+        LUCID_REQUIRE(s.style.blur >= 0 && s.style.blur <= max_shadow_blur_px);
+        LUCID_REQUIRE(coordinate(s.style.spread) && coordinate(s.style.offset_x) && coordinate(s.style.offset_y));
     }
     void operator()(const scene_file::Image& i) const {
         check_box(i.box);
-        require(scene.images.contains(i.image));
+        LUCID_REQUIRE(scene.images.contains(i.image));
     }
     void operator()(const scene_file::Text& t) const {
-        require(scene.fonts.contains(t.font));
-        require(check_font_size(t.size_px).ok() && check_font_size(t.size_px * scene.scale).ok());
-        require(coordinate(t.x) && coordinate(t.y));
-        require(!find_invalid_utf8(t.utf8));
-        require(check_text_style(t.style).ok());
+        LUCID_REQUIRE(scene.fonts.contains(t.font));
+        LUCID_REQUIRE(check_font_size(t.size_px).ok() && check_font_size(t.size_px * scene.scale).ok());
+        LUCID_REQUIRE(coordinate(t.x) && coordinate(t.y));
+        LUCID_REQUIRE(!find_invalid_utf8(t.utf8));
+        LUCID_REQUIRE(check_text_style(t.style).ok());
     }
     void operator()(const scene_file::Clip& c) const;
 };
 
 void check_items(const scene_file::Description& scene, const std::vector<scene_file::Item>& items, int depth) {
-    require(depth <= max_clip_depth);
+    LUCID_REQUIRE(depth <= max_clip_depth);
     for (const scene_file::Item& item : items) {
-        require(!item.where.empty());
+        LUCID_REQUIRE(!item.where.empty());
         std::visit(ItemCheck{scene, depth}, item.what);
     }
 }
@@ -86,16 +82,16 @@ void ItemCheck::operator()(const scene_file::Clip& c) const {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     auto scene = parse_scene(std::string_view(reinterpret_cast<const char*>(data), size), "");
     if (!scene) {
-        require(!scene.error().message.empty());
+        LUCID_REQUIRE(!scene.error().message.empty());
         return 0;
     }
     const scene_file::Description& s = *scene;
-    require(s.width >= 1 && s.width <= max_render_side_px && s.height >= 1 && s.height <= max_render_side_px);
-    require(s.scale >= min_scene_scale && s.scale <= max_scene_scale);
+    LUCID_REQUIRE(s.width >= 1 && s.width <= max_render_side_px && s.height >= 1 && s.height <= max_render_side_px);
+    LUCID_REQUIRE(s.scale >= min_scene_scale && s.scale <= max_scene_scale);
     const long w = std::lround(s.width * s.scale), h = std::lround(s.height * s.scale);
-    require(w >= 1 && w <= max_render_side_px && h >= 1 && h <= max_render_side_px);
-    for (const auto& [name, path] : s.fonts) require(!path.empty());
-    for (const auto& [name, path] : s.images) require(!path.empty());
+    LUCID_REQUIRE(w >= 1 && w <= max_render_side_px && h >= 1 && h <= max_render_side_px);
+    for (const auto& [name, path] : s.fonts) LUCID_REQUIRE(!path.empty());
+    for (const auto& [name, path] : s.images) LUCID_REQUIRE(!path.empty());
     check_items(s, s.items, 0);
     return 0;
 }

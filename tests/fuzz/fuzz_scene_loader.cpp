@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "examples/scene_host/scene_loader.hpp"
+#include "tests/fuzz/fuzz_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // No base directory: external URIs resolve against the working directory only.
@@ -17,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             for (std::uint32_t i : p.indices) sum += static_cast<std::size_t>(p.positions.at(i).x != 0.0f);
         }
         (void)sum;
+    } else {
+        LUCID_REQUIRE(!scene.error().message.empty());
     }
     return 0;
 }

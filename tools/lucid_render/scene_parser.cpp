@@ -67,7 +67,9 @@ public:
 
     // A misspelt key would otherwise be a default silently taken.
     Status only(std::initializer_list<const char*> known, const std::string& what) const {
-        for (const auto& [key, value] : j_.items()) {
+        for (const auto& item : j_.items()) {
+            // Not a structured binding: clang 14 cannot capture one in a lambda.
+            const std::string& key = item.key();
             if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; }))
                 return bad(where_ + "." + shown(key), "unknown key for " + what + " (known: " + joined(known) + ")");
         }
