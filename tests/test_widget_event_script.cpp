@@ -190,6 +190,19 @@ TEST(EventScriptParse, MalformedLinesAreRefusedWithTheirLineNumber) {
     EXPECT_NE(refused("\"move\" 1 1\n", 1).find("starts with a command"), std::string::npos);
 }
 
+// Found by fuzz_event_script: a time whose frame is beyond what llround can
+// return (1e30 s) was rounded first, and the out-of-range result converted
+// to the frame number (undefined behaviour; UBSan stopped on it).
+TEST(EventScriptParse, TimesFarPastTheLastFrameAreRefusedBeforeRounding) {
+    for (const char* text : {"at 1e30 click 1 1", "fps 1000\nat 3e38 click 1 1", "at 16666.675 click 1 1"}) {
+        const std::string m = refused(text, text[0] == 'f' ? 2 : 1);
+        EXPECT_NE(m.find("the time is past frame 1000000"), std::string::npos) << m;
+    }
+    auto last = parse_event_script("at 16666.66 click 1 1");
+    ASSERT_TRUE(last);
+    EXPECT_EQ(last->actions[0].frame, 1'000'000u);
+}
+
 TEST(EventScriptParse, KeyChordsAndNames) {
     const auto chord = parse_key_chord("Ctrl+Shift+Page_Down");
     ASSERT_TRUE(chord);

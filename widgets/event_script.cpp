@@ -392,11 +392,13 @@ Result<EventScript> parse_event_script(std::string_view text, std::string_view s
                 auto at_seconds = p.number("time in seconds");
                 if (!at_seconds) return at_seconds.error();
                 if (*at_seconds < 0) return p.error("the time must not be negative");
-                const double f = std::llround(static_cast<double>(*at_seconds) * fps);
-                if (f > static_cast<double>(max_frame)) {
+                // Checked before rounding: llround of a time like 1e30 s is out
+                // of range, and its result (LLONG_MIN) made the frame UB.
+                const double f = static_cast<double>(*at_seconds) * fps;
+                if (f >= static_cast<double>(max_frame) + 0.5) {
                     return p.error("the time is past frame " + std::to_string(max_frame));
                 }
-                frame = static_cast<std::uint64_t>(f);
+                frame = static_cast<std::uint64_t>(std::llround(f));
             }
             if (frame < cursor) {
                 return p.error("frame " + std::to_string(frame) + " comes before frame " + std::to_string(cursor) +
