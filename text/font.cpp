@@ -126,7 +126,9 @@ int Font::advance_units(GlyphId glyph) const {
     if (glyph >= glyph_count()) return 0;
     int advance = 0, lsb = 0;
     stbtt_GetGlyphHMetrics(&impl_->info, static_cast<int>(glyph), &advance, &lsb);
-    return advance;
+    // hmtx advances are unsigned 16-bit; stb reads them signed, which made
+    // one of 32768 units or more negative (the pen went back).
+    return static_cast<std::uint16_t>(advance);
 }
 
 int Font::kerning_units(GlyphId left, GlyphId right) const {

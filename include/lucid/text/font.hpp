@@ -67,7 +67,7 @@ public:
     double scale_for_size(double size_px) const;
 
     GlyphId glyph_for(char32_t code_point) const;   // 0 when the font lacks it (or its cmap gives an id past the glyphs)
-    int advance_units(GlyphId glyph) const;          // hmtx advance width
+    int advance_units(GlyphId glyph) const;          // hmtx advance width, 0 to 65535
     int kerning_units(GlyphId left, GlyphId right) const;  // kern/GPOS pair adjustment to the advance
     const KerningTable& kerning() const;             // all of it (lucid/text/kerning.hpp), built at load
     bool glyph_is_damaged(GlyphId glyph) const;      // outline skipped by validation
