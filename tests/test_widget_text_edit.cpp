@@ -38,6 +38,18 @@ TEST(TextEditModel, TypingAppendsAtTheCaret) {
     EXPECT_EQ(edit.caret(), 3u);
 }
 
+// Found by fuzz_text_edit: U+2028 and U+2029 are not control characters,
+// so they could be typed, and a single-line model held a line break.
+TEST(TextEditModel, TypedLineSeparatorsAreSpacesOnASingleLine) {
+    TextEdit single(false), multi(true);
+    for (char32_t c : {U'\u2028', U'\u2029'}) {
+        ASSERT_TRUE(single.type(c));
+        ASSERT_TRUE(multi.type(c));
+    }
+    EXPECT_EQ(single.text(), "  ");
+    EXPECT_EQ(multi.text(), "\u2028\u2029");
+}
+
 TEST(TextEditModel, CaretStepsOverWholeClusters) {
     TextEdit edit;
     ASSERT_TRUE(edit.set_text("a" + e_acute + e_combining + nichi + woman_technologist + "z"));

@@ -212,6 +212,8 @@ Result<bool> TextEdit::type(char32_t code_point) {
     if (auto ok = check_typed(code_point); !ok) return ok.error();
     std::string utf8;
     append_utf8(utf8, code_point);
+    // U+2028 and U+2029 are typeable line breaks: a single line gets a space.
+    if (!multiline_) utf8 = single_line(utf8);
     return replace(selection_start(), selection_end(), utf8, Kind::typing);
 }
 

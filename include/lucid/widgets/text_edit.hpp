@@ -14,7 +14,8 @@
 // Input rules: set_text() and insert() refuse invalid UTF-8 (invalid_utf8,
 // naming the byte); paste() repairs it (each maximal invalid subpart becomes
 // U+FFFD), because the clipboard holds whatever another program put there.
-// A single-line model turns each line break it is given into one space.
+// A single-line model turns each line break it is given into one space
+// (typed ones too: U+2028 and U+2029 are not control characters).
 // type() refuses control characters, which no key types as text.
 //
 // Undo: one step per edit, except that a run of typed characters is one
