@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <string_view>
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
@@ -26,6 +27,30 @@
 #endif
 
 namespace lucid {
+namespace {
+
+// Every chunk's length within the bytes after it, up to IEND (or the end of
+// the file, which stb then reports): stb_image grows its buffer to an IDAT
+// chunk's stated length before it finds out the data is not there.
+Status check_chunks(std::span<const std::uint8_t> png, const std::string& name) {
+    constexpr std::size_t signature = 8, header = 8, crc = 4;
+    for (std::size_t at = signature; at + header <= png.size();) {
+        const std::uint32_t length = (std::uint32_t{png[at]} << 24) | (std::uint32_t{png[at + 1]} << 16) |
+                                     (std::uint32_t{png[at + 2]} << 8) | png[at + 3];
+        const std::size_t left = png.size() - at - header;
+        if (length > left) {
+            return make_error(ErrorCode::file_unreadable,
+                              "'" + name + "' is not a readable PNG (a chunk at byte " + std::to_string(at) +
+                                  " claims " + std::to_string(length) + " bytes, and " + std::to_string(left) +
+                                  " follow it)");
+        }
+        if (std::string_view(reinterpret_cast<const char*>(png.data() + at + 4), 4) == "IEND") break;
+        at += header + length + crc;
+    }
+    return Ok{};
+}
+
+}  // namespace
 
 Result<std::vector<std::uint8_t>> encode_png(const ImageRgba8& image) {
     if (image.width < 1 || image.height < 1 ||
@@ -64,6 +89,7 @@ Result<ImageRgba8> decode_png(std::span<const std::uint8_t> png, const std::stri
         return make_error(ErrorCode::file_unreadable, "'" + name + "' is too large to be a PNG Lucid reads");
     }
     const auto size = static_cast<int>(png.size());
+    if (auto chunks = check_chunks(png, name); !chunks) return chunks.error();
     int w = 0, h = 0, channels = 0;
     // The header's size first: stb would allocate whatever it declares.
     if (!stbi_info_from_memory(png.data(), size, &w, &h, &channels)) {

@@ -18,11 +18,13 @@ struct ImageRgba8 {
 };
 
 // Largest image read: a side of max_png_side_px and max_png_pixels in all
-// (256 MiB of RGBA). A PNG's header may declare any size up to 2^31 a side;
-// one that declares more than this is refused before anything is allocated
-// for its pixels, so a 60-byte file cannot ask for gigabytes.
+// (64 MiB of RGBA; a 4096 x 4096 texture). A PNG's header may declare any
+// size up to 2^31 a side; one that declares more than this is refused before
+// anything is allocated for its pixels, and so is a file whose chunks claim
+// more bytes than it has (stb_image allocates what an IDAT chunk's length
+// says before reading it), so a 150-byte file cannot ask for gigabytes.
 inline constexpr int max_png_side_px = 16384;
-inline constexpr std::int64_t max_png_pixels = std::int64_t{1} << 26;
+inline constexpr std::int64_t max_png_pixels = std::int64_t{1} << 24;
 
 // A PNG file's bytes to RGBA (any bit depth, palette, grey or alpha is
 // expanded); `name` is used in messages. Errors: file_unreadable.
