@@ -190,6 +190,21 @@ TEST(SceneLoader, PrimitiveModesTrianglesStripsAndFansDrawAndPointsAndLinesAreNa
     }
 }
 
+// Found by fuzz_scene_loader: tinygltf handed the host an image's
+// bufferView bytes without checking the view against its buffer, and the
+// host copied them (a heap overflow under ASan). Its input, rewritten as a
+// four-line file of our own, is kept with the fuzz target's regressions.
+TEST(SceneLoader, AnImageWhoseBufferViewPassesItsBufferIsRefused) {
+    const std::string path = std::string(LUCID_TEST_DATA_DIR) +
+                             "/../fuzz/regressions/fuzz_scene_loader/image-bufferview-past-its-buffer.gltf";
+    const auto bytes = read_bytes(path);
+    ASSERT_FALSE(bytes.empty()) << path;
+    auto scene = load_scene_memory(bytes.data(), bytes.size(), "");
+    ASSERT_FALSE(scene);
+    EXPECT_NE(scene.error().message.find("image[0]'s bufferView reaches past the end of its buffer"), std::string::npos)
+        << scene.error().message;
+}
+
 TEST(SceneLoader, SceneWithoutNodesLoadsEmpty) {
     require_models();
     auto scene = load_scene_file(model_path("TestNoRootNode/SceneWithoutNodes.gltf"));

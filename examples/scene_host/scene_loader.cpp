@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -26,8 +27,26 @@ std::string one_line(std::string text) {
 }
 
 // Keeps each image's encoded bytes: only images the scene reaches are decoded, later.
-bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                  const unsigned char* bytes, int size, void*) {
+// `user` is the model being loaded: tinygltf hands over an image's
+// bufferView bytes without checking that the view lies inside its buffer
+// (found by fuzz_scene_loader: a view past the end was read out of bounds),
+// so those bytes are kept only when they do.
+bool keep_encoded(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                  const unsigned char* bytes, int size, void* user) {
+    const auto* model = static_cast<const tinygltf::Model*>(user);
+    const auto at = reinterpret_cast<std::uintptr_t>(bytes);
+    bool inside = image->bufferView < 0;  // a file or data URI: tinygltf read exactly its bytes
+    for (const tinygltf::Buffer& b : model->buffers) {
+        const auto begin = reinterpret_cast<std::uintptr_t>(b.data.data());
+        if (size >= 0 && at >= begin && at <= begin + b.data.size() &&
+            static_cast<std::size_t>(size) <= begin + b.data.size() - at) {
+            inside = true;
+        }
+    }
+    if (!inside) {
+        if (err) *err += "image[" + std::to_string(index) + "]'s bufferView reaches past the end of its buffer\n";
+        return false;
+    }
     image->image.assign(bytes, bytes + size);
     image->width = image->height = 0;
     return true;
@@ -338,7 +357,7 @@ Status parse_gltf_memory(const std::uint8_t* bytes, std::size_t size, const std:
     if (bytes == nullptr || size == 0) return broken("the glTF data is empty");
     if (size > 0xFFFFFFFFu) return broken("the glTF data is larger than 4 GiB");
     tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(keep_encoded, nullptr);
+    gltf.SetImageLoader(keep_encoded, &model);
     std::string err, warn;
     const bool binary = size >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
     const bool parsed =
