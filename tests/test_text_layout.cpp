@@ -154,6 +154,24 @@ TEST(TextLayout, DefaultLineHeightIsAscentPlusDescentPlusLineGap) {
     EXPECT_EQ(layout.height, 2 * layout.line_height);
 }
 
+// Found by fuzz_font: a font whose hhea line gap is -32768 units (with
+// ascent 800 and descent -200 at 1000 units per em) had a negative line
+// height, so its lines went up. Negative parts now count as 0.
+TEST(TextLayout, AHostileLineGapNeverMakesTheLineHeightNegative) {
+    std::ifstream in(std::string(LUCID_TEST_DATA_DIR) + "/../fuzz/regressions/fuzz_font/hhea-line-gap-negative.ttf",
+                     std::ios::binary);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(bytes.empty());
+    const Font font = test::load_font(std::move(bytes), "line gap -32768");
+    auto chain = FontFallback::create({&font});
+    ASSERT_TRUE(chain);
+    auto layout = layout_text(*chain, "A\nA", 10);
+    ASSERT_TRUE(layout);
+    EXPECT_DOUBLE_EQ(layout->line_height, (800 + 200) * 10 / 1000.0);
+    EXPECT_DOUBLE_EQ(layout->lines[1].top, layout->line_height);
+    EXPECT_GT(layout->height, 0);
+}
+
 TEST(TextLayout, TheLineGapIsSplitAboveAndBelowTheLine) {
     // Liberation Sans: ascent 1854, descent -434, line gap 67.
     FontFallback fonts = chain({&liberation()});

@@ -152,7 +152,13 @@ public:
         }
         const FontMetrics& m = primary.metrics();
         const double natural = (m.ascent - m.descent) * primary_scale_;
-        line_height_ = options.line_height > 0 ? options.line_height : natural + m.line_gap * primary_scale_;
+        // A hostile hhea (found by fuzz_font: lineGap -32768) made the sum
+        // negative, and lines went up; negative parts count as 0, and a font
+        // with nothing left gets its em.
+        double font_line = natural + m.line_gap * primary_scale_;
+        if (!(font_line > 0)) font_line = std::max(natural, 0.0) + std::max(m.line_gap * primary_scale_, 0.0);
+        if (!(font_line > 0)) font_line = size_px;
+        line_height_ = options.line_height > 0 ? options.line_height : font_line;
         baseline_offset_ = (line_height_ - natural) / 2 + m.ascent * primary_scale_;
 
         space_ = fonts.resolve(U' ');

@@ -86,7 +86,8 @@ struct TextLayoutOptions {
     std::optional<double> max_width;   // px >= 0: wrap width, alignment box, ellipsis width
     bool wrap = true;                  // wrap at max_width; false: lines break only at newlines
     TextAlign align = TextAlign::left;
-    double line_height = 0;            // px; 0: (ascent + descent + line gap) of the primary font
+    double line_height = 0;            // px; 0: (ascent + descent + line gap) of the primary font (when that
+                                       // is not positive, its positive parts; when none is, the size)
     TabWidth tab{};
     std::uint32_t max_lines = 0;       // 0: no limit
     bool ellipsis = false;             // end truncated lines with "…" (see the rules above)
