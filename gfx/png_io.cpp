@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <algorithm>
+#include <utility>
 #include <string_view>
 
 #if defined(__GNUC__)
@@ -31,9 +33,13 @@ namespace {
 
 // Every chunk's length within the bytes after it, up to IEND (or the end of
 // the file, which stb then reports): stb_image grows its buffer to an IDAT
-// chunk's stated length before it finds out the data is not there.
-Status check_chunks(std::span<const std::uint8_t> png, const std::string& name) {
+// chunk's stated length before it finds out the data is not there. Empty
+// IDAT chunks (legal) are dropped into `copy`, since stb copies nothing into
+// a buffer it has not allocated yet from them, passing memcpy a null pointer
+// (undefined behaviour, found by fuzz_png under UBSan).
+Status check_chunks(std::span<const std::uint8_t>& png, std::vector<std::uint8_t>& copy, const std::string& name) {
     constexpr std::size_t signature = 8, header = 8, crc = 4;
+    std::vector<std::pair<std::size_t, std::size_t>> empty_idat;  // [at, at + 12)
     for (std::size_t at = signature; at + header <= png.size();) {
         const std::uint32_t length = (std::uint32_t{png[at]} << 24) | (std::uint32_t{png[at + 1]} << 16) |
                                      (std::uint32_t{png[at + 2]} << 8) | png[at + 3];
@@ -44,9 +50,20 @@ Status check_chunks(std::span<const std::uint8_t> png, const std::string& name) 
                                   " claims " + std::to_string(length) + " bytes, and " + std::to_string(left) +
                                   " follow it)");
         }
-        if (std::string_view(reinterpret_cast<const char*>(png.data() + at + 4), 4) == "IEND") break;
+        const std::string_view type(reinterpret_cast<const char*>(png.data() + at + 4), 4);
+        if (type == "IEND") break;
+        if (type == "IDAT" && length == 0) empty_idat.emplace_back(at, at + header + crc);
         at += header + length + crc;
     }
+    if (empty_idat.empty()) return Ok{};
+    copy.clear();
+    std::size_t from = 0;
+    for (const auto& [begin, end] : empty_idat) {
+        copy.insert(copy.end(), png.begin() + static_cast<std::ptrdiff_t>(from), png.begin() + static_cast<std::ptrdiff_t>(begin));
+        from = std::min(end, png.size());
+    }
+    copy.insert(copy.end(), png.begin() + static_cast<std::ptrdiff_t>(from), png.end());
+    png = copy;
     return Ok{};
 }
 
@@ -88,8 +105,9 @@ Result<ImageRgba8> decode_png(std::span<const std::uint8_t> png, const std::stri
     if (png.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         return make_error(ErrorCode::file_unreadable, "'" + name + "' is too large to be a PNG Lucid reads");
     }
+    std::vector<std::uint8_t> copy;
+    if (auto chunks = check_chunks(png, copy, name); !chunks) return chunks.error();
     const auto size = static_cast<int>(png.size());
-    if (auto chunks = check_chunks(png, name); !chunks) return chunks.error();
     int w = 0, h = 0, channels = 0;
     // The header's size first: stb would allocate whatever it declares.
     if (!stbi_info_from_memory(png.data(), size, &w, &h, &channels)) {
