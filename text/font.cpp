@@ -116,14 +116,19 @@ double Font::scale_for_size(double size_px) const {
 
 GlyphId Font::glyph_for(char32_t code_point) const {
     if (code_point > 0x10FFFF) return 0;
-    return static_cast<GlyphId>(stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(code_point)));
+    // A cmap may map a code point past maxp.numGlyphs; such an id has no
+    // advance, no outline, and the rasterizer refuses it, so it is .notdef.
+    const int glyph = stbtt_FindGlyphIndex(&impl_->info, static_cast<int>(code_point));
+    return glyph > 0 && glyph < impl_->info.numGlyphs ? static_cast<GlyphId>(glyph) : 0;
 }
 
 int Font::advance_units(GlyphId glyph) const {
     if (glyph >= glyph_count()) return 0;
     int advance = 0, lsb = 0;
     stbtt_GetGlyphHMetrics(&impl_->info, static_cast<int>(glyph), &advance, &lsb);
-    return advance;
+    // hmtx advances are unsigned 16-bit; stb reads them signed, which made
+    // one of 32768 units or more negative (the pen went back).
+    return static_cast<std::uint16_t>(advance);
 }
 
 int Font::kerning_units(GlyphId left, GlyphId right) const {
