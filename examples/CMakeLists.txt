@@ -1,7 +1,8 @@
 # Runnable programs. lucid-showcase is the README's first command.
 
-# What several examples share: their fonts.
-add_library(lucid_example_common STATIC common/example_fonts.cpp)
+# What several examples share: their fonts, and the seeded random input
+# and the figures of their soak runs (--soak SEED).
+add_library(lucid_example_common STATIC common/example_fonts.cpp common/random_input.cpp common/soak_meter.cpp)
 target_link_libraries(lucid_example_common PUBLIC Lucid::text)
 target_compile_definitions(lucid_example_common PRIVATE LUCID_FONT_DIR="${LUCID_DEJAVU_DIR}")
 # Programs and tests here include their own files from the source root

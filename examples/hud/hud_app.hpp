@@ -51,6 +51,8 @@ public:
     HudUi& ui() { return *ui_; }
     const scene::SceneDescription& scene() const { return scene_; }
     const HudFrameStats& last_frame() const { return stats_; }
+    const GlyphAtlas& glyph_atlas() const { return glyphs_; }
+    const GlyphCache& glyph_cache() const { return cache_; }
     // GPU time of the last frame's scene and HUD, ns (timer queries; waits
     // for the GPU, so for --stats and benchmarks, not every frame).
     std::pair<std::uint64_t, std::uint64_t> wait_for_gpu_times();

@@ -7,11 +7,12 @@ namespace lucid::hud {
 
 const char* const hud_usage =
     "usage: lucid-hud [--scene FILE.gltf|FILE.glb] [--headless] [--size WxH] [--frames N]\n"
-    "                 [--time SECONDS] [--screenshot FILE.png] [--script FILE] [--stats]\n"
+    "                 [--time SECONDS] [--screenshot FILE.png] [--script FILE] [--stats] [--soak SEED]\n"
     "  A game-like HUD over a glTF scene (default: the project's harbour), drawn by Lucid\n"
     "  in one draw call over the 3D frame. --time starts the camera flight at that time;\n"
     "  --script feeds scripted input (docs/SCRIPT_FORMAT.md); --stats prints the last\n"
-    "  frame's draw calls, bytes uploaded and what the scene loaded.\n";
+    "  frame's draw calls, bytes uploaded and what the scene loaded. --soak runs headless\n"
+    "  with seeded random input every frame (docs/RELIABILITY.md) and prints a summary line.\n";
 
 namespace {
 
@@ -37,7 +38,7 @@ Result<HudOptions> parse_hud_options(const std::vector<std::string>& args) {
         if (a == "--stats") { o.stats = true; continue; }
         if (a == "--help" || a == "-h") { o.help = true; continue; }
         const bool takes_value = a == "--scene" || a == "--size" || a == "--frames" || a == "--time" ||
-                                 a == "--screenshot" || a == "--script";
+                                 a == "--screenshot" || a == "--script" || a == "--soak";
         if (!takes_value) return bad("unknown option '" + a + "' (--help lists them)");
         if (i + 1 >= args.size()) return bad(a + " needs a value");
         const std::string& v = args[++i];
@@ -54,6 +55,10 @@ Result<HudOptions> parse_hud_options(const std::vector<std::string>& args) {
             if (!parse_whole(v, o.frames) || o.frames == 0 || o.frames > max_frames) {
                 return bad("--frames needs a whole number from 1 to 1000000, not '" + v + "'");
             }
+        } else if (a == "--soak") {
+            if (!parse_whole(v, o.seed)) return bad("--soak needs a seed, a whole number from 0, not '" + v + "'");
+            o.soak = true;
+            o.headless = true;
         } else if (a == "--time") {
             double t = 0;
             const auto r = std::from_chars(v.data(), v.data() + v.size(), t);

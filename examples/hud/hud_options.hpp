@@ -18,6 +18,8 @@ struct HudOptions {
     std::string screenshot;       // PNG of the last frame
     std::string script;           // scripted input (docs/SCRIPT_FORMAT.md)
     bool stats = false;           // print the last frame's counts
+    bool soak = false;            // headless: seeded random input every frame, and a summary line
+    std::uint64_t seed = 0;       // --soak's seed
     bool help = false;
 };
 

@@ -8,11 +8,14 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "examples/common/random_input.hpp"
+#include "examples/common/soak_meter.hpp"
 #include "examples/hud/hud_app.hpp"
 #include "examples/scene_host/scene_target.hpp"
 #include <lucid/gfx/gl_context.hpp>
@@ -59,21 +62,55 @@ int run_headless(const HudOptions& options) {
     if (!script) return fail(script.error().message);
     auto context = HeadlessGlContext::create();
     if (!context) return fail(context.error().message);
-    auto target = scene::SceneTarget::create(options.width, options.height);
-    if (!target) return fail(target.error().message);
+    auto made = scene::SceneTarget::create(options.width, options.height);
+    if (!made) return fail(made.error().message);
+    std::optional<scene::SceneTarget> target(std::move(made).value());
     auto app = HudApp::create(options, nullptr);
     if (!app) return fail(app.error().message);
 
     // Scripts address positions and keys; the HUD names no targets.
     widgets::ScriptPlayer player(*script, [](std::string_view) { return std::optional<ui::NodeRect>{}; });
-    const widgets::EventSink sink = [&](const ui::Event& e) { (void)(*app)->handle(e); };
+    // The window as input changes it (a soak's resizes and content scales);
+    // the target follows it before the next frame, as the window runner's does.
+    float width = static_cast<float>(options.width), height = static_cast<float>(options.height), scale = 1;
+    const widgets::EventSink sink = [&](const ui::Event& e) {
+        if (const auto* r = std::get_if<ui::Resize>(&e)) width = r->width, height = r->height;
+        if (const auto* c = std::get_if<ui::ContentScale>(&e)) scale = c->scale;
+        (void)(*app)->handle(e);
+    };
     const std::uint64_t frames = std::max<std::uint64_t>(options.frames ? options.frames : 1, script->last_frame() + 1);
+    // --soak: seeded random input every frame (the HUD has one theme, so no theme switches).
+    std::optional<examples::RandomInput> random;
+    std::optional<examples::SoakMeter> meter;
+    examples::RandomFrame input;
+    std::uint64_t quits = 0;
+    if (options.soak) {
+        examples::RandomInputDesc desc;
+        desc.width = width;
+        desc.height = height;
+        random.emplace(options.seed, desc);
+        meter.emplace("hud", options.seed, frames);
+        examples::stop_soak_on_signal();
+    }
     std::vector<std::string> shots;
     double frame_ms = 1000.0 / fps;
-    for (std::uint64_t f = 0; f < frames; ++f) {
+    std::uint64_t f = 0;
+    for (; f < frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         shots.clear();
+        if (random) {
+            random->next(input);
+            for (const ui::Event& e : input.events) sink(e);
+        }
         if (auto ok = player.play(f, sink, shots); !ok) return fail(ok.error().message);
+        const int w = std::max(1, static_cast<int>(std::lround(width * scale)));
+        const int h = std::max(1, static_cast<int>(std::lround(height * scale)));
+        if (target->width() != w || target->height() != h) {
+            target.reset();
+            auto resized = scene::SceneTarget::create(w, h);
+            if (!resized) return fail(resized.error().message);
+            target.emplace(std::move(resized).value());
+        }
         if (auto ok = (*app)->frame(options.time + static_cast<double>(f) / fps, frame_ms, *target); !ok) {
             return fail(ok.error().message);
         }
@@ -83,8 +120,16 @@ int run_headless(const HudOptions& options) {
             }
             std::printf("screenshot: %s (frame %llu)\n", path.c_str(), static_cast<unsigned long long>(f));
         }
-        if ((*app)->ui().quit_requested()) break;
+        if ((*app)->ui().quit_requested()) {
+            if (!random) break;
+            ++quits;  // a soak goes on: the pause panel's Quit, once pressed, stays pressed
+        }
         frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (meter) meter->frame_done(f, frame_ms * 1000.0);
+        if (random && examples::soak_stop_requested()) {
+            ++f;  // this frame was run
+            break;
+        }
     }
     if (!options.screenshot.empty()) {
         if (auto ok = write_png(options.screenshot, {target->width(), target->height(), target->read_rgba()}); !ok) {
@@ -93,6 +138,20 @@ int run_headless(const HudOptions& options) {
         std::printf("screenshot: %s\n", options.screenshot.c_str());
     }
     if (options.stats) print_stats(**app);
+    if (meter) {
+        const GlyphAtlas& atlas = (*app)->glyph_atlas();
+        const GlyphCache& cache = (*app)->glyph_cache();
+        const auto n = [](auto v) { return std::to_string(v); };
+        std::printf("%s\n", meter->summary(f, {{"atlas", n(atlas.width()) + "x" + n(atlas.height())},
+                                              {"atlas_bytes", n(atlas.pixels().size())},
+                                              {"atlas_max_side", n(atlas.max_side())},
+                                              {"glyphs", n(cache.size())},
+                                              {"evictions", n(cache.stats().evictions)},
+                                              {"image_atlas_bytes", "0"},
+                                              {"events", n(random->counts().events())},
+                                              {"input_digest", n(random->digest())},
+                                              {"quit_frames", n(quits)}}).c_str());
+    }
     return 0;
 }
 

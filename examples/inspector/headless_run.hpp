@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "examples/inspector/inspector_options.hpp"
 #include <lucid/gfx/renderer.hpp>
@@ -17,6 +18,7 @@ struct RunSummary {
     std::uint64_t scene_frames_drawn = 0;  // of those, the frames that drew the 3D scene again
     FrameStats last_drawn{};         // the renderer's stats of the last drawn frame
     int width_px = 0, height_px = 0;
+    std::string soak;                // --soak: the summary line (examples/common/soak_meter.hpp)
 };
 
 Result<RunSummary> run_headless(const InspectorOptions& options);

@@ -10,13 +10,15 @@ namespace lucid::inspector {
 const char* const inspector_usage =
     "usage: lucid-inspector [FILE.gltf|FILE.glb] [--open FILE] [--headless] [--frames N] [--screenshot FILE.png]\n"
     "                       [--script FILE] [--theme light|dark] [--size WxH] [--scale S] [--dump-layout FILE]\n"
+    "                       [--soak SEED]\n"
     "  Opens FILE (default: the project's harbour scene) to inspect and edit.\n"
     "  In a window when a display exists (it sleeps until input arrives and prints the\n"
     "  frames it drew on exit); --headless renders offscreen, frame by frame, and writes\n"
     "  --screenshot at the end. --script feeds scripted input (docs/SCRIPT_FORMAT.md);\n"
     "  --dump-layout writes 'name x y width height' for every named box on screen.\n"
     "  --size is in logical units; --scale is the headless content scale (a window\n"
-    "  takes its monitor's).\n";
+    "  takes its monitor's). --soak runs headless with seeded random input every frame\n"
+    "  (docs/RELIABILITY.md) and prints a summary line; it saves nothing.\n";
 
 namespace {
 
@@ -61,7 +63,7 @@ Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>&
             continue;
         }
         const bool takes_value = a == "--open" || a == "--frames" || a == "--screenshot" || a == "--script" || a == "--theme" ||
-                                 a == "--size" || a == "--scale" || a == "--dump-layout";
+                                 a == "--size" || a == "--scale" || a == "--dump-layout" || a == "--soak";
         if (!takes_value) return bad("unknown option '" + a + "' (--help lists them)");
         if (i + 1 >= args.size()) return bad(a + " needs a value");
         const std::string& v = args[++i];
@@ -78,6 +80,13 @@ Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>&
         } else if (a == "--screenshot" || a == "--script" || a == "--dump-layout") {
             if (v.empty()) return bad(a + " needs a file name");
             (a == "--screenshot" ? o.screenshot : a == "--script" ? o.script : o.dump_layout) = v;
+        } else if (a == "--soak") {
+            const auto r = std::from_chars(v.data(), v.data() + v.size(), o.seed);
+            if (r.ec != std::errc{} || r.ptr != v.data() + v.size()) {
+                return bad("--soak needs a seed, a whole number from 0, not '" + v + "'");
+            }
+            o.soak = true;
+            o.headless = true;
         } else if (a == "--theme") {
             if (v == "light") o.theme = ThemeName::light;
             else if (v == "dark") o.theme = ThemeName::dark;

@@ -22,6 +22,8 @@ struct InspectorOptions {
     float width = 1280, height = 800;  // logical units
     float scale = 1;               // content scale (headless; a window takes its monitor's unless given)
     bool scale_given = false;
+    bool soak = false;             // headless: seeded random input every frame, and a summary line
+    std::uint64_t seed = 0;        // --soak's seed
     bool help = false;
 };
 

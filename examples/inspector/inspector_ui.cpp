@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 
 #include "examples/inspector/inspector_app.hpp"
@@ -134,7 +135,7 @@ struct InspectorUi::Parts {
     std::vector<ImageEntry> thumbnails;  // per file image, made when first shown
     // Log, stats, file dialog
     ListView* log = nullptr;
-    std::vector<std::string> log_lines;
+    std::deque<std::string> log_lines;  // the newest max_log_lines
     Window* stats = nullptr;
     Toggle* wireframe = nullptr;
     Label* figures[4] = {};
@@ -653,9 +654,15 @@ void InspectorUi::build_log(ui::NodeId page) {
 }
 
 void InspectorUi::log(std::string line) {
-    parts_->log_lines.push_back(std::move(line));
+    auto& lines = parts_->log_lines;
+    lines.push_back(std::move(line));
+    while (lines.size() > max_log_lines) lines.pop_front();
     parts_->log->refresh();
 }
+
+std::size_t InspectorUi::log_line_count() const { return parts_->log_lines.size(); }
+
+const std::string& InspectorUi::log_line(std::size_t i) const { return parts_->log_lines.at(i); }
 
 void InspectorUi::set_status(std::string text) {
     parts_->status->set_text(text);

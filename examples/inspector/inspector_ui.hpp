@@ -47,7 +47,12 @@ public:
     void select_node(int node);  // in the tree and the properties; -1 clears
     int selected_node() const { return selected_; }
     bool wireframe() const;
-    void log(std::string line);                 // a line in the Log tab
+    // A line in the Log tab; it keeps the newest max_log_lines (every click
+    // and edit logs one: a long session's log must not grow without bound).
+    void log(std::string line);
+    static constexpr std::size_t max_log_lines = 1000;
+    std::size_t log_line_count() const;
+    const std::string& log_line(std::size_t i) const;  // 0: the oldest kept
     void set_status(std::string text);          // the status bar, and the log
     void set_figures(const FrameFigures& f);
     std::string title() const;                  // "name.glb (modified) - Lucid inspector"

@@ -53,5 +53,6 @@ int main(int argc, char** argv) {
     auto summary = run_headless(*options);
     if (!summary) return fail(summary.error().message);
     report(*summary);
+    if (!summary->soak.empty()) std::printf("%s\n", summary->soak.c_str());
     return 0;
 }

@@ -1,0 +1,52 @@
+// What a soak run (--soak SEED) measures and prints: resident memory after
+// warm-up, at the end and at its peak, the median and tail of the frame
+// times, and the program's own figures (its atlases), as one line
+//   soak program=hud frames=... seed=... rss_warm_kib=... rss_end_kib=... ...
+// that tests parse, and a progress line at each tenth of the run.
+// Resident memory is read from /proc/self (Linux); elsewhere it reads 0.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lucid::examples {
+
+std::uint64_t resident_kib();       // now (/proc/self/statm)
+
+// SIGINT and SIGTERM end a soak run after the frame in progress, with its
+// summary (interrupted=1): `timeout -s INT 40m lucid-hud --soak 1 --frames
+// 1000000` runs as many frames as fit and reports them.
+void stop_soak_on_signal();
+bool soak_stop_requested();
+std::uint64_t peak_resident_kib();  // the process's peak (VmHWM in /proc/self/status)
+
+class SoakMeter {
+public:
+    // `frames`: the run's length; the warm-up ends after a tenth of it, at
+    // most 10,000 frames (at least 1).
+    SoakMeter(std::string program, std::uint64_t seed, std::uint64_t frames);
+
+    // After frame `f` (0-based), which took `frame_us` microseconds. A
+    // progress line after each tenth of the run or 10,000 frames, whichever comes first.
+    void frame_done(std::uint64_t f, double frame_us);
+
+    std::uint64_t warm_frame() const { return warm_frame_; }
+    // The summary line, with the program's fields (name, value) after the common ones.
+    // interrupted=1 when soak_stop_requested().
+    std::string summary(std::uint64_t frames_run,
+                        const std::vector<std::pair<std::string, std::string>>& fields) const;
+
+private:
+    double percentile(double p) const;
+
+    std::string program_;
+    std::uint64_t seed_, frames_, warm_frame_;
+    std::uint64_t rss_warm_ = 0, rss_max_after_warm_ = 0;
+    std::vector<std::uint32_t> histogram_;  // frames per 10 us, the last bin: longer than 2 s
+    std::uint64_t counted_ = 0;
+    double max_us_ = 0;
+};
+
+}  // namespace lucid::examples
