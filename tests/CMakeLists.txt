@@ -202,6 +202,12 @@ if(LUCID_BUILD_EXAMPLES)
   target_compile_definitions(test_hud_exe PRIVATE LUCID_HUD_EXE="$<TARGET_FILE:lucid-hud>"
     LUCID_ASSIMP_GLTF2_DIR="${LUCID_ASSIMP_GLTF2_DIR}")
   add_dependencies(test_hud_exe lucid-hud)
+  # Both programs on seeded random input (--soak), and the random input itself.
+  lucid_test(test_soak test_soak.cpp)
+  target_link_libraries(test_soak PRIVATE lucid_inspector_app lucid_example_common)
+  target_compile_definitions(test_soak PRIVATE LUCID_HUD_EXE="$<TARGET_FILE:lucid-hud>"
+    LUCID_INSPECTOR_EXE="$<TARGET_FILE:lucid-inspector>")
+  add_dependencies(test_soak lucid-hud lucid-inspector)
 endif()
 
 lucid_apply_build_flags()
