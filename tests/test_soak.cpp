@@ -155,10 +155,15 @@ void expect_bounded_soak(const test::ProcessResult& r, const std::string& progra
     EXPECT_LE(h, atlas_side_bound) << r.output;
     EXPECT_EQ(number(f, "atlas_bytes"), static_cast<std::uint64_t>(w) * h * 3);
     EXPECT_GT(number(f, "glyphs"), 10u);
-    // Memory: measured, and flat after warm-up within the bound.
+    // Memory: measured, and flat after warm-up within the bound. Under
+    // AddressSanitizer resident memory says nothing about leaks (freed blocks
+    // wait in its quarantine, up to 256 MB); LeakSanitizer checks the
+    // program at its exit instead, and a leak fails its exit status above.
     const std::uint64_t warm = number(f, "rss_warm_kib"), end = number(f, "rss_end_kib");
     EXPECT_GT(warm, 0u) << r.output;
+#ifndef __SANITIZE_ADDRESS__
     EXPECT_LE(end, warm + rss_growth_bound_kib) << r.output;
+#endif
     EXPECT_GE(number(f, "rss_max_kib"), end) << r.output;  // the process's peak
     EXPECT_GT(number(f, "frame_us_median"), 0u) << r.output;
 }
