@@ -42,3 +42,4 @@ lucid_apply_build_flags()
 add_executable(bench_faults bench_faults.cpp)
 target_link_libraries(bench_faults PRIVATE Lucid::lucid benchmark::benchmark)
 target_compile_definitions(bench_faults PRIVATE LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}")
+target_include_directories(bench_faults PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/prose.hpp

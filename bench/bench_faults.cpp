@@ -34,6 +34,8 @@
 #include <lucid/widgets/context.hpp>
 #include <lucid/widgets/text_area.hpp>
 
+#include "tests/support/prose.hpp"
+
 using namespace lucid;
 
 namespace {
@@ -138,28 +140,7 @@ BENCHMARK(BM_HundredThousandNodes)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->ArgN
 
 // ---- a large text area ---------------------------------------------------------
 
-std::string prose(std::size_t bytes) {
-    static const char* const words[] = {"harbour", "lantern", "brass", "the", "tide", "of", "a", "rope",
-                                        "gull", "quay", "and", "fog", "north", "light", "keeper", "stone"};
-    std::string out;
-    out.reserve(bytes + 16);
-    std::uint32_t seed = 17;
-    std::size_t line = 0;
-    while (out.size() < bytes) {
-        seed = seed * 1664525u + 1013904223u;
-        const char* w = words[(seed >> 16) % 16];
-        out += w;
-        line += std::char_traits<char>::length(w) + 1;
-        if (line > 70) {
-            out += '\n';
-            line = 0;
-        } else {
-            out += ' ';
-        }
-    }
-    out.resize(bytes);
-    return out;
-}
+using lucid::test::prose;  // tests/support/prose.hpp
 
 struct Area {
     Font sans = load("DejaVuSans.ttf");

@@ -13,6 +13,7 @@
 
 #include <lucid/widgets/text_area.hpp>
 
+#include "support/prose.hpp"
 #include "support/widget_harness.hpp"
 
 namespace lucid {
@@ -26,25 +27,7 @@ constexpr std::size_t model_bytes = 10u << 20;
 constexpr std::size_t widget_bytes = 256u << 10;
 #endif
 
-// Lines of about 70 characters of prose, as a log or a document has.
-std::string prose(std::size_t bytes) {
-    static const char* const words[] = {"harbour", "lantern", "brass", "the", "tide", "of", "a", "rope",
-                                        "gull", "quay", "and", "fog", "north", "light", "keeper", "stone"};
-    std::string out;
-    out.reserve(bytes + 16);
-    std::uint32_t seed = 17;
-    std::size_t line = 0;
-    while (out.size() < bytes) {
-        seed = seed * 1664525u + 1013904223u;
-        const std::string w = words[(seed >> 16) % 16];
-        out += w;
-        line += w.size() + 1;
-        out += line > 70 ? '\n' : ' ';
-        if (line > 70) line = 0;
-    }
-    out.resize(bytes);
-    return out;
-}
+using test::prose;  // tests/support/prose.hpp
 
 TEST(FaultTextArea, TheEditModelTypesDeletesSelectsAllAndUndoesAtTenMegabytes) {
     const std::string original = prose(model_bytes);

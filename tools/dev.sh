@@ -107,7 +107,7 @@ case "${1:-}" in
     seconds=${2:-30}
     install_deps "${fuzz_packages[@]}"
     build build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" -DLUCID_FUZZ=ON
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DLUCID_FUZZ=ON
     targets=()
     for f in build-fuzz/fuzz/*.seeds; do targets+=("$(basename "$f" .seeds)"); done
     rm -rf build-fuzz/fuzz-run && mkdir -p build-fuzz/fuzz-run
