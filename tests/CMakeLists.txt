@@ -199,6 +199,15 @@ if(LUCID_BUILD_EXAMPLES)
   add_dependencies(test_soak lucid-hud lucid-inspector)
 endif()
 
+# Issue #17's faults: GL errors during a frame, files that change under a
+# loaded font or image, atlases that cannot grow, and scale (100,000 nodes,
+# a 10 MB text area); docs/RELIABILITY.md has the figures.
+lucid_test(test_fault_scale test_fault_scale.cpp)
+lucid_test(test_fault_gl test_fault_gl.cpp)
+lucid_test(test_fault_files test_fault_files.cpp)
+lucid_test(test_fault_atlas test_fault_atlas.cpp)
+lucid_test(test_fault_text_area test_fault_text_area.cpp)
+
 # The fuzz targets' ctest drivers (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
@@ -220,11 +229,3 @@ if(NOT LUCID_SANITIZE)
             ${CMAKE_CURRENT_BINARY_DIR}/consumers ${LUCID_FONT_DEJAVU_SANS})
   set_tests_properties(consumers PROPERTIES TIMEOUT 1800 PASS_REGULAR_EXPRESSION "consumers: 4 passed, 0 failed")
 endif()
-# Issue #17's faults: GL errors during a frame, files that change under a
-# loaded font or image, atlases that cannot grow, and scale (100,000 nodes,
-# a 10 MB text area); docs/RELIABILITY.md has the figures.
-lucid_test(test_fault_scale test_fault_scale.cpp)
-lucid_test(test_fault_gl test_fault_gl.cpp)
-lucid_test(test_fault_files test_fault_files.cpp)
-lucid_test(test_fault_atlas test_fault_atlas.cpp)
-lucid_test(test_fault_text_area test_fault_text_area.cpp)
