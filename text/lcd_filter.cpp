@@ -27,7 +27,7 @@ std::uint8_t filtered_at_edge(const std::uint8_t* in, int x, int width, const Lc
 void apply_lcd_filter(std::span<const std::uint8_t> src, std::span<std::uint8_t> dst,
                       int width, int height, const LcdFilterWeights& weights) {
     assert(src.size() >= static_cast<std::size_t>(width) * height && dst.size() >= src.size());
-    assert(src.data() != dst.data());
+    assert(src.empty() || src.data() != dst.data());  // two empty spans may share a null pointer
     const unsigned weight_sum = weights[0] + weights[1] + weights[2] + weights[3] + weights[4];
     const bool fits_16_bits = weight_sum <= 256;
     const std::uint16_t w0 = weights[0], w1 = weights[1], w2 = weights[2], w3 = weights[3], w4 = weights[4];
