@@ -124,8 +124,6 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
     }
     GlyphRasterPlan plan;
     plan.font_ = &font;
-    plan.glyph_ = glyph;
-    plan.size_px_ = size_px;
     plan.settings_ = settings;
     if (font.glyph_is_damaged(glyph)) {  // skipped: drawn as empty
         warn_damaged(font, glyph);
@@ -136,9 +134,10 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
     // (text/glyph_outline.hpp), rasterized at half the scale; stb's own for
     // what that does not handle.
     const stbtt_fontinfo& info = font.stb_info();
+    double unit = 1.0;  // font units per vertex unit
     if (std::optional<std::vector<stbtt_vertex>> exact = half_unit_outline(font, glyph)) {
         plan.vertices_ = std::move(*exact);
-        plan.unit_ = 0.5;
+        unit = 0.5;
     } else {
         stbtt_vertex* shape = nullptr;
         const int count = stbtt_GetGlyphShape(&info, static_cast<int>(glyph), &shape);
@@ -147,7 +146,6 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
     }
     if (plan.vertices_.empty()) return plan;
 
-    const double unit = plan.unit_;  // font units per vertex unit
     const int samples_per_px = settings.mode != RasterMode::pixel ? 3 : 1;
     const double scale = font.scale_for_size(size_px) * unit;  // per vertex unit
     const double scale_x = scale * samples_per_px;

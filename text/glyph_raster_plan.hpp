@@ -26,11 +26,8 @@ private:
     friend Result<GlyphRasterPlan> plan_glyph_raster(const Font&, GlyphId, double, const RasterSettings&, double);
 
     const Font* font_ = nullptr;
-    GlyphId glyph_ = 0;
-    double size_px_ = 0;
     RasterSettings settings_;
     std::vector<stbtt_vertex> vertices_;  // empty: nothing to draw
-    double unit_ = 1.0;                   // font units per vertex unit
     double scale_ = 0;                    // px per vertex unit, vertically
     float shift_x_ = 0;                   // the offset in raster samples
     int left_ = 0, top_ = 0, width_ = 0, height_ = 0;
