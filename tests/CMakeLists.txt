@@ -78,6 +78,7 @@ set_tests_properties(gl_capabilities.rejects_missing_dual_source PROPERTIES
   ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_blend_func_extended")
 lucid_test(test_font_fallback test_font_fallback.cpp)
 lucid_test(test_text_layout test_text_layout.cpp)
+lucid_test(test_text_line_index test_text_line_index.cpp)
 lucid_test(test_text_hit_test test_text_hit_test.cpp)
 lucid_test(test_extremes_position test_extremes_position.cpp)
 lucid_test(test_extremes_shift test_extremes_shift.cpp)

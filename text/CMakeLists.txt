@@ -22,6 +22,7 @@ lucid_library(lucid_text text
   line_layout.cpp
   font_fallback.cpp
   text_layout.cpp
-  text_hit_test.cpp)
+  text_hit_test.cpp
+  text_line_index.cpp)
 target_include_directories(lucid_text SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
 lucid_apply_build_flags()
