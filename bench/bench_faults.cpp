@@ -15,7 +15,11 @@
 //                                   frame that shows it (Context::frame);
 //   BM_TextAreaBackspace/BYTES      the same for one Backspace;
 //   BM_TextAreaSelectAllUndo/BYTES  Ctrl+A, a frame, Ctrl+Z (of one typed
-//                                   character), a frame.
+//                                   character), a frame;
+//   BM_TextAreaWheel/BYTES          one wheel step (3 lines) down, or up at
+//                                   the end, and its frame;
+//   BM_TextAreaLoad/BYTES           a TextArea made with BYTES of text and
+//                                   its first frame.
 //
 // CPU time of the toolkit; the glyph cache is warm. The text is generated
 // prose in lines of about 70 characters (a log, a document).
@@ -207,10 +211,41 @@ void BM_TextAreaSelectAllUndo(benchmark::State& state) {
     }
 }
 
+void BM_TextAreaWheel(benchmark::State& state) {
+    Area a(static_cast<std::size_t>(state.range(0)));
+    const ui::Node* v = a.ctx.tree().get(a.area->viewport());
+    const float x = static_cast<float>(v->abs_x) + 50, y = static_cast<float>(v->abs_y) + 50;
+    float step = -1;  // down
+    for (auto _ : state) {
+        const float before = a.area->scroll_y();
+        a.ctx.handle(ui::Scroll{x, y, 0, step});
+        a.frame();
+        if (a.area->scroll_y() == before) step = -step;  // an end: turn round
+    }
+}
+
+void BM_TextAreaLoad(benchmark::State& state) {
+    const std::string text = prose(static_cast<std::size_t>(state.range(0)));
+    for (auto _ : state) {
+        state.PauseTiming();  // neither the fonts and context nor the teardown
+        auto a = std::make_unique<Area>(0);
+        state.ResumeTiming();
+        auto& area = a->ctx.make<widgets::TextArea>(a->ctx.root(), text);
+        (void)area.set_size(ui::Size::px(700), ui::Size::px(500));
+        a->frame();
+        benchmark::DoNotOptimize(area.lines().size());
+        state.PauseTiming();
+        a.reset();
+        state.ResumeTiming();
+    }
+}
+
 #define TEXT_SIZES ->Arg(10 << 10)->Arg(100 << 10)->Arg(1 << 20)->Arg(10 << 20)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_TextAreaKeystroke) TEXT_SIZES;
 BENCHMARK(BM_TextAreaBackspace) TEXT_SIZES;
 BENCHMARK(BM_TextAreaSelectAllUndo) TEXT_SIZES;
+BENCHMARK(BM_TextAreaWheel) TEXT_SIZES;
+BENCHMARK(BM_TextAreaLoad) TEXT_SIZES;
 
 }  // namespace
 

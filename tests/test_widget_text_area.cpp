@@ -19,10 +19,18 @@ using widgets::TextArea;
 
 const ui::Node& node_of(WidgetHarness& h, ui::NodeId id) { return *h.ctx.tree().get(id); }
 
+// The layout of the whole text at the viewport's width: what the widget's
+// lines, carets and windows must agree with.
+TextLayout whole(WidgetHarness& h, const TextArea& a) {
+    const float width = node_of(h, a.viewport()).rect.width;
+    return layout_text(h.ui_fonts, a.text(), h.ctx.theme().font(ui::FontRoleName::body).size_px, {.max_width = width})
+        .value();
+}
+
 // Absolute point of the caret stop `caret` (middle of its line), as drawn last.
 std::pair<float, float> stop_point(WidgetHarness& h, const TextArea& a, Caret caret) {
     const ui::Node& v = node_of(h, a.viewport());
-    const CaretRect r = caret_rect(a.layout(), caret);
+    const CaretRect r = caret_rect(whole(h, a), caret);
     return {static_cast<float>(v.abs_x - a.scroll_x() + r.x),
             static_cast<float>(v.abs_y - a.scroll_y() + r.top + r.height / 2)};
 }
@@ -51,23 +59,24 @@ TEST(WidgetTextArea, WrapsAtTheViewportWidth) {
             .value();
     ASSERT_GT(expected.lines.size(), 2u);
     const TextLayout& drawn = node_of(h, area.text_node()).text_layout;
-    ASSERT_EQ(area.layout().lines.size(), expected.lines.size());
+    ASSERT_EQ(area.lines().size(), expected.lines.size());
     ASSERT_EQ(drawn.lines.size(), expected.lines.size());
     for (std::size_t i = 0; i < expected.lines.size(); ++i) {
-        EXPECT_EQ(area.layout().lines[i].begin, expected.lines[i].begin);
+        EXPECT_EQ(area.lines().line(i).begin, expected.lines[i].begin);
+        EXPECT_EQ(area.lines().line(i).end, expected.lines[i].end);
         EXPECT_EQ(drawn.lines[i].begin, expected.lines[i].begin);
     }
     // A wider area rewraps, and the widget's copy follows in the same frame.
     ASSERT_TRUE(area.set_size(ui::Size::px(500), ui::Size::px(160)));
     h.frame();
-    EXPECT_EQ(area.layout().lines.size(), node_of(h, area.text_node()).text_layout.lines.size());
-    EXPECT_LT(area.layout().lines.size(), expected.lines.size());
+    EXPECT_EQ(area.lines().size(), node_of(h, area.text_node()).text_layout.lines.size());
+    EXPECT_LT(area.lines().size(), expected.lines.size());
     // A grown (not fixed) area works the same way, from its laid-out size.
     ASSERT_TRUE(area.set_size(ui::Size::percent(50), ui::Size::px(160)));
     h.frame();
     const TextLayout& grown = node_of(h, area.text_node()).text_layout;
-    EXPECT_EQ(area.layout().lines.size(), grown.lines.size());
-    EXPECT_EQ(area.layout().width, grown.width);
+    EXPECT_EQ(area.lines().size(), grown.lines.size());
+    EXPECT_EQ(area.view_layout().width, grown.width);
 }
 
 TEST(WidgetTextArea, EnterInsertsALineBreak) {
@@ -83,7 +92,7 @@ TEST(WidgetTextArea, EnterInsertsALineBreak) {
     h.type("two");
     EXPECT_EQ(area.text(), "one\ntwo");
     EXPECT_EQ(area.caret(), 7u);
-    EXPECT_EQ(area.layout().lines.size(), 2u);
+    EXPECT_EQ(area.lines().size(), 2u);
     EXPECT_EQ(changes, 7);
     h.key(ui::Key::z, ui::mod_control);  // the typed "two"
     EXPECT_EQ(area.text(), "one\n");
@@ -97,12 +106,13 @@ TEST(WidgetTextArea, UpAndDownKeepTheColumn) {
     h.frame();
     ASSERT_TRUE(h.ctx.input().focus(area.node()));
     ASSERT_TRUE(area.select(10, 10));  // after "a longer f"
-    const double goal = caret_rect(area.layout(), Caret{10}).x;
+    const double goal = area.caret_rect_of(Caret{10}).x;
+    EXPECT_EQ(goal, caret_rect(whole(h, area), Caret{10}).x);
     h.key(ui::Key::down);
     EXPECT_EQ(area.caret(), 22u);  // the end of "ab"
     h.key(ui::Key::down);
     // Back to the column of the first line: the stop nearest the goal x.
-    const Caret expected = caret_move_lines(area.layout(), Caret{10}, 2, goal).value();
+    const Caret expected = caret_move_lines(whole(h, area), Caret{10}, 2, goal).value();
     EXPECT_EQ(area.caret(), expected.index);
     EXPECT_GT(area.caret(), 23u + 5);
     h.key(ui::Key::up, ui::mod_shift);
@@ -122,14 +132,18 @@ TEST(WidgetTextArea, HomeAndEndWorkOnWrappedLines) {
     TextArea& area = h.ctx.make<TextArea>(h.ctx.root(), paragraph);
     h.frame();
     ASSERT_TRUE(h.ctx.input().focus(area.node()));
-    const TextLine& second = area.layout().lines[1];
+    const TextLayout full = whole(h, area);
+    const TextLine& second = full.lines[1];
     ASSERT_TRUE(second.wrapped);
     ASSERT_TRUE(area.select(second.begin + 3, second.begin + 3));
     h.key(ui::Key::end);
     EXPECT_EQ(area.caret(), second.end);
     h.frame();
     // Drawn at the end of the second line (upstream), not the start of the third.
-    const CaretRect end_of_second = caret_rect(area.layout(), Caret{second.end, CaretAffinity::upstream});
+    const CaretRect end_of_second = area.caret_rect_of(Caret{second.end, CaretAffinity::upstream});
+    const CaretRect expected_end = caret_rect(full, Caret{second.end, CaretAffinity::upstream});
+    EXPECT_EQ(end_of_second.x, expected_end.x);
+    EXPECT_EQ(end_of_second.top, expected_end.top);
     EXPECT_EQ(end_of_second.line, 1u);
     EXPECT_FLOAT_EQ(node_of(h, area.caret_node()).rect.y, static_cast<float>(end_of_second.top));
     EXPECT_FLOAT_EQ(node_of(h, area.caret_node()).rect.x, static_cast<float>(end_of_second.x));
@@ -144,9 +158,9 @@ TEST(WidgetTextArea, CaretStaysVisibleWhileScrolling) {
     ASSERT_TRUE(h.ctx.input().focus(area.node()));
     const float view = node_of(h, area.viewport()).rect.height;
     const float lh = area.line_height();
-    ASSERT_GT(area.layout().height, view);
+    ASSERT_GT(area.content_height(), view);
     h.key(ui::Key::end, ui::mod_control);
-    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.layout().height) - view);
+    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.content_height()) - view);
     h.frame();
     const auto caret_inside = [&] {
         const ui::Node& c = node_of(h, area.caret_node());
@@ -166,13 +180,13 @@ TEST(WidgetTextArea, CaretStaysVisibleWhileScrolling) {
     }
     EXPECT_LT(area.scroll_y(), bottom_scroll);
     // PageUp/PageDown move by the lines that fit.
-    const std::size_t line_before = caret_line(area.layout(), Caret{area.caret()});
+    const std::size_t line_before = area.caret_rect_of(Caret{area.caret()}).line;
     h.key(ui::Key::page_up);
-    EXPECT_EQ(caret_line(area.layout(), Caret{area.caret()}), line_before - visible_lines);
+    EXPECT_EQ(area.caret_rect_of(Caret{area.caret()}).line, line_before - visible_lines);
     h.frame();
     EXPECT_TRUE(caret_inside());
     h.key(ui::Key::page_down, ui::mod_shift);
-    EXPECT_EQ(caret_line(area.layout(), Caret{area.caret()}), line_before);
+    EXPECT_EQ(area.caret_rect_of(Caret{area.caret()}).line, line_before);
     h.key(ui::Key::home, ui::mod_control);
     EXPECT_EQ(area.scroll_y(), 0.0f);
 }
@@ -189,12 +203,12 @@ TEST(WidgetTextArea, WheelAndScrollbarScrollTheView) {
     EXPECT_FLOAT_EQ(node_of(h, area.viewport()).box.scroll_y, area.scroll_y());
     // The bar shows it.
     const float view = node_of(h, area.viewport()).rect.height;
-    EXPECT_DOUBLE_EQ(area.scrollbar().content(), area.layout().height);
+    EXPECT_DOUBLE_EQ(area.scrollbar().content(), area.content_height());
     EXPECT_DOUBLE_EQ(area.scrollbar().viewport(), view);
     EXPECT_DOUBLE_EQ(area.scrollbar().position(), area.scroll_y());
     // Scrolling never passes the ends.
     for (int i = 0; i < 50; ++i) h.scroll(cx, cy, -1);
-    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.layout().height) - view);
+    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.content_height()) - view);
     for (int i = 0; i < 50; ++i) h.scroll(cx, cy, 1);
     EXPECT_EQ(area.scroll_y(), 0.0f);
     // Dragging the thumb down to the bottom of the track scrolls to the end.
@@ -204,7 +218,7 @@ TEST(WidgetTextArea, WheelAndScrollbarScrollTheView) {
     const float tx = static_cast<float>(thumb.abs_x + thumb.rect.width / 2);
     const float ty = static_cast<float>(thumb.abs_y + thumb.rect.height / 2);
     h.drag(tx, ty, tx, static_cast<float>(track.abs_y + track.rect.height) + 50);
-    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.layout().height) - view);
+    EXPECT_FLOAT_EQ(area.scroll_y(), static_cast<float>(area.content_height()) - view);
     // Text that fits does not take the wheel: the event goes to the parent.
     TextArea& small = h.ctx.make<TextArea>(h.ctx.root(), "short");
     h.frame();
@@ -225,7 +239,7 @@ TEST(WidgetTextArea, MouseSelectsAcrossLines) {
     h.frame();
     ASSERT_EQ(area.highlight().shown(), 3u);  // one rect per line, behind the text
     std::vector<TextRect> rects;
-    selection_rects(area.layout(), 6, 29, rects);
+    selection_rects(whole(h, area), 6, 29, rects);
     for (std::size_t i = 0; i < rects.size(); ++i) {
         const ui::Node& r = node_of(h, area.highlight().nodes()[i]);
         EXPECT_FLOAT_EQ(r.rect.x, static_cast<float>(rects[i].x));

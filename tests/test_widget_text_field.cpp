@@ -23,7 +23,7 @@ const ui::Node& node_of(WidgetHarness& h, ui::NodeId id) { return *h.ctx.tree().
 // Absolute x of the caret stop before byte `index`, as the last frame drew it.
 float stop_x(WidgetHarness& h, const TextField& f, std::size_t index) {
     const ui::Node& v = node_of(h, f.viewport());
-    return static_cast<float>(v.abs_x - f.scroll_x() + caret_rect(f.layout(), Caret{index}).x);
+    return static_cast<float>(v.abs_x - f.scroll_x() + f.caret_rect_of(Caret{index}).x);
 }
 float middle_y(WidgetHarness& h, const TextField& f) {
     const ui::Node& v = node_of(h, f.viewport());
@@ -49,7 +49,7 @@ TEST(WidgetTextField, ClickPlacesTheCaretAndTypingInserts) {
     h.frame();
     const ui::Node& caret = node_of(h, field.caret_node());
     EXPECT_TRUE(caret.layout.visible);
-    EXPECT_FLOAT_EQ(caret.rect.x, static_cast<float>(caret_rect(field.layout(), Caret{6}).x));
+    EXPECT_FLOAT_EQ(caret.rect.x, static_cast<float>(field.caret_rect_of(Caret{6}).x));
     EXPECT_FLOAT_EQ(caret.rect.height, field.line_height());
     EXPECT_GE(caret.rect.width, 1.0f);
     EXPECT_LE(caret.rect.width, 2.0f);
@@ -258,7 +258,7 @@ TEST(WidgetTextField, ScrollingKeepsTheCaretVisible) {
     h.frame();
     const ui::Node& v = node_of(h, field.viewport());
     const float view = v.rect.width;
-    const double end_x = caret_rect(field.layout(), Caret{field.text().size()}).x;
+    const double end_x = field.caret_rect_of(Caret{field.text().size()}).x;
     const float caret_w = node_of(h, field.caret_node()).rect.width;
     ASSERT_GT(end_x, view);
     // At the end: scrolled just far enough that the caret's right edge is the view's.
@@ -312,13 +312,13 @@ TEST(WidgetTextField, EditsNonAsciiTextByCluster) {
     EXPECT_EQ(field.text(), "caf\xC3\xA9 t\xC3\xA9 \xE6\x97\xA5");
     h.frame();
     // The caret is drawn where the layout puts that stop.
-    EXPECT_FLOAT_EQ(node_of(h, field.caret_node()).rect.x, static_cast<float>(caret_rect(field.layout(), Caret{6}).x));
+    EXPECT_FLOAT_EQ(node_of(h, field.caret_node()).rect.x, static_cast<float>(field.caret_rect_of(Caret{6}).x));
     // The model's layout is the one drawn: same glyphs as the text node's.
     const TextLayout& drawn = node_of(h, field.text_node()).text_layout;
-    ASSERT_EQ(drawn.glyphs.size(), field.layout().glyphs.size());
+    ASSERT_EQ(drawn.glyphs.size(), field.view_layout().glyphs.size());
     for (std::size_t i = 0; i < drawn.glyphs.size(); ++i) {
-        EXPECT_EQ(drawn.glyphs[i].x, field.layout().glyphs[i].x);
-        EXPECT_EQ(drawn.glyphs[i].cluster, field.layout().glyphs[i].cluster);
+        EXPECT_EQ(drawn.glyphs[i].x, field.view_layout().glyphs[i].x);
+        EXPECT_EQ(drawn.glyphs[i].cluster, field.view_layout().glyphs[i].cluster);
     }
 }
 
@@ -402,8 +402,8 @@ TEST(WidgetTextField, ThemeSwitchRestyles) {
     field.set_font(ui::FontRoleName::code);
     h.frame();
     EXPECT_EQ(node_of(h, field.text_node()).layout.text.font, ui::code_font_chain);
-    EXPECT_EQ(field.layout().glyphs.size(), node_of(h, field.text_node()).text_layout.glyphs.size());
-    EXPECT_EQ(field.layout().width, node_of(h, field.text_node()).text_layout.width);
+    EXPECT_EQ(field.view_layout().glyphs.size(), node_of(h, field.text_node()).text_layout.glyphs.size());
+    EXPECT_EQ(field.view_layout().width, node_of(h, field.text_node()).text_layout.width);
 }
 
 class WidgetTextFieldGl : public test::WidgetGlTest {};

@@ -63,7 +63,7 @@ void EditableText::apply_style() {
                 line_height_ = static_cast<float>(empty_line->height);
             }
         }
-        laid_out_revision_ = ~std::uint64_t{0};
+        index_stale_ = true;
         (void)t.set_height(caret_, ui::Size::px(line_height_));
         if (!edit_.multiline()) (void)t.set_height(viewport_, ui::Size::px(line_height_));
     }
@@ -112,41 +112,138 @@ void EditableText::select_all() {
 
 // [SECTION] The view: own layout, caret, selection, scroll
 
-void EditableText::layout_text_now() {
-    laid_out_revision_ = edit_.revision();
+void EditableText::index_text_now() {
+    const TextEdit::Change& change = edit_.last_change();
+    const bool one_edit = !index_stale_ && !lines_.empty() && edit_.revision() == indexed_revision_ + 1;
+    indexed_revision_ = edit_.revision();
+    index_stale_ = false;
+    view_.valid = probe_.valid = false;
     const ui::FontRole& role = theme().font(font_);
-    FontFallback* chain = context().font_chain(role.font);
-    if (!chain) {
-        layout_ = {};
+    fonts_ = context().font_chain(role.font);
+    if (!fonts_) {
+        lines_ = {};
         return;
     }
-    // Exactly what ui/layout.cpp asks for this node: no width bound on a
-    // TextField's line, the viewport's width for a TextArea.
+    if (one_edit && lines_.update(*fonts_, edit_.text(), change.at, change.removed, change.inserted)) return;
+    // Exactly what ui/layout.cpp asks for the text node: no width bound on a
+    // TextField's line, the viewport's width for a TextArea. Before its first
+    // layout a TextArea has no width: a line per paragraph until then.
     TextLayoutOptions options;
-    options.wrap = edit_.multiline();
-    if (edit_.multiline()) options.max_width = view_w_;
-    if (!layout_text(layout_, *chain, edit_.text(), role.size_px, options)) layout_ = {};
+    options.wrap = edit_.multiline() && laid_out_;
+    if (options.wrap) options.max_width = view_w_;
+    if (!lines_.reset(*fonts_, edit_.text(), role.size_px, options)) lines_ = {};
+}
+
+bool EditableText::build_window(LineWindow& w, std::size_t first, std::size_t count) const {
+    w.valid = fonts_ && !lines_.empty() && layout_lines(w.layout, *fonts_, edit_.text(), lines_, first, count);
+    if (!w.valid) {
+        w = {};
+        return false;
+    }
+    w.first = std::min(first, lines_.size() - 1);
+    w.count = w.layout.lines.size();
+    w.begin = lines_.line(w.first).begin;
+    return true;
+}
+
+const EditableText::LineWindow& EditableText::window_around(std::size_t lo, std::size_t hi) const {
+    const std::size_t last = lines_.empty() ? 0 : lines_.size() - 1;
+    const auto covers = [&](const LineWindow& w) {
+        return w.valid && (lo > w.first || w.first == 0) && (hi + 1 < w.first + w.count || w.first + w.count > last);
+    };
+    if (covers(view_)) return view_;
+    if (!covers(probe_)) {
+        const std::size_t first = lo > 0 ? lo - 1 : 0;
+        (void)build_window(probe_, first, std::min(hi + 1, last) - first + 1);
+    }
+    return probe_;
+}
+
+void EditableText::place_view() {
+    ui::NodeTree& t = tree();
+    if (lines_.empty()) {
+        view_ = {};
+        (void)t.set_text(text_node_, {});
+        return;
+    }
+    // The lines in view, and view_margin_lines above and below them:
+    // scrolling by fewer lines lays nothing out again, and every edit lays
+    // the window out again (bench_faults: a window of a page on each side
+    // made a keystroke 2.9 ms, one of 8 lines 1.7 ms, in a 500 px area).
+    const bool multi = edit_.multiline();
+    const std::size_t top = multi ? lines_.line_at_y(scroll_y_) : 0;
+    const std::size_t bottom = multi && laid_out_ ? lines_.line_at_y(scroll_y_ + view_h_) : top;
+    const std::size_t last = lines_.size() - 1;
+    const bool covered = view_.valid && (top > view_.first || view_.first == 0) &&
+                         (bottom + 1 < view_.first + view_.count || view_.first + view_.count > last);
+    if (!covered) {
+        const std::size_t first = top > view_margin_lines ? top - view_margin_lines : 0;
+        (void)build_window(view_, first, std::min(last, bottom + view_margin_lines) - first + 1);
+    }
+    if (!view_.valid) {
+        (void)t.set_text(text_node_, {});
+        return;
+    }
+    const std::size_t end = lines_.line(view_.first + view_.count - 1).end;
+    (void)t.set_text(text_node_, std::string_view(edit_.text()).substr(view_.begin, end - view_.begin));
+    if (multi) {
+        // Where the window's first line is, and the rest of the text below
+        // it, so the viewport's content is as tall as the whole text.
+        const double above = static_cast<double>(view_.first) * lines_.line_height();
+        (void)t.set_margin(text_node_, ui::Edges{0, static_cast<float>(above), 0, 0});
+        (void)t.set_height(text_node_, ui::Size::px(static_cast<float>(lines_.height() - above)));
+    }
+}
+
+CaretRect EditableText::caret_rect_of(Caret caret) const {
+    if (lines_.empty()) return {};
+    const std::size_t line = lines_.line_of(caret);
+    const LineWindow& w = window_around(line, line);
+    if (!w.valid) return {};
+    CaretRect r = caret_rect(w.layout, Caret{caret.index > w.begin ? caret.index - w.begin : 0, caret.affinity});
+    r.line += w.first;
+    r.top = static_cast<double>(r.line) * lines_.line_height();
+    return r;
+}
+
+std::optional<Caret> EditableText::hit(double x, double y) const {
+    if (!std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
+    if (lines_.empty()) return Caret{};
+    const std::size_t line = lines_.line_at_y(y);
+    const LineWindow& w = window_around(line, line);
+    if (!w.valid) return Caret{};
+    // The middle of the line's row in the window: the same line whatever y
+    // was within it.
+    const double row = (static_cast<double>(line - w.first) + 0.5) * w.layout.line_height;
+    const auto at = hit_test(w.layout, x, row);
+    if (!at) return std::nullopt;
+    return Caret{at->index + w.begin, at->affinity};
 }
 
 void EditableText::refresh(bool reveal) {
     ui::NodeTree& t = tree();
-    if (edit_.revision() != laid_out_revision_) {
-        (void)t.set_text(text_node_, edit_.text());
+    if (edit_.revision() != indexed_revision_ || index_stale_) {
         (void)t.set_visible(placeholder_, edit_.text().empty());
-        layout_text_now();
+        index_text_now();
     }
-    const CaretRect at = caret_rect(layout_, Caret{edit_.caret(), affinity_});
+    const CaretRect at = caret_rect_of(Caret{edit_.caret(), affinity_});
     if (reveal && laid_out_) {
         const auto [x, y] = revealing(at);
         apply_scroll(x, y);
     } else {
         apply_scroll(scroll_x_, scroll_y_);  // the text may have become shorter
     }
+    place_view();
     const bool active = focused() && enabled();
     (void)t.set_anchor(caret_, ui::Anchor::top_left, static_cast<float>(at.x), static_cast<float>(at.top));
     (void)t.set_visible(caret_, active);
-    if (active && edit_.has_selection()) {
-        selection_rects(layout_, edit_.anchor(), edit_.caret(), rects_);
+    if (active && edit_.has_selection() && view_.valid) {
+        // Only the lines of the view window: the highlight shows no others.
+        const std::size_t end = lines_.line(view_.first + view_.count - 1).end;
+        const auto clip = [&](std::size_t i) { return std::clamp(i, view_.begin, end) - view_.begin; };
+        selection_rects(view_.layout, clip(edit_.anchor()), clip(edit_.caret()), rects_);
+        const double above = static_cast<double>(view_.first) * lines_.line_height();
+        for (TextRect& r : rects_) r.y += above;
         const double bottom = laid_out_ ? scroll_y_ + view_h_ : ui::unbounded;
         highlight_.show(rects_, 0, 0, color(ui::ColorRole::selection), scroll_y_, bottom);
     } else {
@@ -170,11 +267,11 @@ std::pair<float, float> EditableText::revealing(const CaretRect& at) const {
 
 void EditableText::apply_scroll(float x, float y) {
     float max_x = 0, max_y = 0;
-    if (laid_out_ && !layout_.lines.empty()) {
+    if (laid_out_ && !lines_.empty()) {
         if (edit_.multiline()) {
-            max_y = std::max(0.0f, static_cast<float>(layout_.height) - view_h_);
+            max_y = std::max(0.0f, static_cast<float>(lines_.height()) - view_h_);
         } else {
-            const double end = caret_rect(layout_, Caret{edit_.text().size()}).x;
+            const double end = caret_rect_of(Caret{edit_.text().size()}).x;
             max_x = std::max(0.0f, static_cast<float>(end) + caret_width() - view_w_);
         }
     }
@@ -187,17 +284,18 @@ void EditableText::apply_scroll(float x, float y) {
 void EditableText::scroll_to(float x, float y) {
     if (!std::isfinite(x) || !std::isfinite(y)) return;
     apply_scroll(x, y);
-    refresh(false);  // the highlight covers the lines in view
+    refresh(false);  // the view window and the highlight follow the lines in view
 }
 
 void EditableText::after_layout() {
     const ui::Node* v = tree().get(viewport_);
     if (!v || (laid_out_ && v->rect.width == view_w_ && v->rect.height == view_h_)) return;
-    // The text node wraps at the viewport's width: this copy must too.
-    if (edit_.multiline() && v->rect.width != view_w_) laid_out_revision_ = ~std::uint64_t{0};
+    // The text node wraps at the viewport's width: the index must too.
+    if (edit_.multiline() && (!laid_out_ || v->rect.width != view_w_)) index_stale_ = true;
     laid_out_ = true;
     view_w_ = v->rect.width;
     view_h_ = v->rect.height;
+    view_.valid = false;  // a new height: other lines in view
     refresh(focused());
 }
 
@@ -227,12 +325,26 @@ void EditableText::finish_edit(const Result<bool>& outcome) {
 // [SECTION] Keys and text
 
 void EditableText::move_vertically(std::ptrdiff_t lines, bool extend) {
+    if (lines_.empty()) return;
     const Caret caret{edit_.caret(), affinity_};
-    if (!goal_x_) goal_x_ = caret_rect(layout_, caret).x;
-    const auto to = caret_move_lines(layout_, caret, lines, *goal_x_);
-    if (!to) return;
-    edit_.move_to(to->index, extend);
-    affinity_ = to->affinity;
+    if (!goal_x_) goal_x_ = caret_rect_of(caret).x;
+    // caret_move_lines()'s rules on the whole text: past the first line to
+    // the start, past the last to the end, else the caret nearest the goal.
+    const auto from = static_cast<std::ptrdiff_t>(lines_.line_of(caret));
+    const auto last = static_cast<std::ptrdiff_t>(lines_.size()) - 1;
+    Caret to;
+    if (lines < -from) {
+        to = Caret{0};
+    } else if (lines > last - from) {
+        to = Caret{edit_.text().size()};
+    } else {
+        const auto line = static_cast<std::size_t>(from + lines);
+        const auto landed = hit(*goal_x_, (static_cast<double>(line) + 0.5) * lines_.line_height());
+        if (!landed) return;
+        to = *landed;
+    }
+    edit_.move_to(to.index, extend);
+    affinity_ = to.affinity;
     refresh(true);  // the goal column stays for the next vertical move
 }
 
@@ -255,8 +367,10 @@ bool EditableText::on_key(const ui::KeyEvent& e) {
         case K::home:
         case K::end: {
             Caret to;
-            if (e.key == K::home) to = ctrl && multi ? Caret{0} : caret_home(layout_, caret);
-            else to = ctrl && multi ? Caret{edit_.text().size()} : caret_end(layout_, caret);
+            const IndexedLine& line = lines_.empty() ? IndexedLine{} : lines_.line(lines_.line_of(caret));
+            if (e.key == K::home) to = ctrl && multi ? Caret{0} : Caret{line.begin};  // caret_home()
+            else if (ctrl && multi) to = Caret{edit_.text().size()};
+            else to = Caret{line.end, line.wrapped ? CaretAffinity::upstream : CaretAffinity::downstream};  // caret_end()
             edit_.move_to(to.index, shift);
             affinity_ = to.affinity;
             finish_move();
@@ -327,7 +441,10 @@ std::pair<double, double> EditableText::local(float x, float y) const {
     const ui::Node* v = tree().get(viewport_);
     const ui::Node* t = tree().get(text_node_);
     if (!v || !t) return {0, 0};
-    return {x - v->abs_x + scroll_x_ - t->rect.x, y - v->abs_y + scroll_y_ - t->rect.y};
+    // The text node's margin moves it down to its window's first line; the
+    // text's own origin is above it by that much.
+    const double origin_y = t->rect.y - t->layout.margin.top;
+    return {x - v->abs_x + scroll_x_ - t->rect.x, y - v->abs_y + scroll_y_ - origin_y};
 }
 
 bool EditableText::on_pointer_button(const ui::PointerButtonEvent& e) {
@@ -337,17 +454,22 @@ bool EditableText::on_pointer_button(const ui::PointerButtonEvent& e) {
         return true;
     }
     const auto [x, y] = local(e.x, e.y);
-    const auto hit = hit_test(layout_, x, y);
+    const auto hit = this->hit(x, y);
     if (!hit) return true;  // a point that is not finite: nothing to place
-    if (e.clicks >= 3 && edit_.multiline()) {
-        const Caret end = caret_end(layout_, *hit);
-        (void)edit_.select(caret_home(layout_, *hit).index, end.index);  // caret stops: always boundaries
-        affinity_ = end.affinity;
+    if (e.clicks >= 3 && edit_.multiline() && !lines_.empty()) {
+        // The line under the point, as caret_home() and caret_end() have it.
+        const IndexedLine& line = lines_.line(lines_.line_of(*hit));
+        (void)edit_.select(line.begin, line.end);  // caret stops: always boundaries
+        affinity_ = line.wrapped ? CaretAffinity::upstream : CaretAffinity::downstream;
     } else if (e.clicks >= 3) {
         edit_.select_all();
         affinity_ = CaretAffinity::downstream;
     } else if (e.clicks == 2) {
-        edit_.select_word_at(cluster_under(layout_, x, y).value_or(hit->index));
+        const std::size_t line = lines_.line_at_y(y);
+        const LineWindow& w = window_around(line, line);
+        const double row = (static_cast<double>(line - w.first) + 0.5) * w.layout.line_height;
+        const auto cluster = w.valid ? cluster_under(w.layout, x, row) : std::nullopt;
+        edit_.select_word_at(cluster ? *cluster + w.begin : hit->index);
         affinity_ = CaretAffinity::downstream;
     } else {
         edit_.move_to(hit->index, (e.mods & ui::mod_shift) != 0);
@@ -361,7 +483,7 @@ bool EditableText::on_pointer_button(const ui::PointerButtonEvent& e) {
 void EditableText::on_pointer_move(const ui::PointerMove& e) {
     if (!dragging_) return;
     const auto [x, y] = local(e.x, e.y);
-    const auto hit = hit_test(layout_, x, y);
+    const auto hit = this->hit(x, y);
     if (!hit) return;
     edit_.move_to(hit->index, true);
     affinity_ = hit->affinity;

@@ -51,12 +51,12 @@ bool TextArea::on_enter() {
 void TextArea::on_scrolled() {
     // Always shown: a bar that came and went would change the wrap width,
     // which could make it go and come again.
-    (void)bar_.set_range(layout().height, view_height());
+    (void)bar_.set_range(content_height(), view_height());
     (void)bar_.set_position(scroll_y());
 }
 
 bool TextArea::on_scroll(const ui::Scroll& e) {
-    if (!enabled() || !std::isfinite(e.dy) || layout().height <= view_height()) return false;  // let a parent scroll
+    if (!enabled() || !std::isfinite(e.dy) || content_height() <= view_height()) return false;  // let a parent scroll
     scroll_to(scroll_x(), scroll_y() - e.dy * wheel_lines * line_height());
     return true;
 }

@@ -60,7 +60,9 @@ std::string TextEdit::single_line(std::string_view utf8) const {
 
 Status TextEdit::set_text(std::string_view utf8) {
     if (const auto bad = find_invalid_utf8(utf8)) return invalid_text("set_text", *bad);
+    last_change_ = {0, text_.size(), 0};
     text_ = multiline_ ? std::string(utf8) : single_line(utf8);
+    last_change_.inserted = text_.size();
     history_.clear();
     undo_size_ = 0;
     ++revision_;
@@ -169,14 +171,15 @@ void TextEdit::move_to(std::size_t index, bool extend) {
 
 Result<bool> TextEdit::replace(std::size_t from, std::size_t to, std::string_view with, Kind kind) {
     if (from == to && with.empty()) return false;
-    std::string proposed = text_;
-    proposed.replace(from, to - from, with);
-    if (validate) {
+    if (validate) {  // only then the whole text is copied: the validator sees the proposal
+        std::string proposed = text_;
+        proposed.replace(from, to - from, with);
         if (auto ok = validate(proposed); !ok) return ok.error();
     }
     std::string removed = text_.substr(from, to - from);
-    text_ = std::move(proposed);
+    text_.replace(from, to - from, with);
     ++revision_;
+    last_change_ = {from, to - from, with.size()};
     record(from, to, with, std::move(removed), kind);
     return true;
 }
@@ -188,7 +191,7 @@ void TextEdit::record(std::size_t from, std::size_t to, std::string_view with, s
     if (!is_cluster_boundary(text_, caret)) caret = next_cluster_boundary(text_, caret);
 
     history_.resize(undo_size_);  // a new edit drops what could be redone
-    Change* last = history_.empty() ? nullptr : &history_.back();
+    Step* last = history_.empty() ? nullptr : &history_.back();
     const bool grows = run_open_ && last && last->kind == kind && kind != Kind::other;
     if (grows && kind == Kind::typing && removed.empty() && from == last->at + last->inserted.size()) {
         last->inserted.append(with);
@@ -262,18 +265,20 @@ Result<bool> TextEdit::paste(ui::Platform& platform) {
 
 bool TextEdit::undo() {
     if (undo_size_ == 0) return false;
-    const Change& c = history_[--undo_size_];
+    const Step& c = history_[--undo_size_];
     text_.replace(c.at, c.inserted.size(), c.removed);
     ++revision_;
+    last_change_ = {c.at, c.inserted.size(), c.removed.size()};
     set_selection(c.anchor_before, c.caret_before);
     return true;
 }
 
 bool TextEdit::redo() {
     if (undo_size_ == history_.size()) return false;
-    const Change& c = history_[undo_size_++];
+    const Step& c = history_[undo_size_++];
     text_.replace(c.at, c.removed.size(), c.inserted);
     ++revision_;
+    last_change_ = {c.at, c.removed.size(), c.inserted.size()};
     set_selection(c.anchor_after, c.caret_after);
     return true;
 }

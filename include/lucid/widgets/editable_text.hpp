@@ -14,10 +14,21 @@
 //
 // Why the widget lays the text out too: caret and selection rects must
 // follow an edit at once (several keys may arrive before the next frame),
-// so the widget keeps its own TextLayout of the model's text, made with
-// exactly the font, size and options the text node uses; both are the same
-// pure function of the same inputs. The wrap width comes from layout
+// so the widget keeps its own layout of the model's text, made with exactly
+// the font, size and options the text node uses; both are the same pure
+// function of the same inputs. The wrap width comes from layout
 // (after_layout), so the two agree before anything is painted.
+//
+// How a text of megabytes stays responsive: the widget's layout is a
+// TextLineIndex (lucid/text/text_line_index.hpp): every line's bytes, no
+// glyphs, and an edit re-lays out only the lines it touches. Glyphs are
+// laid out for a window of lines alone: the lines in view and
+// view_margin_lines above and below them, which is also all the text node
+// holds and draws (moved down to the window's first line), so a keystroke
+// or a scroll costs the lines in view, not the text (docs/RELIABILITY.md
+// has the figures). A caret out of view gets a window of its own lines.
+// Window and node lay out the same bytes at the same width, so they agree
+// glyph for glyph.
 //
 // Nodes, under node() (styled as a field: fill, border, focus ring, the
 // error colour after a refused edit):
@@ -42,6 +53,7 @@
 
 #include <lucid/text/text_hit_test.hpp>
 #include <lucid/text/text_layout.hpp>
+#include <lucid/text/text_line_index.hpp>
 #include <lucid/widgets/selection_highlight.hpp>
 #include <lucid/widgets/text_edit.hpp>
 #include <lucid/widgets/widget.hpp>
@@ -50,6 +62,9 @@ namespace lucid::widgets {
 
 class LUCID_API EditableText : public Widget {
 public:
+    // Lines laid out above and below the view, for scrolling (place_view).
+    static constexpr std::size_t view_margin_lines = 8;
+
     const std::string& text() const { return edit_.text(); }
     // Not an edit: no validation, no on_change, and the undo history is
     // cleared (the same text again changes nothing, history included).
@@ -77,8 +92,24 @@ public:
     // The viewport's scroll offset: how far the text is moved up/left.
     float scroll_x() const { return scroll_x_; }
     float scroll_y() const { return scroll_y_; }
+    // The viewport's size in the last layout (0 before the first).
+    float view_width() const { return view_w_; }
+    float view_height() const { return view_h_; }
     float line_height() const { return line_height_; }
-    const TextLayout& layout() const { return layout_; }  // of text(), as drawn
+
+    // The text's lines, as a layout of the whole text at the viewport's
+    // width has them (a TextArea before its first layout: one per paragraph).
+    const TextLineIndex& lines() const { return lines_; }
+    double content_height() const { return lines_.height(); }  // all lines; the scroll range
+    // Where a caret is drawn and which line it is on, in the coordinates of
+    // a layout of the whole text (caret_rect() of lucid/text/text_hit_test.hpp).
+    CaretRect caret_rect_of(Caret caret) const;
+    // The lines the text node holds and draws: view_layout() lays out lines
+    // [view_first_line(), + view_layout().lines.size()) of the text, its
+    // byte offsets from view_begin(), its tops from the first one's.
+    const TextLayout& view_layout() const { return view_.layout; }
+    std::size_t view_first_line() const { return view_.first; }
+    std::size_t view_begin() const { return view_.begin; }
 
     ui::NodeId viewport() const { return viewport_; }
     ui::NodeId text_node() const { return text_node_; }
@@ -120,12 +151,25 @@ protected:
     // Scrolls to (x, y), clamped to the text's extent; the caret may leave
     // the view (wheel, scrollbar).
     void scroll_to(float x, float y);
-    float view_width() const { return view_w_; }
-    float view_height() const { return view_h_; }
 
 private:
-    void layout_text_now();         // layout_ from the model's text
-    void refresh(bool reveal);      // text node, caret, selection, scroll from the model
+    // Lines [first, first + count) laid out on their own (layout_lines).
+    struct LineWindow {
+        std::size_t first = 0, count = 0;
+        std::size_t begin = 0;  // the first line's first byte
+        TextLayout layout;
+        bool valid = false;
+    };
+
+    void index_text_now();          // lines_ from the model's text: the lines an edit touched, or all
+    void place_view();              // view_ and the text node: the lines in view and a page around them
+    void refresh(bool reveal);      // index, caret, scroll, view, selection from the model
+    // A window that lays out lines [lo, hi] and the line on each side (so
+    // its own first and last lines, which its text cuts, are not asked):
+    // view_ when it does, else probe_ laid out for them.
+    const LineWindow& window_around(std::size_t lo, std::size_t hi) const;
+    bool build_window(LineWindow& w, std::size_t first, std::size_t count) const;
+    std::optional<Caret> hit(double x, double y) const;  // text coordinates, as hit_test()
     void apply_scroll(float x, float y);  // clamps, moves the viewport
     std::pair<float, float> revealing(const CaretRect& caret) const;  // the scroll that shows it
     float caret_width() const;
@@ -137,8 +181,12 @@ private:
     bool on_shortcut(ui::Key key, bool shift);
 
     TextEdit edit_;
-    TextLayout layout_;
-    std::uint64_t laid_out_revision_ = ~std::uint64_t{0};  // ~0: lay out again
+    TextLineIndex lines_;
+    LineWindow view_;
+    mutable LineWindow probe_;
+    FontFallback* fonts_ = nullptr;    // the chain lines_ was made with
+    std::uint64_t indexed_revision_ = 0;
+    bool index_stale_ = true;          // a new font, size or width: index the whole text again
     ui::FontRoleName font_ = ui::FontRoleName::body;
     std::uint8_t chain_ = 0xFF;    // the font role's chain and size layout_ was made with
     float size_px_ = 0;

@@ -56,6 +56,13 @@ public:
     // Bumped by every change of the text (edits, undo, redo, set_text), so
     // views know when to lay it out again.
     std::uint64_t revision() const { return revision_; }
+    // What the last revision changed: the `removed` bytes at `at` of the
+    // text before it became `inserted` bytes (set_text: the whole text), so
+    // a view one revision behind can redo only what the change touches.
+    struct Change {
+        std::size_t at = 0, removed = 0, inserted = 0;
+    };
+    const Change& last_change() const { return last_change_; }
 
     // Replaces the text wholesale: not an edit (no validation), and it clears
     // the history. The caret goes to the end, with no selection.
@@ -101,7 +108,7 @@ public:
 
 private:
     enum class Kind : std::uint8_t { typing, backspace, delete_forward, other };
-    struct Change {
+    struct Step {
         std::size_t at = 0;        // where `removed` was and `inserted` is
         std::string removed, inserted;
         std::size_t anchor_before = 0, caret_before = 0;
@@ -123,9 +130,10 @@ private:
     std::size_t caret_ = 0, anchor_ = 0;
     bool multiline_ = false;
     bool run_open_ = false;              // the last change may still grow (typing, Backspace, Delete)
-    std::vector<Change> history_;
+    std::vector<Step> history_;
     std::size_t undo_size_ = 0;          // history_[0, undo_size_) can be undone; the rest redone
     std::uint64_t revision_ = 0;
+    Change last_change_{};
 };
 
 }  // namespace lucid::widgets
