@@ -750,3 +750,48 @@ TEST(TextLayout, GeneratedTextKeepsTheLineAndClusterInvariants) {
         ASSERT_EQ(measured->lines, layout->lines.size());
     }
 }
+
+namespace {
+
+// layout_text_lines: layout_text()'s lines, field for field, without glyphs.
+TEST(TextLayoutLines, AreLayoutTextsLinesWithoutTheGlyphs) {
+    FontFallback fonts = chain({&liberation()});
+    std::vector<TextLine> lines;
+    for (std::uint32_t s = 1; s <= 150; ++s) {
+        std::uint32_t seed = s;
+        const std::string text = test::generated_text(seed) + test::generated_text(seed);
+        for (const TextAlign align : {TextAlign::left, TextAlign::center, TextAlign::right}) {
+            for (const std::optional<double> width : {std::optional<double>{}, std::optional<double>{30.0}}) {
+                TextLayoutOptions options;
+                options.max_width = width;
+                options.align = align;
+                const TextLayout layout = layout_text(fonts, text, size, options).value();
+                double line_height = -1;
+                ASSERT_TRUE(layout_text_lines(lines, line_height, fonts, text, size, options));
+                EXPECT_EQ(line_height, layout.line_height);
+                ASSERT_EQ(lines.size(), layout.lines.size()) << "seed " << s;
+                for (std::size_t i = 0; i < lines.size(); ++i) {
+                    const TextLine &a = lines[i], &b = layout.lines[i];
+                    EXPECT_EQ(a.begin, b.begin);
+                    EXPECT_EQ(a.end, b.end);
+                    EXPECT_EQ(a.first_glyph, b.first_glyph);
+                    EXPECT_EQ(a.glyph_count, b.glyph_count);
+                    EXPECT_EQ(a.wrapped, b.wrapped);
+                    EXPECT_EQ(a.x, b.x);
+                    EXPECT_EQ(a.top, b.top);
+                    EXPECT_EQ(a.baseline, b.baseline);
+                    EXPECT_EQ(a.width, b.width);
+                    EXPECT_EQ(a.hang, b.hang);
+                }
+            }
+        }
+    }
+    TextLayoutOptions bad;
+    bad.max_width = -1;
+    double line_height = 5;
+    EXPECT_FALSE(layout_text_lines(lines, line_height, fonts, "abc", size, bad));
+    EXPECT_TRUE(lines.empty());
+    EXPECT_EQ(line_height, 0);
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
-// layout_text and measure_text share one engine, templated on where its
-// output goes (LayoutSink keeps glyphs and lines, MeasureSink only counts),
-// so measuring cannot drift from layout.
+// layout_text, layout_text_lines and measure_text share one engine,
+// templated on where its output goes (LayoutSink keeps glyphs and lines,
+// LineSink only lines, MeasureSink only counts), so neither can drift from
+// layout.
 //
 // [SECTION] Characters: clusters, spaces, hyphens, line breaks
 // [SECTION] Sinks
@@ -127,6 +128,19 @@ struct MeasureSink {
         ++lines;
         width = std::max(width, line.width);
     }
+};
+
+// Lines without their glyphs (layout_text_lines): counts glyphs as
+// MeasureSink does, keeps the lines.
+struct LineSink {
+    std::vector<TextLine>& lines;
+    std::size_t glyphs = 0;
+    std::size_t size() const { return glyphs; }
+    void push(const TextGlyph&) { ++glyphs; }
+    void set_advance(std::size_t, double) {}
+    void truncate(std::size_t count) { glyphs = count; }
+    std::size_t line_count() const { return lines.size(); }
+    void add_line(const TextLine& line) { lines.push_back(line); }
 };
 
 // [SECTION] Engine: lines, then clusters within a line
@@ -520,6 +534,25 @@ Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, doubl
     TextLayout out;
     if (auto ok = layout_text(out, fonts, text, size_px, options); !ok) return ok.error();
     return out;
+}
+
+Status layout_text_lines(std::vector<TextLine>& lines, double& line_height, FontFallback& fonts,
+                         std::string_view text, double size_px, const TextLayoutOptions& options) {
+    lines.clear();
+    line_height = 0;
+    if (auto ok = check_inputs(text, size_px, options); !ok) return ok;
+    LineSink sink{lines};
+    Engine<LineSink> engine(fonts, text, size_px, options, sink);
+    engine.run();
+    line_height = engine.line_height();
+    if (options.align != TextAlign::left) {  // as layout_text() moves them
+        double box = 0;
+        if (options.max_width) box = *options.max_width;
+        else for (const TextLine& line : lines) box = std::max(box, line.width);
+        const double share = options.align == TextAlign::center ? 0.5 : 1.0;
+        for (TextLine& line : lines) line.x = std::max(0.0, (box - line.width) * share);
+    }
+    return Ok{};
 }
 
 Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,

@@ -136,10 +136,11 @@ Status TextLineIndex::append_lines(FontFallback& fonts, std::string_view text, s
             if (!cut) end = text.size();  // a cluster of megabytes: lay it out whole
         }
         const std::string_view piece = text.substr(pos, end - pos);
-        if (auto ok = layout_text(scratch_, fonts, piece, size_px_, options_); !ok) return ok;
+        double line_height = 0;
+        if (auto ok = layout_text_lines(scratch_, line_height, fonts, piece, size_px_, options_); !ok) return ok;
+        line_height_ = line_height;
         laid_out_bytes_ += piece.size();
-        line_height_ = scratch_.line_height;
-        const auto& lines = scratch_.lines;
+        const auto& lines = scratch_;
         std::size_t keep = lines.size(), next = end;
         if (end < text.size()) {
             if (cut) {

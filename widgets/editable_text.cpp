@@ -120,16 +120,18 @@ void EditableText::index_text_now() {
     view_.valid = probe_.valid = false;
     const ui::FontRole& role = theme().font(font_);
     fonts_ = context().font_chain(role.font);
-    if (!fonts_) {
+    if (!fonts_ || (edit_.multiline() && !laid_out_)) {
+        // A TextArea has no wrap width before its first layout: it has no
+        // lines until then (Home and End go to the ends of the text).
         lines_ = {};
+        index_stale_ = fonts_ != nullptr;
         return;
     }
     if (one_edit && lines_.update(*fonts_, edit_.text(), change.at, change.removed, change.inserted)) return;
     // Exactly what ui/layout.cpp asks for the text node: no width bound on a
-    // TextField's line, the viewport's width for a TextArea. Before its first
-    // layout a TextArea has no width: a line per paragraph until then.
+    // TextField's line, the viewport's width for a TextArea.
     TextLayoutOptions options;
-    options.wrap = edit_.multiline() && laid_out_;
+    options.wrap = edit_.multiline();
     if (options.wrap) options.max_width = view_w_;
     if (!lines_.reset(*fonts_, edit_.text(), role.size_px, options)) lines_ = {};
 }
@@ -367,7 +369,8 @@ bool EditableText::on_key(const ui::KeyEvent& e) {
         case K::home:
         case K::end: {
             Caret to;
-            const IndexedLine& line = lines_.empty() ? IndexedLine{} : lines_.line(lines_.line_of(caret));
+            const IndexedLine line = lines_.empty() ? IndexedLine{0, edit_.text().size(), false}
+                                                    : lines_.line(lines_.line_of(caret));
             if (e.key == K::home) to = ctrl && multi ? Caret{0} : Caret{line.begin};  // caret_home()
             else if (ctrl && multi) to = Caret{edit_.text().size()};
             else to = Caret{line.end, line.wrapped ? CaretAffinity::upstream : CaretAffinity::downstream};  // caret_end()

@@ -168,6 +168,13 @@ LUCID_API Status layout_text(TextLayout& out, FontFallback& fonts, std::string_v
 LUCID_API Result<TextLayout> layout_text(FontFallback& fonts, std::string_view text, double size_px,
                                const TextLayoutOptions& options = {});
 
+// The lines layout_text() would produce and its line height, without their
+// glyphs (first_glyph and glyph_count still count the glyphs before and in
+// each line): for indexing the lines of a long text (TextLineIndex). On
+// error `lines` is empty.
+LUCID_API Status layout_text_lines(std::vector<TextLine>& lines, double& line_height, FontFallback& fonts,
+                                   std::string_view text, double size_px, const TextLayoutOptions& options = {});
+
 // The size layout_text() would produce, without storing glyphs or lines:
 // it allocates nothing beyond the fallback chain's cache.
 LUCID_API Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,

@@ -89,7 +89,7 @@ private:
 
     std::vector<IndexedLine> lines_;
     std::vector<IndexedLine> fresh_;  // an update's new lines, before they are spliced in
-    TextLayout scratch_;              // each slice's layout, its storage reused
+    std::vector<TextLine> scratch_;   // each slice's lines, the storage reused
     TextLayoutOptions options_{};
     double size_px_ = 0;
     double line_height_ = 0;

@@ -98,7 +98,7 @@ public:
     float line_height() const { return line_height_; }
 
     // The text's lines, as a layout of the whole text at the viewport's
-    // width has them (a TextArea before its first layout: one per paragraph).
+    // width has them (a TextArea has none before its first layout).
     const TextLineIndex& lines() const { return lines_; }
     double content_height() const { return lines_.height(); }  // all lines; the scroll range
     // Where a caret is drawn and which line it is on, in the coordinates of
