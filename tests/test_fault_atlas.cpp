@@ -4,6 +4,8 @@
 // redraw until the atlas can have changed (GlyphCache's remembered
 // failures). The image atlas's atlas_full is in test_image_atlas, the
 // missing-glyph box for a glyph no page can hold in test_missing_glyph_box.
+// A UI frame with a full atlas is drawn without the glyphs that did not
+// fit, and says how many (FrameStats::glyphs_missing).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -13,6 +15,7 @@
 #include <lucid/text/glyph_cache.hpp>
 #include <lucid/text/line_layout.hpp>
 #include <lucid/text/utf8.hpp>
+#include <lucid/ui/ui.hpp>
 
 #include "support/test_fonts.hpp"
 
@@ -106,6 +109,49 @@ TEST_F(FaultAtlas, AnEntryFreedInTheAtlasEndsTheRememberedFailure) {
     auto fits = cache.get_or_insert(font, missing, 16);
     EXPECT_TRUE(fits) << fits.error().message;
     EXPECT_EQ(cache.stats().rasterizations, before + 1);  // tried again, once
+}
+
+// Before, the paint pass stopped at the first text with a glyph that did not
+// fit and Ui::frame failed: the whole UI kept showing its previous frame.
+TEST_F(FaultAtlas, AUiFrameWithAFullAtlasDrawsEverythingElseAndCountsTheMissingGlyphs) {
+    FontFallback fonts = FontFallback::create({&font}).value();
+    ui::Ui ui;
+    ui.set_fonts(&fonts);
+    ASSERT_TRUE(ui.set_viewport(4000, 100));
+    ui::NodeTree& t = ui.tree();
+    const ui::NodeId text = t.create().value(), box = t.create().value();
+    ASSERT_TRUE(t.append_child(t.root(), text));
+    ASSERT_TRUE(t.append_child(t.root(), box));  // painted after the text
+    ASSERT_TRUE(t.set_text(text, "ABCDEFGHIJKLMNOPQRSTUVWXYZ ABCDEFGHIJKLMNOPQRSTUVWXYZ"));
+    ASSERT_TRUE(t.set_width(box, ui::Size::px(10)));
+    ASSERT_TRUE(t.set_height(box, ui::Size::px(10)));
+    ASSERT_TRUE(t.set_fill(box, Rgba8{255, 0, 0, 255}));
+    cache.begin_frame();
+    DrawList list;
+    auto frame = ui.frame(list, cache);
+    ASSERT_TRUE(frame) << frame.error().message;
+    EXPECT_TRUE(*frame);
+    std::set<char32_t> fit;
+    for (char32_t c : alphabet) {
+        if (cache.get_or_insert(font, font.glyph_for(c), 16)) fit.insert(c);
+    }
+    ASSERT_GT(fit.size(), 3u);
+    ASSERT_LT(fit.size(), alphabet.size());
+    EXPECT_EQ(glyph_instances(list), 2 * fit.size());  // each letter that fit, both times
+    EXPECT_EQ(ui.stats().glyphs_missing, 2 * (alphabet.size() - fit.size()));
+    std::size_t rects = 0;
+    for (const Instance& i : list.flattened()) {  // (reserved slots are empty rects)
+        rects += i.kind == static_cast<std::uint8_t>(InstanceKind::rect) && i.width > 0;
+    }
+    EXPECT_EQ(rects, 1u);  // the box after the text
+    // With room made (a larger atlas would do; here a text of fewer
+    // letters), the text's next paint draws all of it.
+    ASSERT_TRUE(t.set_text(text, "ABC"));
+    cache.begin_frame();
+    frame = ui.frame(list, cache);
+    ASSERT_TRUE(frame) << frame.error().message;
+    EXPECT_EQ(ui.stats().glyphs_missing, 0u);
+    EXPECT_EQ(glyph_instances(list), 3u);
 }
 
 }  // namespace

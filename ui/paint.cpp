@@ -99,7 +99,10 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
             one_glyph_.glyphs[0] = g;
             const std::size_t before = scratch_.layer_instances(Layer::content).size();
             if (auto ok = scratch_.add_text_layout(cache, *chain, n.layout.font_size, one_glyph_, ox, oy, style); !ok) {
-                return ok;
+                // A full atlas leaves this glyph out; the rest of the text
+                // and of the UI is still drawn (the frame is not lost).
+                if (ok.error().code != ErrorCode::atlas_full) return ok;
+                ++stats.glyphs_missing;
             }
             // As DrawList::add_text_layout computes them.
             const double baseline = std::floor((oy + g.y) * scale + 0.5);

@@ -94,11 +94,13 @@ Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     const std::uint64_t deferred_before = cache.stats().deferred;
     auto changed = paint_.run(tree_, fonts_, list, cache);
     std::uint32_t paint_calls = paint_.stats.paint_calls;
+    std::uint32_t missing = paint_.stats.glyphs_missing;
     std::uint32_t translated = paint_.stats.translated, recoloured = paint_.stats.recoloured;
     if (changed && cache.stats().evictions != evictions_seen_) {
         tree_.mark_paint_subtree(0);
         changed = paint_.run(tree_, fonts_, list, cache);
         paint_calls += paint_.stats.paint_calls;
+        missing = paint_.stats.glyphs_missing;  // the repaint's: it painted everything again
         translated += paint_.stats.translated;
         recoloured += paint_.stats.recoloured;
         if (changed) *changed = true;
@@ -107,6 +109,7 @@ Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     stats_.glyphs_deferred =
         static_cast<std::uint32_t>(std::min<std::uint64_t>(cache.stats().deferred - deferred_before, UINT32_MAX));
     stats_.paint_calls = paint_calls;
+    stats_.glyphs_missing = missing;
     stats_.translated = translated;
     stats_.recoloured = recoloured;
     stats_.instances_updated = paint_.stats.instances_updated;

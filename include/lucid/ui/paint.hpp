@@ -52,6 +52,7 @@ struct PaintStats {
     std::uint32_t recoloured = 0;        // nodes whose opacity or occlusion alone changed
     std::uint32_t instances_updated = 0; // set in place (no rebuild)
     bool rebuilt = false;                // the content layer was rebuilt
+    std::uint32_t glyphs_missing = 0;    // left out of their text: the glyph atlas was full
 };
 
 class LUCID_API PaintPass {

@@ -24,6 +24,13 @@ struct FrameStats {
     std::uint32_t instances_updated = 0;  // replaced in place
     bool rebuilt = false;                 // the content layer was rebuilt
     std::uint32_t glyphs_deferred = 0;    // left to the next frame by the glyph cache's raster budget
+    // Glyph occurrences left out because the glyph atlas was full at its
+    // largest size with glyphs all used in this frame: the frame is drawn
+    // without them. They come back when their node is painted again with
+    // room in the atlas (the cache evicts what a frame did not use; an
+    // eviction repaints everything). Not retried every frame by itself: a
+    // UI too large for its atlas would never be idle.
+    std::uint32_t glyphs_missing = 0;
 };
 
 class LUCID_API Ui {
