@@ -37,7 +37,9 @@ TEST(FaultTextArea, TheEditModelTypesDeletesSelectsAllAndUndoesAtTenMegabytes) {
     while (original[at] == ' ' || original[at] == '\n') ++at;
     ASSERT_TRUE(edit.select(at, at));
     for (char32_t c : U"typed") {
-        if (c) ASSERT_TRUE(edit.type(c).value());
+        if (c) {
+            ASSERT_TRUE(edit.type(c).value());
+        }
     }
     EXPECT_EQ(edit.text().size(), model_bytes + 5);
     EXPECT_EQ(edit.text().substr(at, 5), "typed");

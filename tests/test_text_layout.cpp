@@ -795,3 +795,48 @@ TEST(TextLayoutLines, AreLayoutTextsLinesWithoutTheGlyphs) {
 }
 
 }  // namespace
+
+namespace {
+
+// The public cluster-boundary functions scan back only to the nearest
+// cluster start (text/text_layout.cpp, cluster_restart); the layout decodes
+// forward from the text's start. On texts of marks, ZWJ sequences, variation
+// selectors, truncated and invalid sequences and every line break, both
+// must find the same boundaries: the layout's glyph clusters, line begins
+// and line ends.
+TEST(ClusterBoundaries, AreTheLayoutsClustersOnHostileTexts) {
+    FontFallback fonts = chain({&sans()});
+    static const char* const extra[] = {"\xE2\x80\x8D", "a\xE2\x80\x8D" "b", "\xF0\x9F\x91\xA8", "\xE2\x80", "\xEF\xB8\x8F",
+                                        "\xCC\x81", "\xE2\x80\x8D ", "\xC0", "\xF5", "\x80\x80", "\xE0\x80", "\r", "xyz"};
+    for (std::uint32_t s = 1; s <= 300; ++s) {
+        std::uint32_t seed = s;
+        std::string text = test::generated_text(seed);
+        for (int i = 0; i < 12; ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            text += extra[(seed >> 8) % std::size(extra)];
+            if ((seed >> 20) % 3 == 0) text += test::generated_text(seed);
+        }
+        TextLayoutOptions options;
+        options.wrap = false;
+        const TextLayout layout = layout_text(fonts, text, size, options).value();
+        std::vector<bool> boundary(text.size() + 1, false);
+        boundary[0] = boundary[text.size()] = true;
+        for (const TextGlyph& g : layout.glyphs) boundary[g.cluster] = true;
+        for (const TextLine& l : layout.lines) boundary[l.begin] = boundary[l.end] = true;
+        std::size_t previous = 0;
+        for (std::size_t i = 0; i <= text.size(); ++i) {
+            ASSERT_EQ(is_cluster_boundary(text, i), boundary[i]) << "seed " << s << " byte " << i;
+            if (i > 0) {
+                ASSERT_EQ(previous_cluster_boundary(text, i), previous) << "seed " << s << " byte " << i;
+            }
+            if (boundary[i]) previous = i;
+        }
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            std::size_t next = i + 1;
+            while (!boundary[next]) ++next;
+            ASSERT_EQ(next_cluster_boundary(text, i), next) << "seed " << s << " byte " << i;
+        }
+    }
+}
+
+}  // namespace

@@ -81,15 +81,25 @@ std::size_t cluster_end(std::string_view text, std::size_t pos) {
     return pos;
 }
 
-// A cluster start at or before `pos`: spaces, tabs and line breaks never
-// join a cluster, and an ASCII byte always starts a code point, so the last
-// of them is one; scanning forward from there finds the boundaries near
-// `pos` without decoding the whole text.
+// A cluster start at or before `pos`, found by scanning back only as far as
+// the nearest one. An ASCII byte and a UTF-8 lead byte (C2-F4) always start
+// what the decoder reads (a code point, or U+FFFD for an invalid sequence:
+// neither is ever read as part of the sequence before it), and such a unit
+// starts a cluster unless it extends the one before it (is_extending) or
+// follows a ZWJ, whose bytes are always E2 80 8D. Spaces, tabs and line
+// breaks never join a cluster. So the scan stops at the first such byte,
+// nearly always the one at `pos` itself; only continuation bytes, marks
+// and ZWJ sequences are stepped over (an O(length) scan back to the last
+// space made every boundary query on a long word cost the word).
 std::size_t cluster_restart(std::string_view text, std::size_t pos) {
     for (std::size_t i = std::min(pos, text.size() - 1) + 1; i-- > 0;) {
-        const char c = text[i];
+        const auto c = static_cast<unsigned char>(text[i]);
         if (c == ' ' || c == '\t' || c == '\r') return i;
         if (c == '\n') return i > 0 && text[i - 1] == '\r' ? i - 1 : i;
+        if (c >= 0x80 && c < 0xC2) continue;  // a continuation byte, or an invalid byte read with others
+        if (c > 0xF4) continue;               // invalid: read as U+FFFD on its own, but skipped to stay simple
+        const bool after_zwj = i >= 3 && text[i - 3] == '\xE2' && text[i - 2] == '\x80' && text[i - 1] == '\x8D';
+        if (!after_zwj && !is_extending(step_at(text, i).code_point)) return i;
     }
     return 0;
 }
