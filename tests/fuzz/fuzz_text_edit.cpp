@@ -31,8 +31,14 @@ using namespace lucid;
 using widgets::TextEdit;
 
 constexpr std::size_t max_input_bytes = 4096;
-constexpr std::size_t max_text_bytes = 1 << 14;  // pastes stop growing the text past this
-constexpr char refused = '#';                    // what the validator, when on, refuses
+// Pastes stop growing the text past this. Every check after an operation
+// (and each move) walks the text: is_cluster_boundary scans back to the last
+// space, so a pasted-and-doubled text without spaces costs its whole length
+// per check. With 16 KB, the first 1,000,000-run attempt slowed from 1,300
+// to under 300 inputs a second as its corpus grew (its profile: 64% in
+// those checks' cluster scans, most of the rest in word and cluster moves).
+constexpr std::size_t max_text_bytes = 1 << 11;
+constexpr char refused = '#';  // what the validator, when on, refuses
 
 bool has_line_break(std::string_view text) {
     for (std::size_t i = 0; i < text.size(); ++i)
