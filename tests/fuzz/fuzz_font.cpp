@@ -4,9 +4,9 @@
 // its last four bytes also choose a size, a raster mode, a glyph and a code
 // point, so libFuzzer can steer those without breaking the font's tables.
 //
-// Checked on a font that loads: validate_font agrees, metrics in range,
-// cmap answers inside the font, kerning rebuilt from the bytes is the same
-// table, a line laid out is finite and its pen the sum of advances and
+// Checked on a font that loads: metrics in range, below 16 KB
+// validate_font agrees and kerning rebuilt from the bytes is the same
+// table, cmap answers inside the font, a line laid out is finite and its pen the sum of advances and
 // kerning (monotone without kerning), multi-line layout finite, bitmaps
 // within max_glyph_reach_em and max_glyph_bitmap_px with empty padding
 // columns, the glyph cache's atlas holding exactly the rasterized pixels,
@@ -38,13 +38,19 @@ using namespace lucid;
 // its size (an 82 KB CFF font costs ~9 ms here), and libFuzzer's speed comes
 // from small inputs. tools/dev.sh passes the same -max_len.
 constexpr std::size_t max_font_bytes = 1 << 16;
-// Kerning is rebuilt from the bytes for a cross-check only below this size.
-constexpr std::size_t max_kerning_check_bytes = 1 << 14;
+// Below this size the font is validated again and its kerning rebuilt from
+// the bytes, as cross-checks of the load. Above it (the mutants of the two
+// Debian fonts, 21 and 30 KB) validation is the load's alone: run a second
+// time, it was 19% of the target's time (perf, 20,000 runs over the seeds).
+constexpr std::size_t max_cross_check_bytes = 1 << 14;
 
 // Small sizes keep a hostile glyph's bitmap small: it is bounded by
-// 2 * max_glyph_reach_em ems a side, 192 px at 12 px (16 ems at 28 px cost
-// 24 ms a font). 1/64 px multiples, as the cache keys them.
-constexpr double sizes_px[] = {7, 9.5, 12, 11.25, 4.015625, 8, 6.5, 10};
+// 2 * max_glyph_reach_em ems a side, 152 px at 9.5 px, and its cost grows
+// with the square of the size. Rasterization was 46% of the target's time
+// with sizes up to 12 px (a mutant of the far-reaching .notdef seed cost
+// 50-60 ms); max_glyph_bitmap_px (4095) is far beyond any size here either
+// way. 1/64 px multiples, as the cache keys them.
+constexpr double sizes_px[] = {7, 9.5, 5.25, 8.75, 4.015625, 8, 6.5, 3.5};
 
 void check_bitmap(const GlyphBitmap& b, double size_px, RasterMode mode) {
     LUCID_REQUIRE(b.width >= 0 && b.height >= 0);
@@ -103,16 +109,16 @@ void check_font(const Font& font, std::span<const std::uint8_t> bytes, fuzz::Byt
 
     // Validation agrees with the load; kerning built again from the bytes
     // is the table the font holds.
-    auto validation = validate_font(bytes, 0);
-    LUCID_REQUIRE(validation.ok());
-    for (std::size_t i = 0; i < validation->bad_glyphs.size(); ++i) {
-        LUCID_REQUIRE(validation->bad_glyphs[i] < font.glyph_count());
-        if (i > 0) LUCID_REQUIRE(validation->bad_glyphs[i - 1] < validation->bad_glyphs[i]);
-        LUCID_REQUIRE(font.glyph_is_damaged(validation->bad_glyphs[i]));
-    }
     const KerningTable& kerning = font.kerning();
     LUCID_REQUIRE(kerning.memory_bytes() >= kerning.pair_count() * 2 * 12);
-    if (bytes.size() <= max_kerning_check_bytes) {
+    if (bytes.size() <= max_cross_check_bytes) {
+        auto validation = validate_font(bytes, 0);
+        LUCID_REQUIRE(validation.ok());
+        for (std::size_t i = 0; i < validation->bad_glyphs.size(); ++i) {
+            LUCID_REQUIRE(validation->bad_glyphs[i] < font.glyph_count());
+            if (i > 0) LUCID_REQUIRE(validation->bad_glyphs[i - 1] < validation->bad_glyphs[i]);
+            LUCID_REQUIRE(font.glyph_is_damaged(validation->bad_glyphs[i]));
+        }
         auto rebuilt = KerningTable::build(bytes, validation->face_offset, font.glyph_count());
         LUCID_REQUIRE(rebuilt.ok());
         LUCID_REQUIRE(rebuilt->pair_count() == kerning.pair_count() && rebuilt->source() == kerning.source());
@@ -165,12 +171,15 @@ void check_font(const Font& font, std::span<const std::uint8_t> bytes, fuzz::Byt
                 LUCID_REQUIRE(cached.ok());
                 continue;
             }
+            auto cached = cache.get_or_insert(font, g, size, settings);
+            LUCID_REQUIRE(cached.ok());
+            // The same glyph again, still cached: its bitmap was checked
+            // (rasterizing it again cost up to 3 of the 6 rasterizations
+            // of a font whose glyphs all map to .notdef).
+            if (cache.stats().misses == misses) continue;
             auto bitmap = rasterize_glyph(font, g, size, settings);
             LUCID_REQUIRE(bitmap.ok());
             check_bitmap(*bitmap, size, mode);
-            auto cached = cache.get_or_insert(font, g, size, settings);
-            LUCID_REQUIRE(cached.ok());
-            if (cache.stats().misses == misses) continue;  // the same glyph again
             LUCID_REQUIRE(cached->empty() == bitmap->empty());
             if (cached->empty()) continue;
             const AtlasRect r = cached->rect;
