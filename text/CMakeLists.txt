@@ -25,3 +25,10 @@ lucid_library(lucid_text text
   text_hit_test.cpp)
 target_include_directories(lucid_text SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
 lucid_apply_build_flags()
+if(LUCID_FUZZ)
+  # The LCD filter is a branch-free pass over every subpixel of a bitmap;
+  # comparison tracing turned each of its loop tests into a call, and the
+  # filter was 23% of fuzz_font's time (perf, after the target's own cuts).
+  # Edge coverage, ASan and UBSan stay on.
+  set_source_files_properties(lcd_filter.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+endif()
