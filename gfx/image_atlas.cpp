@@ -56,8 +56,10 @@ Result<ImageEntry> ImageAtlas::insert(int w, int h, std::span<const std::uint8_t
         dirty_ = AtlasRect{static_cast<std::uint16_t>(x0), static_cast<std::uint16_t>(y0),
                            static_cast<std::uint16_t>(x1 - x0), static_cast<std::uint16_t>(y1 - y0)};
     }
-    return ImageEntry{rect};
+    return ImageEntry{rect, slot->id};
 }
+
+bool ImageAtlas::remove(const ImageEntry& entry) { return allocator_.deallocate(entry.id); }
 
 std::optional<GlyphAtlas::Dirty> ImageAtlas::take_dirty() {
     if (resized_) {

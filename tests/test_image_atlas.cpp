@@ -51,3 +51,25 @@ TEST(ImageAtlas, RejectsBadSizesAndReportsFull) {
     EXPECT_EQ(n, 4);
     EXPECT_EQ(r.error().code, ErrorCode::atlas_full);
 }
+
+// Removing entries frees their space: inserting and removing the same
+// images again and again never grows the atlas (the inspector's thumbnails
+// on every reopen of a file grew it to its largest size before).
+TEST(ImageAtlas, RemovedEntriesMakeRoomAndTheAtlasStopsGrowing) {
+    ImageAtlas atlas(64, 64, 4096);
+    const ImageEntry icon = atlas.insert(8, 8, solid(8, 8, 9)).value();
+    for (int round = 0; round < 200; ++round) {
+        std::vector<ImageEntry> thumbnails;
+        for (int i = 0; i < 3; ++i) thumbnails.push_back(atlas.insert(20, 20, solid(20, 20, 1)).value());
+        EXPECT_EQ(atlas.entry_count(), 4u);
+        for (const ImageEntry& e : thumbnails) EXPECT_TRUE(atlas.remove(e));
+        EXPECT_FALSE(atlas.remove(thumbnails[0]));  // freed already: refused, nothing changes
+    }
+    EXPECT_EQ(atlas.width(), 64);
+    EXPECT_EQ(atlas.height(), 64);
+    EXPECT_EQ(atlas.entry_count(), 1u);
+    // The icon was never touched: its texels are still there.
+    const auto px = atlas.pixels();
+    EXPECT_EQ(px[(static_cast<std::size_t>(icon.rect.y) * 64 + icon.rect.x) * 4], 9);
+    EXPECT_FALSE(atlas.remove(ImageEntry{}));  // never inserted
+}

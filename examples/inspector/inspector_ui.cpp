@@ -301,6 +301,12 @@ void InspectorUi::show_document(GltfDocument* doc) {
     p.scene->clear();
     p.item_of_node.clear();
     p.node_of_item.clear();
+    // The new file's thumbnails take the old ones' space: a session that
+    // reopens files would otherwise grow the image atlas to its largest
+    // size and then show no thumbnails (found by the soak run).
+    for (const ImageEntry& thumbnail : p.thumbnails) {
+        if (thumbnail.rect.width > 0) (void)images_.remove(thumbnail);
+    }
     p.thumbnails.clear();
     if (!doc_) {
         refresh_properties();

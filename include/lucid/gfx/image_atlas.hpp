@@ -17,6 +17,7 @@ namespace lucid {
 
 struct ImageEntry {
     AtlasRect rect;
+    AtlasAllocId id{};  // for ImageAtlas::remove
 };
 
 class LUCID_API ImageAtlas {
@@ -25,6 +26,12 @@ public:
 
     // Copies a width x height straight-alpha RGBA8 image in.
     Result<ImageEntry> insert(int width, int height, std::span<const std::uint8_t> rgba);
+    // Frees an entry's space for later inserts (its texels stay until they
+    // are overwritten; nothing should draw the entry any more). false, and
+    // nothing changes, for an entry that is not live in this atlas (freed
+    // already, or never inserted). The atlas never shrinks.
+    bool remove(const ImageEntry& entry);
+    std::size_t entry_count() const { return allocator_.allocation_count(); }
 
     int width() const { return width_; }
     int height() const { return height_; }
