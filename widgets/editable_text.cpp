@@ -148,13 +148,19 @@ bool EditableText::build_window(LineWindow& w, std::size_t first, std::size_t co
     return true;
 }
 
+bool EditableText::covers(const LineWindow& w, std::size_t lo, std::size_t hi) const {
+    const std::size_t last = lines_.empty() ? 0 : lines_.size() - 1;
+    return w.valid && (lo > w.first || w.first == 0) && (hi + 1 < w.first + w.count || w.first + w.count > last);
+}
+
+double EditableText::row_middle(const LineWindow& w, std::size_t line) {
+    return (static_cast<double>(line - w.first) + 0.5) * w.layout.line_height;
+}
+
 const EditableText::LineWindow& EditableText::window_around(std::size_t lo, std::size_t hi) const {
     const std::size_t last = lines_.empty() ? 0 : lines_.size() - 1;
-    const auto covers = [&](const LineWindow& w) {
-        return w.valid && (lo > w.first || w.first == 0) && (hi + 1 < w.first + w.count || w.first + w.count > last);
-    };
-    if (covers(view_)) return view_;
-    if (!covers(probe_)) {
+    if (covers(view_, lo, hi)) return view_;
+    if (!covers(probe_, lo, hi)) {
         const std::size_t first = lo > 0 ? lo - 1 : 0;
         (void)build_window(probe_, first, std::min(hi + 1, last) - first + 1);
     }
@@ -176,9 +182,7 @@ void EditableText::place_view() {
     const std::size_t top = multi ? lines_.line_at_y(scroll_y_) : 0;
     const std::size_t bottom = multi && laid_out_ ? lines_.line_at_y(scroll_y_ + view_h_) : top;
     const std::size_t last = lines_.size() - 1;
-    const bool covered = view_.valid && (top > view_.first || view_.first == 0) &&
-                         (bottom + 1 < view_.first + view_.count || view_.first + view_.count > last);
-    if (!covered) {
+    if (!covers(view_, top, bottom)) {
         const std::size_t first = top > view_margin_lines ? top - view_margin_lines : 0;
         (void)build_window(view_, first, std::min(last, bottom + view_margin_lines) - first + 1);
     }
@@ -216,8 +220,7 @@ std::optional<Caret> EditableText::hit(double x, double y) const {
     if (!w.valid) return Caret{};
     // The middle of the line's row in the window: the same line whatever y
     // was within it.
-    const double row = (static_cast<double>(line - w.first) + 0.5) * w.layout.line_height;
-    const auto at = hit_test(w.layout, x, row);
+    const auto at = hit_test(w.layout, x, row_middle(w, line));
     if (!at) return std::nullopt;
     return Caret{at->index + w.begin, at->affinity};
 }
@@ -470,8 +473,7 @@ bool EditableText::on_pointer_button(const ui::PointerButtonEvent& e) {
     } else if (e.clicks == 2) {
         const std::size_t line = lines_.line_at_y(y);
         const LineWindow& w = window_around(line, line);
-        const double row = (static_cast<double>(line - w.first) + 0.5) * w.layout.line_height;
-        const auto cluster = w.valid ? cluster_under(w.layout, x, row) : std::nullopt;
+        const auto cluster = w.valid ? cluster_under(w.layout, x, row_middle(w, line)) : std::nullopt;
         edit_.select_word_at(cluster ? *cluster + w.begin : hit->index);
         affinity_ = CaretAffinity::downstream;
     } else {

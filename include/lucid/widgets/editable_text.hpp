@@ -168,6 +168,11 @@ private:
     // its own first and last lines, which its text cuts, are not asked):
     // view_ when it does, else probe_ laid out for them.
     const LineWindow& window_around(std::size_t lo, std::size_t hi) const;
+    // Whether `w` lays out lines [lo, hi] with a line on each side (or the
+    // text's end there).
+    bool covers(const LineWindow& w, std::size_t lo, std::size_t hi) const;
+    // The middle of `line`'s row in `w`: hit tests land on that line.
+    static double row_middle(const LineWindow& w, std::size_t line);
     bool build_window(LineWindow& w, std::size_t first, std::size_t count) const;
     std::optional<Caret> hit(double x, double y) const;  // text coordinates, as hit_test()
     void apply_scroll(float x, float y);  // clamps, moves the viewport
