@@ -14,6 +14,7 @@ flat in vec2 v_params;
 flat in uint v_clip;
 flat in uvec2 v_kind_flags;
 flat in int v_halo_taps;  // 0 unless a halo (ui.vert)
+flat in int v_shadow_steps;  // 0 unless a shadow (ui.vert)
 flat in uint v_occlusion; // lucid::pack_occlusion's word, 0 = not tested
 
 struct Clip {
@@ -58,17 +59,17 @@ vec3 glyph_texel(ivec2 p) {
 
 // Shifts the subpixel coverages right by `shift` pixels: each subpixel shows
 // the coverage found 3*shift subpixels to its left, interpolated linearly
-// (Rougier 2013, "Higher Quality 2D Text Rendering", 2.3).
+// (Rougier 2013, "Higher Quality 2D Text Rendering", 2.3). The six
+// subpixels previous.rgb, current.rgb read as windows of three, each one
+// subpixel further left; the result lies between two neighbouring windows.
+// Selects, not branches: llvmpipe would run every branch (see halo_coverage).
 vec3 shifted_coverage(vec3 previous, vec3 current, float shift) {
     float z = shift * 3.0;
-    if (z <= 1.0) {
-        return vec3(mix(current.r, previous.b, z), mix(current.g, current.r, z), mix(current.b, current.g, z));
-    } else if (z <= 2.0) {
-        z -= 1.0;
-        return vec3(mix(previous.b, previous.g, z), mix(current.r, previous.b, z), mix(current.g, current.r, z));
-    }
-    z -= 2.0;
-    return vec3(mix(previous.g, previous.r, z), mix(previous.b, previous.g, z), mix(current.r, previous.b, z));
+    vec3 w0 = current, w1 = vec3(previous.b, current.rg), w2 = vec3(previous.gb, current.r), w3 = previous;
+    bool first = z <= 1.0, second = z <= 2.0;
+    vec3 a = first ? w0 : (second ? w1 : w2);
+    vec3 b = first ? w1 : (second ? w2 : w3);
+    return mix(a, b, z - (first ? 0.0 : (second ? 1.0 : 2.0)));
 }
 
 // Thinner or bolder text by reshaping the edge gradient, not by gamma.
@@ -100,28 +101,31 @@ const vec2 HALO_DIRECTIONS[12] = vec2[](
 
 // Gaussian weights of a 3x3 grid 1.5 sigma apart: exp(-1.125 * (i*i + j*j)),
 // by i*i + j*j = 0, 1, 2, normalized (gfx/shading_model.cpp has the same).
-const float HALO_SOFT_WEIGHTS[3] = float[](0.36761911, 0.11934845, 0.03874677);
+const float HALO_SOFT_WEIGHT_0 = 0.36761911, HALO_SOFT_WEIGHT_1 = 0.11934845, HALO_SOFT_WEIGHT_2 = 0.03874677;
 
 // Outline: the coverage dilated by `radius`, the largest of the centre and
 // 12 taps on the circle (and 12 on the half circle past 1.5 px, where the
 // ring's taps lie more than a pixel apart). Soft: a Gaussian of sigma
-// `radius` sampled on a 3x3 grid 1.5 sigma apart.
+// `radius` sampled on a 3x3 grid 1.5 sigma apart, row by row.
 //
 // The tap count comes from the vertex shader, not a constant, on purpose: a
-// loop of known length is unrolled into straight code that a software
-// rasterizer (llvmpipe) runs, masked, for every fragment of every instance
-// kind (a frame of 100k rects took 15x as long); a loop of unknown length
-// is a real loop, left at once where no fragment of the vector is a halo.
+// software rasterizer (llvmpipe) runs every branch of this shader, masked,
+// for every fragment of every instance kind, and a loop of known length is
+// unrolled into that straight code (a frame of 100k rects took 15x as
+// long); a loop of unknown length runs one masked pass where no fragment
+// of the vector is a halo. That pass is kept short: one atlas read for
+// either mode, and the tap's offset and weight picked without integer
+// division or a table read.
 float halo_coverage(vec2 q, float radius, bool soft, int taps) {
     float sum = 0.0, m = 0.0;
     for (int t = 0; t < taps; ++t) {
-        if (soft) {
-            int i = t % 3 - 1, j = t / 3 - 1;
-            sum += HALO_SOFT_WEIGHTS[i * i + j * j] * glyph_grey(q + vec2(float(i), float(j)) * (1.5 * radius));
-        } else {
-            vec2 d = t == 0 ? vec2(0.0) : HALO_DIRECTIONS[(t - 1) % 12] * (t <= 12 ? radius : 0.5 * radius);
-            m = max(m, glyph_grey(q + d));
-        }
+        int row = t >= 6 ? 1 : (t >= 3 ? 0 : -1), col = t - 3 * row - 4;  // soft: t = 3 (row + 1) + col + 1
+        int ring = t > 12 ? t - 13 : max(t - 1, 0);                         // outline: t = 0 the centre
+        vec2 outline = t == 0 ? vec2(0.0) : HALO_DIRECTIONS[ring] * (t <= 12 ? radius : 0.5 * radius);
+        float g = glyph_grey(q + (soft ? vec2(float(col), float(row)) * (1.5 * radius) : outline));
+        int n = row * row + col * col;
+        sum += (n == 0 ? HALO_SOFT_WEIGHT_0 : (n == 1 ? HALO_SOFT_WEIGHT_1 : HALO_SOFT_WEIGHT_2)) * g;
+        m = max(m, g);
     }
     return soft ? sum : m;
 }
@@ -188,14 +192,15 @@ float erf_approx(float x) {
 }
 
 // The rounded box convolved with a Gaussian of `sigma`: exact (erf) across x
-// for each row of the box, integrated over y with a midpoint rule.
-float shadow_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii, float sigma) {
+// for each row of the box, integrated over y with a midpoint rule of
+// `steps` rows: 8, from the vertex shader for the reason halo_coverage gives
+// (as a constant, its unrolled rows cost every fragment of every kind).
+float shadow_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii, float sigma, int steps) {
     if (sigma < 0.01) return box_coverage(p, lo, hi, radii);
     vec2 half_size = (hi - lo) * 0.5;
     vec2 q = p - (lo + hi) * 0.5;
     float r = q.x < 0.0 ? (q.y < 0.0 ? radii.x : radii.w) : (q.y < 0.0 ? radii.y : radii.z);
     r = min(r, min(half_size.x, half_size.y));
-    const int steps = 8;
     float y0 = max(q.y - 3.0 * sigma, -half_size.y), y1 = min(q.y + 3.0 * sigma, half_size.y);
     if (y1 <= y0) return 0.0;
     float dy = (y1 - y0) / float(steps);
@@ -257,7 +262,7 @@ void main() {
         o_color = P * vec4(rgb * texel.a, texel.a) * k;  // the tint multiplies the premultiplied texel
         o_weight = vec4(o_color.a);
     } else if (kind == KIND_SHADOW) {
-        float k = shadow_coverage(v_pixel, lo, hi, unpack_radii(v_atlas), v_params.x) * clip;
+        float k = shadow_coverage(v_pixel, lo, hi, unpack_radii(v_atlas), v_params.x, v_shadow_steps) * clip;
         o_color = P * k;
         o_weight = vec4(P.a * k);
     } else {

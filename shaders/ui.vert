@@ -32,6 +32,7 @@ flat out vec2 v_params;
 flat out uint v_clip;
 flat out uvec2 v_kind_flags;
 flat out uint v_occlusion;
+flat out int v_shadow_steps;       // ui.frag's shadow rows, 0 for other kinds
 flat out int v_halo_taps;           // ui.frag's halo loop count, 0 for other kinds
 
 const uint KIND_GLYPH = 1u;
@@ -93,6 +94,7 @@ void main() {
     v_clip = a_clip;
     v_kind_flags = a_kind_flags;
     v_occlusion = a_occlusion;
+    v_shadow_steps = a_kind_flags.x == KIND_SHADOW ? 8 : 0;
     // Soft: a 3x3 grid; outline: the centre and a ring of 12, and a second
     // ring past 1.5 px (ui.frag's halo_coverage).
     bool soft = (a_kind_flags.y & FLAG_HALO_SOFT) != 0u;
