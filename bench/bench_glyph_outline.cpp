@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include "text/glyph_outline.hpp"
 

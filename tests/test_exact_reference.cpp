@@ -4,7 +4,7 @@
 // against hand-computed values.
 #include <gtest/gtest.h>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <algorithm>
 #include <chrono>

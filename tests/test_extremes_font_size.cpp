@@ -5,7 +5,7 @@
 // blank, in an atlas allowed to grow to GL_MAX_TEXTURE_SIZE.
 #include <gtest/gtest.h>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // is then driven through stb_truetype the way Font uses it, so under the
 // sanitizer build any read that validation failed to guard shows up here.
 #include <gtest/gtest.h>
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -6,7 +6,7 @@
 // at all. Then the raster: closer to the exact outline's coverage than stb's.
 #include <gtest/gtest.h>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include "support/test_fonts.hpp"
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include "support/test_fonts.hpp"
 #include "tests/broken_fonts.hpp"

@@ -9,7 +9,7 @@
 #include <system_error>
 #include <filesystem>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <lucid/text/font_validation.hpp>
 #include <lucid/text/kerning.hpp>

@@ -16,7 +16,7 @@
 #include <optional>
 #include <vector>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <lucid/text/font.hpp>
 

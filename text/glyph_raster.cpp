@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include "text/glyph_outline.hpp"
 #include "text/glyph_raster_plan.hpp"

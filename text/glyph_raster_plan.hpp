@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <lucid/text/glyph_raster.hpp>
 

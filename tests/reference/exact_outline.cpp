@@ -1,6 +1,6 @@
 #include "reference/exact_outline.hpp"
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <algorithm>
 #include <array>

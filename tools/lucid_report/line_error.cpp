@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 namespace lucid::report {
 

@@ -22,7 +22,7 @@
 #include <span>
 #include <string>
 
-#include <stb/stb_truetype.h>
+#include "text/stb_truetype.hpp"
 
 #include <lucid/text/glyph_raster.hpp>
 #include <lucid/text/utf8.hpp>
