@@ -68,6 +68,11 @@ if(LUCID_BUILD_BENCHMARKS)
   if(NOT benchmark_FOUND)
     lucid_missing("Google Benchmark" "libbenchmark-dev")
   endif()
+  # Optional, for bench_vs_imgui only (issue #13): Dear ImGui, the peer.
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+  if(NOT IMGUI_FOUND)
+    message(STATUS "bench_vs_imgui is skipped: Dear ImGui was not found (Debian: libimgui-dev; tools/dev.sh installs it)")
+  endif()
 endif()
 
 if(LUCID_BUILD_TESTS OR LUCID_BUILD_EXAMPLES OR LUCID_BUILD_TOOLS OR LUCID_BUILD_BENCHMARKS)

@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake g++ ninja-build pkg-config ccache
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libglm-dev
-  libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev
+  libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev libimgui-dev
   fonts-dejavu-core fonts-liberation fonts-urw-base35
   libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
