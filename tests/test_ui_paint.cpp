@@ -222,19 +222,67 @@ TEST_F(UiPaint, ARebuildEqualsAFreshPaint) {
     EXPECT_TRUE(same_instances(without_empty_slots(fresh.flattened()), without_empty_slots(list.flattened())));
 }
 
-TEST_F(UiPaint, StructureChangesRebuildAndMovedSiblingsRepaint) {
+TEST_F(UiPaint, StructureChangesRebuildAndMovedSiblingsAreTranslated) {
     NodeId first = ui.tree().create().value();
     ASSERT_TRUE(ui.tree().set_width(first, Size::px(50)).ok());
     ASSERT_TRUE(ui.tree().set_height(first, Size::px(50)).ok());
     ASSERT_TRUE(ui.tree().insert_child(ui.tree().root(), 0, first).ok());
     frame(true);
     EXPECT_TRUE(ui.stats().rebuilt);
-    // The new node, and the panel subtree and badge it pushed right.
-    EXPECT_EQ(ui.stats().paint_calls, 1u + 4 + 1);
+    // The new node paints; the panel subtree and badge it pushed right are
+    // translated.
+    EXPECT_EQ(ui.stats().paint_calls, 1u);
+    EXPECT_EQ(ui.stats().translated, 4u + 1);
     EXPECT_EQ(list.layer_instances(Layer::content)[0].x, 50);  // the panel; `first` has no fill
     ASSERT_TRUE(ui.tree().destroy(first).ok());
     frame(true);
     EXPECT_EQ(list.layer_instances(Layer::content)[0].x, 0);
+}
+
+// A layout that only moves nodes translates their instances; what it draws
+// equals a fresh paint of the same tree, at whole and fractional moves
+// (where a glyph's subpixel shift changes, its node is painted instead).
+TEST_F(UiPaint, ALayoutMoveTranslatesAndEqualsAFreshPaint) {
+    NodeId lead = ui.tree().create().value();
+    ASSERT_TRUE(ui.tree().insert_child(ui.tree().root(), 0, lead).ok());
+    for (float width : {16.0f, 10.25f, 7.5f, 33.0f}) {
+        SCOPED_TRACE(width);
+        ASSERT_TRUE(ui.tree().set_width(lead, Size::px(width)).ok());
+        ASSERT_TRUE(ui.tree().set_height(lead, Size::px(5)).ok());
+        frame(true);
+        EXPECT_GE(ui.stats().translated + ui.stats().paint_calls, 5u);  // the panel, its 3 labels, the badge
+        Ui other;
+        other.set_fonts(&fonts);
+        ASSERT_TRUE(other.set_viewport(800, 600).ok());
+        NodeTree& t = other.tree();
+        auto node = [&](NodeId parent) {
+            NodeId n = t.create().value();
+            EXPECT_TRUE(t.append_child(parent, n).ok());
+            return n;
+        };
+        NodeId l = node(t.root());
+        ASSERT_TRUE(t.set_width(l, Size::px(width)).ok());
+        ASSERT_TRUE(t.set_height(l, Size::px(5)).ok());
+        NodeId p = node(t.root());
+        ASSERT_TRUE(t.set_width(p, Size::px(300)).ok());
+        ASSERT_TRUE(t.set_height(p, Size::px(200)).ok());
+        ASSERT_TRUE(t.set_direction(p, Direction::column).ok());
+        ASSERT_TRUE(t.set_padding(p, Edges::all(8)).ok());
+        ASSERT_TRUE(t.set_fill(p, Rgba8{0, 0, 255, 255}).ok());
+        for (int i = 0; i < 3; ++i) ASSERT_TRUE(t.set_text(node(p), "Hello").ok());
+        NodeId b = node(t.root());
+        ASSERT_TRUE(t.set_width(b, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_height(b, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
+        DrawList fresh;
+        ASSERT_TRUE(other.frame(fresh, cache).value());
+        EXPECT_TRUE(same_instances(without_empty_slots(fresh.flattened()), without_empty_slots(list.flattened())));
+    }
+    // A whole-pixel move repaints nothing.
+    ASSERT_TRUE(ui.tree().set_width(lead, Size::px(40)).ok());
+    frame(true);
+    EXPECT_EQ(ui.stats().paint_calls, 1u);  // the lead itself (new size)
+    EXPECT_EQ(ui.stats().translated, 5u);
 }
 
 TEST_F(UiPaint, TheDocumentOriginMovesPaintNotLayout) {

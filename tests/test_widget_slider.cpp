@@ -195,8 +195,10 @@ TEST_F(SliderTest, MovingRelaysOutTheTrackOnly) {
     EXPECT_EQ(h.ctx.ui().stats().layout_calls, 4u);
     EXPECT_EQ(h.ctx.tree().get(h.ctx.root())->layout_count, root_layouts);
     EXPECT_EQ(h.box(slider.node()), before);
-    // Fill (new width), thumb (moved) and label (new text).
-    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 3u);
+    // Fill (new width) and label (new text) repaint; the thumb only moved,
+    // so its instances are translated.
+    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 2u);
+    EXPECT_EQ(h.ctx.ui().stats().translated, 1u);
 }
 
 TEST_F(SliderTest, DisabledIgnoresInput) {

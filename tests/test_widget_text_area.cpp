@@ -308,7 +308,9 @@ TEST(WidgetTextArea, CaretMoveRepaintsTheCaretOnly) {
     const std::uint64_t text_paints = node_of(h, area.text_node()).paint_count;
     h.key(ui::Key::up);
     EXPECT_TRUE(h.frame());
-    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 1u);
+    // The caret only moved: its instances are translated, nothing repaints.
+    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 0u);
+    EXPECT_EQ(h.ctx.ui().stats().translated, 1u);
     EXPECT_LE(h.ctx.ui().stats().layout_calls, 2u);  // the viewport (a boundary) and the caret
     EXPECT_EQ(node_of(h, area.text_node()).paint_count, text_paints);
 }

@@ -334,7 +334,9 @@ TEST(WidgetTextField, CaretMoveRepaintsTheCaretOnly) {
     const std::uint64_t other_paints = node_of(h, other.text_node()).paint_count;
     h.key(ui::Key::left);
     EXPECT_TRUE(h.frame());
-    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 1u);  // the caret node
+    // The caret node only moved: translated, nothing repaints.
+    EXPECT_EQ(h.ctx.ui().stats().paint_calls, 0u);
+    EXPECT_EQ(h.ctx.ui().stats().translated, 1u);
     EXPECT_FALSE(h.ctx.ui().stats().rebuilt);
     EXPECT_EQ(node_of(h, field.text_node()).paint_count, text_paints);
     EXPECT_EQ(node_of(h, other.text_node()).paint_count, other_paints);

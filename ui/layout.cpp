@@ -51,8 +51,11 @@ public:
     void mark_what_changed() {
         for (const LayoutTouches::Touch& t : touches_.list) {
             const NodeRect now = node(t.node).rect;
-            if (now.x != t.before.x || now.y != t.before.y) tree_.mark_paint_subtree(t.node);  // all below moved
-            else if (now.width != t.before.width || now.height != t.before.height) tree_.mark_paint(t.node);
+            // A move alone is a reposition: paint translates the instances
+            // of the node and of all below it (PaintPass::translate_node)
+            // and repaints only what cannot be moved as it is.
+            if (now.x != t.before.x || now.y != t.before.y) tree_.mark_reposition(t.node);
+            if (now.width != t.before.width || now.height != t.before.height) tree_.mark_paint(t.node);
         }
     }
 

@@ -19,7 +19,7 @@ namespace lucid::ui {
 struct FrameStats {
     std::uint32_t layout_calls = 0;
     std::uint32_t paint_calls = 0;
-    std::uint32_t translated = 0;         // nodes moved without layout or repaint (NodeTree::set_translation)
+    std::uint32_t translated = 0;         // nodes moved without repaint (NodeTree::set_translation, or layout)
     std::uint32_t recoloured = 0;         // nodes whose opacity alone changed
     std::uint32_t instances_updated = 0;  // replaced in place
     bool rebuilt = false;                 // the content layer was rebuilt
