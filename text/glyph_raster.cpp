@@ -90,23 +90,6 @@ void warn_damaged(const Font& font, GlyphId glyph) {
 
 }  // namespace
 
-double shift_variant_offset_px(ShiftVariant v) {
-    const int per_px = v.spacing == ShiftSpacing::subpixel ? 3 : 1;
-    return static_cast<double>(v.index) / (per_px * v.count);
-}
-
-SplitShift split_shift(float shift, int variants, ShiftSpacing spacing) {
-    const int n = std::clamp(variants, 1, max_shift_variants);
-    const double s = std::isfinite(shift) ? std::clamp(static_cast<double>(shift), 0.0, 1.0) : 0.0;
-    // The part of the shift that the variants divide: its phase within a
-    // subpixel, or the shift itself. s * 3 is exact in double (a float has
-    // 24 bits), so the chosen offset never exceeds the shift.
-    const double divided = spacing == ShiftSpacing::subpixel ? s * 3 - std::floor(s * 3) : s;
-    const int index = std::min(static_cast<int>(std::floor(divided * n)), n - 1);
-    const ShiftVariant v{index, n, spacing};
-    return {v, static_cast<float>(std::max(s - shift_variant_offset_px(v), 0.0))};
-}
-
 Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, double size_px,
                                           const RasterSettings& settings, double offset_px) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();

@@ -6,6 +6,8 @@
 
 #include <lucid/export.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -98,7 +100,10 @@ struct ShiftVariant {
 };
 
 // The variant's raster offset in px: index / (3 count) or index / count.
-LUCID_API double shift_variant_offset_px(ShiftVariant variant);
+inline double shift_variant_offset_px(ShiftVariant v) {
+    const int per_px = v.spacing == ShiftSpacing::subpixel ? 3 : 1;
+    return static_cast<double>(v.index) / (per_px * v.count);
+}
 
 struct SplitShift {
     ShiftVariant variant;
@@ -107,7 +112,20 @@ struct SplitShift {
 // shift in [0, 1) px (a GlyphPlacement's); variants in 1..max_shift_variants
 // (values outside are clamped; a shift that is not finite counts as 0). offset + remainder == shift up to float
 // rounding, so the glyph lands where its pen says.
-LUCID_API SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = ShiftSpacing::subpixel);
+// Inline: paint and translation split every glyph's shift, and as calls the
+// small structs went through the stack (store-forwarding stalls; 17 % of a
+// resize frame in bench_vs_imgui's profile).
+inline SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = ShiftSpacing::subpixel) {
+    const int n = std::clamp(variants, 1, max_shift_variants);
+    const double s = std::isfinite(shift) ? std::clamp(static_cast<double>(shift), 0.0, 1.0) : 0.0;
+    // The part of the shift that the variants divide: its phase within a
+    // subpixel, or the shift itself. s * 3 is exact in double (a float has
+    // 24 bits), so the chosen offset never exceeds the shift.
+    const double divided = spacing == ShiftSpacing::subpixel ? s * 3 - std::floor(s * 3) : s;
+    const int index = std::min(static_cast<int>(std::floor(divided * n)), n - 1);
+    const ShiftVariant v{index, n, spacing};
+    return {v, static_cast<float>(std::max(s - shift_variant_offset_px(v), 0.0))};
+}
 
 // offset_px: draws the outline that much to the right of its origin, in
 // [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
