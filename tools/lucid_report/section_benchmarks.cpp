@@ -558,6 +558,98 @@ Section ui_section(const BenchSet& set) {
     return s;
 }
 
+// bench_vs_imgui: Lucid and Dear ImGui on the same UI, against issue #13's
+// targets (ratios Lucid / ImGui in the same run).
+Section vs_imgui_section(const BenchSet& set) {
+    const std::string program = "bench_vs_imgui", title = "Lucid and Dear ImGui (bench_vs_imgui)";
+    const BenchFile* f = set.find(program);
+    if (!f) return generic_section(program, f, set, title);
+    struct Workload {
+        const char* name;
+        const char* what;
+        double cpu_target, bytes_target;  // the issue's: ratio at most
+    };
+    static const Workload workloads[] = {
+        {"idle", "nothing changed (ImGui: a frame of the same UI)", 0.001, 0},
+        {"one_label", "one label's text changes", 0.02, 0.01},
+        {"animate_10pct", "a tenth of the sliders move", 0.25, 0.1},
+        {"animate_all", "every slider and value text changes", 1.0, 0.5},
+        {"resize", "the viewport's width changes", 1.0, 0.5},
+        {"full_build", "the first frame of a new UI", 1.5, 0.6},
+    };
+    Figures v(*f);
+    struct Row {
+        const Workload* w;
+        double lucid_ns, imgui_ns, lucid_bytes, imgui_bytes, lucid_draws, imgui_draws;
+    };
+    std::vector<Row> rows;
+    for (const Workload& w : workloads) {
+        const std::string l = std::string("lucid/") + w.name, i = std::string("imgui/") + w.name;
+        rows.push_back({&w, v(l, "cpu_time"), v(i, "cpu_time"), v(l, "bytes"), v(i, "bytes"), v(l, "draws"),
+                        v(i, "draws")});
+    }
+    // The GPU runs' names carry their iteration count ("lucid/gpu/animate_all/iterations:5/manual_time").
+    const auto gpu_run = [&](const std::string& side) {
+        for (const auto& [run, b] : f->medians())
+            if (run.starts_with(side + "/gpu/animate_all")) return run;
+        return side + "/gpu/animate_all";
+    };
+    const double lucid_gpu = v(gpu_run("lucid"), "real_time"), imgui_gpu = v(gpu_run("imgui"), "real_time");
+    if (!v.status()) {
+        Section s = generic_section(program, f, set, title);
+        s.body += "\n\nThe file lacks an entry the dedicated table needs (" + v.status().error().message +
+                  "), so its medians are shown as they are.";
+        return s;
+    }
+    const auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+    Section s;
+    s.document = Document::performance;
+    s.title = title;
+    s.body = command_line(program, set) + "\nMeasured: " + run_note(*f) +
+             " The 1,000 widgets of bench_ui (`bench/ui_scene.hpp`) in Lucid and as 40 Dear ImGui 1.86 windows (Debian's "
+             "`libimgui-dev`) with the same labels, buttons, checkboxes, sliders and text fields, strings, font file and "
+             "sizes, placed and sized where Lucid's layout puts the panels; one process, repetitions interleaved at "
+             "random, glyphs warm in both. CPU: Lucid's `Context::frame` against ImGui's NewFrame, widgets and Render. "
+             "Bytes: what each uploads for such a frame (ImGui uploads its whole vertex and index buffers every "
+             "frame). GPU: one animate_all frame drawn into a 1920x1080 target by each one's GL renderer (ImGui's "
+             "OpenGL3 backend), from the draw to `glFinish`; on llvmpipe that is software rasterization on the CPU, "
+             "which says little about a real GPU.";
+    Table t;
+    t.header = {"workload", "Lucid CPU", "ImGui CPU", "CPU ratio (target)", "Lucid bytes", "ImGui bytes",
+                "bytes ratio (target)", "draws Lucid / ImGui"};
+    Chart c;
+    c.file = "vs_imgui.png";
+    c.title = "Lucid / Dear ImGui, same UI, same run";
+    c.x_label = "CPU time ratio (log; 1 = as fast)";
+    c.y_label = "bytes uploaded ratio";
+    c.log_x = true;
+    std::string missed;
+    for (const Row& r : rows) {
+        const double cpu = ratio(r.lucid_ns, r.imgui_ns), by = ratio(r.lucid_bytes, r.imgui_bytes);
+        const bool cpu_ok = cpu <= r.w->cpu_target, bytes_ok = by <= r.w->bytes_target;
+        if (!cpu_ok || !bytes_ok) missed += std::string(missed.empty() ? "" : ", ") + r.w->name;
+        const auto mark = [](bool ok, const std::string& x) { return ok ? x : "**" + x + "**"; };
+        t.rows.push_back({std::string("`") + r.w->name + "`: " + r.w->what, duration(r.lucid_ns), duration(r.imgui_ns),
+                          mark(cpu_ok, fixed(cpu, 4)) + " (<= " + fixed(r.w->cpu_target, 3) + ")", bytes(r.lucid_bytes),
+                          bytes(r.imgui_bytes), mark(bytes_ok, fixed(by, 4)) + " (<= " + fixed(r.w->bytes_target, 2) + ")",
+                          fixed(r.lucid_draws, 0) + " / " + fixed(r.imgui_draws, 0)});
+        c.points.push_back({r.w->name, std::max(cpu, 1e-5), by, false});
+    }
+    const double gpu = ratio(lucid_gpu, imgui_gpu);
+    if (gpu > 1.0) missed += std::string(missed.empty() ? "" : ", ") + "the GPU frame";
+    t.rows.push_back({"GPU, one `animate_all` frame (llvmpipe)", duration(lucid_gpu), duration(imgui_gpu),
+                      (gpu <= 1.0 ? fixed(gpu, 2) : "**" + fixed(gpu, 2) + "**") + " (<= 1)", "", "", "", ""});
+    s.tables.push_back(std::move(t));
+    s.charts.push_back(std::move(c));
+    s.conclusion = (missed.empty() ? std::string("Every target of issue #13 holds in this run.")
+                                   : "**Not yet met** (bold above): " + missed + ".") +
+                   " What the comparison leaves out: ImGui's frame also handles its input and layout for the next "
+                   "frame, which Lucid does in `Context::handle` and in the frame itself; ImGui culls what lies outside "
+                   "its display, so its display here is as tall as Lucid's panels (both draw everything); ImGui's text "
+                   "is grayscale and unkerned, Lucid's subpixel (LCD-filtered, blended per subpixel) and kerned.";
+    return s;
+}
+
 // Programs this section has no dedicated table for (any later one, or a
 // bench_ui file without the counters its table needs): every median, as the
 // file has it.
@@ -612,8 +704,10 @@ Result<std::vector<Section>> benchmarks_section(Context& ctx) {
         out.push_back(std::move(s).value());
     }
     out.push_back(ui_section(*set));
+    out.push_back(vs_imgui_section(*set));
     static const std::set<std::string> shown = {"bench_renderer", "bench_glyph_cache", "bench_text_layout",
-                                                "bench_kerning",  "bench_flatness",    "bench_ui"};
+                                                "bench_kerning",  "bench_flatness",    "bench_ui",
+                                                "bench_vs_imgui"};
     for (const auto& [program, file] : set->files) {
         if (!shown.count(program)) out.push_back(generic_section(program, &file, *set, "Other: " + program));
     }
