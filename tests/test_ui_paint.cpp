@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 #include <cstring>
 
@@ -81,6 +82,36 @@ struct UiPaint : ::testing::Test {
         auto changed = ui.frame(list, cache);
         ASSERT_TRUE(changed.ok()) << changed.error().message;
         EXPECT_EQ(*changed, expect_changed);
+    }
+
+    // SetUp's tree built afresh in `other` with these label texts, after a
+    // leading node of `lead_width` x 5 px when lead_width > 0: the reference
+    // a changed tree's instances must equal.
+    void build_fresh(Ui& other, std::array<const char*, 3> texts, float lead_width = 0) {
+        other.set_fonts(&fonts);
+        ASSERT_TRUE(other.set_viewport(800, 600).ok());
+        NodeTree& t = other.tree();
+        auto node = [&](NodeId parent) {
+            NodeId n = t.create().value();
+            EXPECT_TRUE(t.append_child(parent, n).ok());
+            return n;
+        };
+        if (lead_width > 0) {
+            NodeId l = node(t.root());
+            ASSERT_TRUE(t.set_width(l, Size::px(lead_width)).ok());
+            ASSERT_TRUE(t.set_height(l, Size::px(5)).ok());
+        }
+        NodeId p = node(t.root());
+        ASSERT_TRUE(t.set_width(p, Size::px(300)).ok());
+        ASSERT_TRUE(t.set_height(p, Size::px(200)).ok());
+        ASSERT_TRUE(t.set_direction(p, Direction::column).ok());
+        ASSERT_TRUE(t.set_padding(p, Edges::all(8)).ok());
+        ASSERT_TRUE(t.set_fill(p, Rgba8{0, 0, 255, 255}).ok());
+        for (const char* text : texts) ASSERT_TRUE(t.set_text(node(p), text).ok());
+        NodeId b = node(t.root());
+        ASSERT_TRUE(t.set_width(b, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_height(b, Size::px(20)).ok());
+        ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
     }
 };
 
@@ -197,26 +228,7 @@ TEST_F(UiPaint, ARebuildEqualsAFreshPaint) {
     frame(true);
     Ui other;
     // The same tree built from scratch paints the same instances.
-    other.set_fonts(&fonts);
-    ASSERT_TRUE(other.set_viewport(800, 600).ok());
-    NodeTree& t = other.tree();
-    NodeId p = t.create().value();
-    ASSERT_TRUE(t.append_child(t.root(), p).ok());
-    ASSERT_TRUE(t.set_width(p, Size::px(300)).ok());
-    ASSERT_TRUE(t.set_height(p, Size::px(200)).ok());
-    ASSERT_TRUE(t.set_direction(p, Direction::column).ok());
-    ASSERT_TRUE(t.set_padding(p, Edges::all(8)).ok());
-    ASSERT_TRUE(t.set_fill(p, Rgba8{0, 0, 255, 255}).ok());
-    for (const char* s : {"Hey", "Hello", "Hello"}) {
-        NodeId l = t.create().value();
-        ASSERT_TRUE(t.append_child(p, l).ok());
-        ASSERT_TRUE(t.set_text(l, s).ok());
-    }
-    NodeId b = t.create().value();
-    ASSERT_TRUE(t.append_child(t.root(), b).ok());
-    ASSERT_TRUE(t.set_width(b, Size::px(20)).ok());
-    ASSERT_TRUE(t.set_height(b, Size::px(20)).ok());
-    ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
+    build_fresh(other, {"Hey", "Hello", "Hello"});
     DrawList fresh;
     ASSERT_TRUE(other.frame(fresh, cache).value());
     EXPECT_TRUE(same_instances(without_empty_slots(fresh.flattened()), without_empty_slots(list.flattened())));
@@ -252,28 +264,7 @@ TEST_F(UiPaint, ALayoutMoveTranslatesAndEqualsAFreshPaint) {
         frame(true);
         EXPECT_GE(ui.stats().translated + ui.stats().paint_calls, 5u);  // the panel, its 3 labels, the badge
         Ui other;
-        other.set_fonts(&fonts);
-        ASSERT_TRUE(other.set_viewport(800, 600).ok());
-        NodeTree& t = other.tree();
-        auto node = [&](NodeId parent) {
-            NodeId n = t.create().value();
-            EXPECT_TRUE(t.append_child(parent, n).ok());
-            return n;
-        };
-        NodeId l = node(t.root());
-        ASSERT_TRUE(t.set_width(l, Size::px(width)).ok());
-        ASSERT_TRUE(t.set_height(l, Size::px(5)).ok());
-        NodeId p = node(t.root());
-        ASSERT_TRUE(t.set_width(p, Size::px(300)).ok());
-        ASSERT_TRUE(t.set_height(p, Size::px(200)).ok());
-        ASSERT_TRUE(t.set_direction(p, Direction::column).ok());
-        ASSERT_TRUE(t.set_padding(p, Edges::all(8)).ok());
-        ASSERT_TRUE(t.set_fill(p, Rgba8{0, 0, 255, 255}).ok());
-        for (int i = 0; i < 3; ++i) ASSERT_TRUE(t.set_text(node(p), "Hello").ok());
-        NodeId b = node(t.root());
-        ASSERT_TRUE(t.set_width(b, Size::px(20)).ok());
-        ASSERT_TRUE(t.set_height(b, Size::px(20)).ok());
-        ASSERT_TRUE(t.set_fill(b, Rgba8{255, 0, 0, 255}).ok());
+        build_fresh(other, {"Hello", "Hello", "Hello"}, width);
         DrawList fresh;
         ASSERT_TRUE(other.frame(fresh, cache).value());
         EXPECT_TRUE(same_instances(without_empty_slots(fresh.flattened()), without_empty_slots(list.flattened())));
