@@ -807,7 +807,10 @@ namespace {
 TEST(ClusterBoundaries, AreTheLayoutsClustersOnHostileTexts) {
     FontFallback fonts = chain({&sans()});
     static const char* const extra[] = {"\xE2\x80\x8D", "a\xE2\x80\x8D" "b", "\xF0\x9F\x91\xA8", "\xE2\x80", "\xEF\xB8\x8F",
-                                        "\xCC\x81", "\xE2\x80\x8D ", "\xC0", "\xF5", "\x80\x80", "\xE0\x80", "\r", "xyz"};
+                                        "\xCC\x81", "\xE2\x80\x8D ", "\xC0", "\xF5", "\x80\x80", "\xE0\x80", "\r", "xyz",
+                                        // runs of bytes inside no sequence, after leads that end early or late
+                                        "\xBC\xBC\xBC\xBC\xBC\xBC\xBC", "\xE2\x80\x80\x80\x80\x80", "\xF0\x9F\x80\x80\x80\x80",
+                                        "\xF0\x9F\x80", "\xFF\xFE\x80", "\xC1\x80\xBF", "\xE2\x80\x8D\x80\x80"};
     for (std::uint32_t s = 1; s <= 300; ++s) {
         std::uint32_t seed = s;
         std::string text = test::generated_text(seed);
@@ -836,6 +839,22 @@ TEST(ClusterBoundaries, AreTheLayoutsClustersOnHostileTexts) {
             while (!boundary[next]) ++next;
             ASSERT_EQ(next_cluster_boundary(text, i), next) << "seed " << s << " byte " << i;
         }
+    }
+}
+
+// A long run of bytes inside no UTF-8 sequence is a run of one-byte
+// clusters (each a U+FFFD), and each query on it looks back a few bytes
+// only: scanning back to the run's start made these 400,000 queries cost
+// the run's length each (about 10^10 steps, minutes; now well under a
+// second).
+TEST(ClusterBoundaries, ALongRunOfStrayBytesIsOneByteClusters) {
+    std::string text(200'000, '\xBC');
+    text.replace(100'000, 3, "\xE2\x82\xAC");  // a euro sign in the middle: one cluster of 3 bytes
+    for (std::size_t i = 1; i <= text.size(); ++i) {
+        const bool inside_euro = i == 100'001 || i == 100'002;
+        ASSERT_EQ(is_cluster_boundary(text, i), !inside_euro) << "byte " << i;
+        ASSERT_EQ(previous_cluster_boundary(text, i), i == 100'003 ? 100'000 : (inside_euro ? 100'000 : i - 1))
+            << "byte " << i;
     }
 }
 

@@ -81,6 +81,25 @@ std::size_t cluster_end(std::string_view text, std::size_t pos) {
     return pos;
 }
 
+// Whether a code point starts at text[i], as decode_utf8_step reads the
+// text (an invalid sequence is one U+FFFD, a stray byte one on its own).
+// Only a continuation byte can lie inside a sequence, and a sequence's lead
+// is at most 3 bytes before it: a few steps decide, however long the run of
+// continuation bytes (a long one scanned back to the text's start, which
+// made every boundary query on it cost the whole run).
+bool starts_code_point(std::string_view text, std::size_t i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80 || c >= 0xC0) return true;
+    for (std::size_t back = 1; back <= 3 && back <= i; ++back) {
+        const auto b = static_cast<unsigned char>(text[i - back]);
+        if (b >= 0x80 && b < 0xC0) continue;
+        std::size_t at = i - back;  // a code point starts here: step to i
+        while (at < i) at += step_at(text, at).length;
+        return at == i;
+    }
+    return true;  // no lead reaches it: a U+FFFD of its own
+}
+
 // A cluster start at or before `pos`, found by scanning back only as far as
 // the nearest one. An ASCII byte and a UTF-8 lead byte (C2-F4) always start
 // what the decoder reads (a code point, or U+FFFD for an invalid sequence:
@@ -88,16 +107,16 @@ std::size_t cluster_end(std::string_view text, std::size_t pos) {
 // starts a cluster unless it extends the one before it (is_extending) or
 // follows a ZWJ, whose bytes are always E2 80 8D. Spaces, tabs and line
 // breaks never join a cluster. So the scan stops at the first such byte,
-// nearly always the one at `pos` itself; only continuation bytes, marks
-// and ZWJ sequences are stepped over (an O(length) scan back to the last
-// space made every boundary query on a long word cost the word).
+// nearly always the one at `pos` itself; only marks, ZWJ sequences and
+// bytes inside a sequence (starts_code_point) are stepped over (an
+// O(length) scan back to the last space made every boundary query on a
+// long word cost the word).
 std::size_t cluster_restart(std::string_view text, std::size_t pos) {
     for (std::size_t i = std::min(pos, text.size() - 1) + 1; i-- > 0;) {
         const auto c = static_cast<unsigned char>(text[i]);
         if (c == ' ' || c == '\t' || c == '\r') return i;
         if (c == '\n') return i > 0 && text[i - 1] == '\r' ? i - 1 : i;
-        if (c >= 0x80 && c < 0xC2) continue;  // a continuation byte, or an invalid byte read with others
-        if (c > 0xF4) continue;               // invalid: read as U+FFFD on its own, but skipped to stay simple
+        if (!starts_code_point(text, i)) continue;
         const bool after_zwj = i >= 3 && text[i - 3] == '\xE2' && text[i - 2] == '\x80' && text[i - 1] == '\x8D';
         if (!after_zwj && !is_extending(step_at(text, i).code_point)) return i;
     }
