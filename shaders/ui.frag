@@ -253,10 +253,14 @@ void main() {
         t = clamp(t, vec2(0.5), vec2(v_atlas.zw) - 0.5) + vec2(v_atlas.xy);
         vec4 texel = texture(u_image_atlas, t / size);
         vec3 rgb = texel.rgb;
-        if (u_decode == 1) {
-            rgb = mix(rgb / 12.92, pow((rgb + 0.055) / 1.055, vec3(2.4)), greaterThan(rgb, vec3(0.04045)));
+        // One pow for both decodes (llvmpipe runs this for every fragment,
+        // uniform or not): exact sRGB's upper segment, or pow 2.2.
+        bool exact = u_decode == 1;
+        vec3 decoded = pow(exact ? (rgb + 0.055) / 1.055 : rgb, vec3(exact ? 2.4 : 2.2));
+        if (exact) {
+            rgb = mix(rgb / 12.92, decoded, greaterThan(rgb, vec3(0.04045)));
         } else if (u_decode == 2) {
-            rgb = pow(rgb, vec3(2.2));
+            rgb = decoded;
         }
         float k = box_coverage(v_pixel, lo, hi, vec4(0.0)) * clip;
         o_color = P * vec4(rgb * texel.a, texel.a) * k;  // the tint multiplies the premultiplied texel
