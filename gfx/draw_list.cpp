@@ -367,28 +367,52 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     return full;
 }
 
+Result<DrawList::TextRun> DrawList::begin_text(double size_px, const TextStyle& style) const {
+    if (auto ok = check_text_style(style); !ok) return ok.error();
+    TextRun run;
+    run.target_size_ = size_px * scale_;
+    if (auto ok = check_font_size(run.target_size_); !ok) return ok.error();
+    run.style_ = style;
+    run.pass_count_ = glyph_passes(style, run.passes_);
+    return run;
+}
+
+// Glyph positions (alignment included) are relative to the layout origin;
+// baselines snap to whole target pixels, pens keep their fractions.
+Status DrawList::push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
+                                   const TextGlyph& g, double origin_x, double origin_y, std::size_t pass) {
+    if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
+    const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
+    const double pen = (origin_x + g.x) * scale_;
+    return push_glyph(cache, fonts.font(g.font), run.target_size_, g.glyph, pen, baseline, run.style_, run.passes_[pass]);
+}
+
+Status DrawList::add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
+                                double origin_x, double origin_y) {
+    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+        return make_error(ErrorCode::invalid_argument, "text origin must be finite");
+    }
+    Status full = Ok{};  // atlas_full: the glyph's other passes are still tried
+    for (std::size_t p = 0; p < run.pass_count_; ++p) {
+        if (auto ok = push_layout_glyph(cache, fonts, run, glyph, origin_x, origin_y, p); !ok) {
+            if (ok.error().code != ErrorCode::atlas_full) return ok;
+            if (full) full = ok;
+        }
+    }
+    return full;
+}
+
 Status DrawList::add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px,
                                  const TextLayout& layout, double origin_x, double origin_y, const TextStyle& style) {
     if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
         return make_error(ErrorCode::invalid_argument, "text origin must be finite");
     }
-    if (auto ok = check_text_style(style); !ok) return ok;
-    const double target_size = size_px * scale_;
-    if (auto ok = check_font_size(target_size); !ok) return ok;
-    GlyphPasses passes;
-    const std::size_t pass_count = glyph_passes(style, passes);
-    // Glyph positions (alignment included) are relative to the layout
-    // origin; baselines snap to whole target pixels, pens keep their fractions.
+    auto run = begin_text(size_px, style);
+    if (!run) return run.error();
     Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
-    for (std::size_t p = 0; p < pass_count; ++p) {
+    for (std::size_t p = 0; p < run->pass_count_; ++p) {  // all shadows, then outlines, then glyphs
         for (const TextGlyph& g : layout.glyphs) {
-            if (g.font >= fonts.size()) {
-                return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
-            }
-            const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
-            const double pen = (origin_x + g.x) * scale_;
-            if (auto ok = push_glyph(cache, fonts.font(g.font), target_size, g.glyph, pen, baseline, style, passes[p]);
-                !ok) {
+            if (auto ok = push_layout_glyph(cache, fonts, *run, g, origin_x, origin_y, p); !ok) {
                 if (ok.error().code != ErrorCode::atlas_full) return ok;
                 if (full) full = ok;
             }

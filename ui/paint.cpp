@@ -92,13 +92,13 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         // each instance is known to come from its layout glyph (blank glyphs
         // make none). A glyph with halos makes up to three instances; they
         // are regrouped by pass below, all shadows, then outlines, then
-        // glyphs, as DrawList orders a whole text.
-        one_glyph_.glyphs.resize(1);
+        // glyphs, as DrawList orders a whole text. The style is checked once.
+        auto run = scratch_.begin_text(n.layout.font_size, style);
+        if (!run) return run.error();
         for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
             const TextGlyph& g = n.text_layout.glyphs[j];
-            one_glyph_.glyphs[0] = g;
             const std::size_t before = scratch_.layer_instances(Layer::content).size();
-            if (auto ok = scratch_.add_text_layout(cache, *chain, n.layout.font_size, one_glyph_, ox, oy, style); !ok) {
+            if (auto ok = scratch_.add_text_glyph(cache, *chain, *run, g, ox, oy); !ok) {
                 // A full atlas leaves this glyph out; the rest of the text
                 // and of the UI is still drawn (the frame is not lost).
                 if (ok.error().code != ErrorCode::atlas_full) return ok;

@@ -109,6 +109,16 @@ struct InstanceRange {
 struct ImageEntry;  // lucid/gfx/image_atlas.hpp
 
 class LUCID_API DrawList {
+    // What one pass over a text emits: its shadow, its outline, its glyphs.
+    struct GlyphPass {
+        InstanceKind kind = InstanceKind::glyph;
+        std::uint8_t flags = 0;
+        float param1 = 0;          // coverage adjustment, or the halo's radius in target px
+        Rgba8 color{};
+        double dx = 0, dy = 0;     // target px
+    };
+    using GlyphPasses = std::array<GlyphPass, 3>;
+
 public:
     DrawList();
 
@@ -152,6 +162,22 @@ public:
     Status add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px, const TextLayout& layout,
                            double origin_x, double origin_y, const TextStyle& style);
 
+    // Text added glyph by glyph (ui/paint does, to learn which instances
+    // each glyph makes): begin_text checks the style and size once, for this
+    // list's scale; add_text_glyph adds one layout glyph with all its passes
+    // (shadow, outline, glyph), placed as add_text_layout places it, with
+    // the same errors for the glyph.
+    class TextRun {
+        friend class DrawList;
+        TextStyle style_;
+        double target_size_ = 0;
+        GlyphPasses passes_{};
+        std::size_t pass_count_ = 0;
+    };
+    Result<TextRun> begin_text(double size_px, const TextStyle& style) const;
+    Status add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
+                          double origin_x, double origin_y);
+
     // Replaces one instance of a layer in place (retained UIs re-emit a node).
     void set_instance(Layer layer, std::size_t index, const Instance& instance);
 
@@ -175,20 +201,14 @@ private:
     };
     static std::size_t index(Layer l) { return static_cast<std::size_t>(l); }
     void push(const Instance& instance);
-    // What one pass over a text emits: its shadow, its outline, its glyphs.
-    struct GlyphPass {
-        InstanceKind kind = InstanceKind::glyph;
-        std::uint8_t flags = 0;
-        float param1 = 0;          // coverage adjustment, or the halo's radius in target px
-        Rgba8 color{};
-        double dx = 0, dy = 0;     // target px
-    };
-    using GlyphPasses = std::array<GlyphPass, 3>;
     // The passes of `style`, back to front; returns how many.
     std::size_t glyph_passes(const TextStyle& style, GlyphPasses& passes) const;
     // One glyph at a pen position and baseline already in target pixels.
     Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
                       double baseline, const TextStyle& style, const GlyphPass& pass);
+    // One pass of a layout glyph of `run`, at its place from the layout origin.
+    Status push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& g,
+                             double origin_x, double origin_y, std::size_t pass);
     static std::uint8_t glyph_flags(const TextStyle& style);
     static void mark_dirty(LayerData& layer, std::size_t first, std::size_t count);
 

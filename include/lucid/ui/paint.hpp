@@ -87,7 +87,6 @@ private:
     void write_slots(const Node& n, DrawList& list);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
-    TextLayout one_glyph_;               // paint sends glyphs one by one, to learn which made an instance
     static constexpr std::size_t text_passes = 3;  // shadow, outline, glyph (GlyphSource::pass)
     std::array<std::vector<Instance>, text_passes> pass_instances_;    // one node's text, by pass
     std::array<std::vector<GlyphSource>, text_passes> pass_sources_;
