@@ -347,18 +347,16 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     if (!std::isfinite(origin_x) || !std::isfinite(baseline_y)) {
         return make_error(ErrorCode::invalid_argument, "text origin must be finite");
     }
-    if (auto ok = check_text_style(style); !ok) return ok;
-    const double target_size = size_px * scale_;
-    if (auto ok = check_font_size(target_size); !ok) return ok;
-    GlyphPasses passes;
-    const std::size_t pass_count = glyph_passes(style, passes);
+    auto run = begin_text(size_px, style);
+    if (!run) return run.error();
     const double baseline = std::floor(baseline_y * scale_ + 0.5);
     const double origin = origin_x * scale_;
     Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
-    for (std::size_t p = 0; p < pass_count; ++p) {
+    for (std::size_t p = 0; p < run->pass_count_; ++p) {
         for (const PositionedGlyph& g : line.glyphs) {
             const double pen = origin + g.x * scale_;
-            if (auto ok = push_glyph(cache, font, target_size, g.glyph, pen, baseline, style, passes[p]); !ok) {
+            if (auto ok = push_glyph(cache, font, run->target_size_, g.glyph, pen, baseline, style, run->passes_[p]);
+                !ok) {
                 if (ok.error().code != ErrorCode::atlas_full) return ok;
                 if (full) full = ok;
             }
