@@ -166,6 +166,18 @@ void expect_bounded_soak(const test::ProcessResult& r, const std::string& progra
 #endif
     EXPECT_GE(number(f, "rss_max_kib"), end) << r.output;  // the process's peak
     EXPECT_GT(number(f, "frame_us_median"), 0u) << r.output;
+    // A progress line after each tenth, with the program's figures, so that
+    // a step in memory can be matched to what grew.
+    const std::regex progress("(^|\n)soak progress program=" + program + " frame=([0-9]+) rss_kib=[0-9]+ heap_kib=([0-9]+) atlas=[0-9]+x[0-9]+ [^\n]*glyphs=[0-9]+");
+    int lines = 0;
+    for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), progress); it != std::sregex_iterator(); ++it) {
+        ++lines;
+        EXPECT_EQ(std::stoull((*it)[2]), static_cast<std::uint64_t>(lines * (frames / 10))) << r.output;
+#ifndef __SANITIZE_ADDRESS__
+        EXPECT_GT(std::stoull((*it)[3]), 0u) << "heap in use read as 0";
+#endif
+    }
+    EXPECT_EQ(lines, 10) << r.output;
 }
 
 class SoakExe : public ::testing::Test {

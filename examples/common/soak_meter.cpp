@@ -1,5 +1,6 @@
 #include "examples/common/soak_meter.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -55,6 +56,24 @@ std::uint64_t peak_resident_kib() {
     return kib;
 }
 
+std::uint64_t heap_in_use_kib() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+    const struct mallinfo2 m = mallinfo2();
+    return (m.uordblks + m.hblkhd) / 1024;  // small blocks in use, and blocks mapped on their own
+#else
+    return 0;
+#endif
+}
+
+namespace {
+
+std::string with_fields(std::string line, const SoakFields& fields) {
+    for (const auto& [name, value] : fields) line += " " + name + "=" + value;
+    return line;
+}
+
+}  // namespace
+
 SoakMeter::SoakMeter(std::string program, std::uint64_t seed, std::uint64_t frames)
     : program_(std::move(program)),
       seed_(seed),
@@ -62,19 +81,25 @@ SoakMeter::SoakMeter(std::string program, std::uint64_t seed, std::uint64_t fram
       warm_frame_(std::clamp<std::uint64_t>(frames / 10, 1, 10'000)),
       histogram_(histogram_bins + 1, 0) {}
 
-void SoakMeter::frame_done(std::uint64_t f, double frame_us) {
+void SoakMeter::frame_done(std::uint64_t f, double frame_us, const std::function<SoakFields()>& fields) {
     const double us = std::max(0.0, frame_us);
     ++histogram_[std::min<std::size_t>(static_cast<std::size_t>(us / bin_us), histogram_bins)];
     ++counted_;
     max_us_ = std::max(max_us_, us);
     const std::uint64_t done = f + 1;
-    if (done == warm_frame_) rss_warm_ = rss_max_after_warm_ = resident_kib();
+    if (done == warm_frame_) {
+        rss_warm_ = rss_max_after_warm_ = resident_kib();
+        heap_warm_ = heap_in_use_kib();
+    }
     if (done > warm_frame_ && (done % rss_sample_every == 0 || done == frames_))
         rss_max_after_warm_ = std::max(rss_max_after_warm_, resident_kib());
     const std::uint64_t tenth = std::clamp<std::uint64_t>(frames_ / 10, 1, 10'000);
     if (done % tenth == 0 || done == frames_) {
-        std::printf("soak progress program=%s frame=%llu rss_kib=%llu\n", program_.c_str(),
-                    static_cast<unsigned long long>(done), static_cast<unsigned long long>(resident_kib()));
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "soak progress program=%s frame=%llu rss_kib=%llu heap_kib=%llu", program_.c_str(),
+                      static_cast<unsigned long long>(done), static_cast<unsigned long long>(resident_kib()),
+                      static_cast<unsigned long long>(heap_in_use_kib()));
+        std::printf("%s\n", with_fields(buf, fields ? fields() : SoakFields{}).c_str());
         std::fflush(stdout);
     }
 }
@@ -90,23 +115,21 @@ double SoakMeter::percentile(double p) const {
     return max_us_;
 }
 
-std::string SoakMeter::summary(std::uint64_t frames_run,
-                               const std::vector<std::pair<std::string, std::string>>& fields) const {
+std::string SoakMeter::summary(std::uint64_t frames_run, const SoakFields& fields) const {
     const std::uint64_t end = resident_kib();
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "soak program=%s frames=%llu seed=%llu warm_frame=%llu rss_warm_kib=%llu rss_end_kib=%llu "
                   "rss_max_after_warm_kib=%llu rss_max_kib=%llu frame_us_median=%.0f frame_us_p99=%.0f "
-                  "frame_us_max=%.0f interrupted=%d",
+                  "frame_us_max=%.0f interrupted=%d heap_warm_kib=%llu heap_end_kib=%llu",
                   program_.c_str(), static_cast<unsigned long long>(frames_run), static_cast<unsigned long long>(seed_),
                   static_cast<unsigned long long>(warm_frame_), static_cast<unsigned long long>(rss_warm_),
                   static_cast<unsigned long long>(end),
                   static_cast<unsigned long long>(std::max(rss_max_after_warm_, end)),
                   static_cast<unsigned long long>(peak_resident_kib()), percentile(0.5), percentile(0.99), max_us_,
-                  soak_stop_requested() ? 1 : 0);
-    std::string line = buf;
-    for (const auto& [name, value] : fields) line += " " + name + "=" + value;
-    return line;
+                  soak_stop_requested() ? 1 : 0, static_cast<unsigned long long>(heap_warm_),
+                  static_cast<unsigned long long>(heap_in_use_kib()));
+    return with_fields(buf, fields);
 }
 
 }  // namespace lucid::examples

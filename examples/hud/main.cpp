@@ -92,6 +92,21 @@ int run_headless(const HudOptions& options) {
         meter.emplace("hud", options.seed, frames);
         examples::stop_soak_on_signal();
     }
+    // The HUD's own figures in the soak's progress lines and summary.
+    const auto soak_fields = [&]() -> examples::SoakFields {
+        const GlyphAtlas& atlas = (*app)->glyph_atlas();
+        const GlyphCache& cache = (*app)->glyph_cache();
+        const auto n = [](auto v) { return std::to_string(v); };
+        return {{"atlas", n(atlas.width()) + "x" + n(atlas.height())},
+                {"atlas_bytes", n(atlas.pixels().size())},
+                {"atlas_max_side", n(atlas.max_side())},
+                {"glyphs", n(cache.size())},
+                {"evictions", n(cache.stats().evictions)},
+                {"image_atlas_bytes", "0"},
+                {"events", n(random->counts().events())},
+                {"input_digest", n(random->digest())},
+                {"quit_frames", n(quits)}};
+    };
     std::vector<std::string> shots;
     double frame_ms = 1000.0 / fps;
     std::uint64_t f = 0;
@@ -125,7 +140,7 @@ int run_headless(const HudOptions& options) {
             ++quits;  // a soak goes on: the pause panel's Quit, once pressed, stays pressed
         }
         frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        if (meter) meter->frame_done(f, frame_ms * 1000.0);
+        if (meter) meter->frame_done(f, frame_ms * 1000.0, soak_fields);
         if (random && examples::soak_stop_requested()) {
             ++f;  // this frame was run
             break;
@@ -138,20 +153,7 @@ int run_headless(const HudOptions& options) {
         std::printf("screenshot: %s\n", options.screenshot.c_str());
     }
     if (options.stats) print_stats(**app);
-    if (meter) {
-        const GlyphAtlas& atlas = (*app)->glyph_atlas();
-        const GlyphCache& cache = (*app)->glyph_cache();
-        const auto n = [](auto v) { return std::to_string(v); };
-        std::printf("%s\n", meter->summary(f, {{"atlas", n(atlas.width()) + "x" + n(atlas.height())},
-                                              {"atlas_bytes", n(atlas.pixels().size())},
-                                              {"atlas_max_side", n(atlas.max_side())},
-                                              {"glyphs", n(cache.size())},
-                                              {"evictions", n(cache.stats().evictions)},
-                                              {"image_atlas_bytes", "0"},
-                                              {"events", n(random->counts().events())},
-                                              {"input_digest", n(random->digest())},
-                                              {"quit_frames", n(quits)}}).c_str());
-    }
+    if (meter) std::printf("%s\n", meter->summary(f, soak_fields()).c_str());
     return 0;
 }
 

@@ -72,6 +72,25 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     }
 
     RunSummary summary;
+    // The inspector's own figures in the soak's progress lines and summary.
+    const auto soak_fields = [&]() -> examples::SoakFields {
+        const auto n = [](auto v) { return std::to_string(v); };
+        const ImageAtlas& images = (*app)->images();
+        return {{"atlas", n(gl.glyphs.width()) + "x" + n(gl.glyphs.height())},
+                {"atlas_bytes", n(gl.glyphs.pixels().size())},
+                {"atlas_max_side", n(gl.glyphs.max_side())},
+                {"glyphs", n(gl.cache.size())},
+                {"evictions", n(gl.cache.stats().evictions)},
+                {"image_atlas", n(images.width()) + "x" + n(images.height())},
+                {"image_atlas_bytes", n(images.pixels().size())},
+                {"events", n(random->counts().events())},
+                {"input_digest", n(random->digest())},
+                {"frames_drawn", n(summary.frames_drawn)},
+                {"log_lines", n(ui.log_line_count())},
+                {"opens", n(opens)},
+                {"saves", n(saves)},
+                {"quit_frames", n(quits)}};
+    };
     std::optional<RenderTarget> target;
     DrawList list;
     std::vector<std::string> shots;
@@ -111,27 +130,13 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
             if (!random) break;  // File > Quit, scripted
             ++quits;
         }
-        if (meter) meter->frame_done(f, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        if (meter) {
+            meter->frame_done(f, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count(),
+                              soak_fields);
+        }
         if (random && examples::soak_stop_requested()) break;
     }
-    if (meter) {
-        const auto n = [](auto v) { return std::to_string(v); };
-        const ImageAtlas& images = (*app)->images();
-        summary.soak = meter->summary(summary.frames, {{"atlas", n(gl.glyphs.width()) + "x" + n(gl.glyphs.height())},
-                                                        {"atlas_bytes", n(gl.glyphs.pixels().size())},
-                                                        {"atlas_max_side", n(gl.glyphs.max_side())},
-                                                        {"glyphs", n(gl.cache.size())},
-                                                        {"evictions", n(gl.cache.stats().evictions)},
-                                                        {"image_atlas", n(images.width()) + "x" + n(images.height())},
-                                                        {"image_atlas_bytes", n(images.pixels().size())},
-                                                        {"events", n(random->counts().events())},
-                                                        {"input_digest", n(random->digest())},
-                                                        {"frames_drawn", n(summary.frames_drawn)},
-                                                        {"log_lines", n(ui.log_line_count())},
-                                                        {"opens", n(opens)},
-                                                        {"saves", n(saves)},
-                                                        {"quit_frames", n(quits)}});
-    }
+    if (meter) summary.soak = meter->summary(summary.frames, soak_fields());
     if (!options.screenshot.empty()) {
         if (auto ok = write_png(options.screenshot, {target->width(), target->height(), target->read_rgba()}); !ok) {
             return ok.error();
