@@ -302,8 +302,11 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     for (const auto& [halo, flags] : {std::pair{&style.shadow, std::uint8_t{flag_halo_soft}},
                                       std::pair{&style.outline, std::uint8_t{0}}}) {
         if (!halo->enabled()) continue;
-        passes[n++] = {InstanceKind::glyph_halo, flags, halo->radius * scale_, halo->color,
-                       static_cast<double>(halo->offset_x) * scale_, static_cast<double>(halo->offset_y) * scale_};
+        // The radius in target px, capped where a content scale past 8 would take it.
+        const GlyphHalo entry{flags & flag_halo_soft ? HaloShape::soft : HaloShape::outline,
+                              std::min(halo->radius * scale_, max_glyph_halo_px)};
+        passes[n++] = {InstanceKind::glyph_halo, flags, 0.0f, halo->color,
+                       static_cast<double>(halo->offset_x) * scale_, static_cast<double>(halo->offset_y) * scale_, entry};
     }
     passes[n++] = {InstanceKind::glyph, glyph_flags(style), style.coverage_adjust, style.color, 0, 0};
     return n;
@@ -318,7 +321,7 @@ Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_s
     const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
     if (!on_float_grid(at.pixel_x)) return Ok{};  // far off any target (or infinite after scaling)
     const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
-    auto cached = cache.get_or_insert(font, glyph, target_size, style.raster, split.variant);
+    auto cached = cache.get_or_insert(font, glyph, target_size, style.raster, split.variant, pass.halo);
     if (!cached) return cached.error();
     if (cached->empty()) return Ok{};
     const double pixel_x = at.pixel_x + cached->left;

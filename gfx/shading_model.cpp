@@ -36,11 +36,6 @@ struct GlyphEntryView {
         const std::size_t at = (static_cast<std::size_t>(in->atlas_y + ty) * atlas->width() + in->atlas_x + tx) * 3;
         return {pixels[at] / 255.0f, pixels[at + 1] / 255.0f, pixels[at + 2] / 255.0f};
     }
-    static float grey(const void* self, int tx, int ty) {
-        const Vec3 c = static_cast<const GlyphEntryView*>(self)->rgb(tx, ty);
-        constexpr float third = 1.0f / 3.0f;
-        return c[0] * third + c[1] * third + c[2] * third;
-    }
 };
 
 }  // namespace
@@ -150,50 +145,9 @@ Vec4 blend(const BlendSources& s, const Vec4& dst) {
     return out;
 }
 
-float glyph_grey(Vec2 q, GreyTexel texel, const void* entry) {
-    const float ux = q[0] - 0.5f, uy = q[1] - 0.5f;
-    const int ix = static_cast<int>(std::floor(ux)), iy = static_cast<int>(std::floor(uy));
-    const float fx = ux - static_cast<float>(ix), fy = uy - static_cast<float>(iy);
-    const float a = texel(entry, ix, iy), b = texel(entry, ix + 1, iy);
-    const float c = texel(entry, ix, iy + 1), d = texel(entry, ix + 1, iy + 1);
-    return mix(mix(a, b, fx), mix(c, d, fx), fy);
-}
-
-namespace {
-constexpr std::array<Vec2, 12> halo_directions{{{1.0f, 0.0f}, {0.8660254f, 0.5f}, {0.5f, 0.8660254f}, {0.0f, 1.0f},
-                                                {-0.5f, 0.8660254f}, {-0.8660254f, 0.5f}, {-1.0f, 0.0f},
-                                                {-0.8660254f, -0.5f}, {-0.5f, -0.8660254f}, {0.0f, -1.0f},
-                                                {0.5f, -0.8660254f}, {0.8660254f, -0.5f}}};
-}  // namespace
-
-float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void* entry) {
-    if (soft) {
-        // exp(-1.125 * (i*i + j*j)) for i*i + j*j = 0, 1, 2, normalized over the 3x3 grid.
-        constexpr float weights[3] = {0.36761911f, 0.11934845f, 0.03874677f};
-        const float step = 1.5f * radius;
-        float sum = 0.0f;
-        for (int j = -1; j <= 1; ++j) {
-            for (int i = -1; i <= 1; ++i) {
-                sum += weights[i * i + j * j] *
-                       glyph_grey({q[0] + static_cast<float>(i) * step, q[1] + static_cast<float>(j) * step}, texel, entry);
-            }
-        }
-        return sum;
-    }
-    float m = glyph_grey(q, texel, entry);
-    for (const Vec2& d : halo_directions) m = std::max(m, glyph_grey({q[0] + d[0] * radius, q[1] + d[1] * radius}, texel, entry));
-    if (radius > 1.5f) {
-        for (const Vec2& d : halo_directions) {
-            m = std::max(m, glyph_grey({q[0] + d[0] * (0.5f * radius), q[1] + d[1] * (0.5f * radius)}, texel, entry));
-        }
-    }
-    return m;
-}
-
 float instance_reach(const Instance& in) {
     switch (static_cast<InstanceKind>(in.kind)) {
         case InstanceKind::shadow: return 3.0f * in.param0;
-        case InstanceKind::glyph_halo: return ((in.flags & flag_halo_soft) ? 1.5f : 1.0f) * in.param1 + 2.0f;
         default: return 0.0f;
     }
 }
@@ -268,13 +222,8 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
     const float clip = clip_coverage(p, in.clip, clips) * occlusion_factor(in.occlusion, p);
     const Vec2 lo{in.x, in.y}, hi{in.x + in.width, in.y + in.height};
     switch (static_cast<InstanceKind>(in.kind)) {
-        case InstanceKind::glyph_halo: {
-            const GlyphEntryView entry{&in, &glyphs};
-            const Vec2 q{p[0] - in.x - in.param0, p[1] - in.y};
-            const float k = std::clamp(halo_coverage(q, in.param1, (in.flags & flag_halo_soft) != 0,
-                                                     &GlyphEntryView::grey, &entry), 0.0f, 1.0f) * clip;
-            return {scaled(P, k), splat(P[3] * k)};
-        }
+        // A halo's grey entry, drawn as a grayscale glyph (ui.frag).
+        case InstanceKind::glyph_halo:
         case InstanceKind::glyph: {
             const GlyphEntryView entry{&in, &glyphs};
             auto texel = [&](int tx, int ty) { return entry.rgb(tx, ty); };
@@ -282,7 +231,8 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
             Vec3 c = shifted_coverage(texel(lx - 1, ly), texel(lx, ly), in.param0);
             c = adjust_coverage(c, in.param1, (in.flags & flag_coverage_pow) != 0);
             for (float& v : c) v *= clip;
-            return glyph_sources(P, c, in.flags);
+            const bool halo = in.kind == static_cast<std::uint8_t>(InstanceKind::glyph_halo);
+            return glyph_sources(P, c, halo ? static_cast<std::uint8_t>(in.flags | flag_grayscale) : in.flags);
         }
         case InstanceKind::image: {
             Vec4 texel{0, 0, 0, 0};

@@ -13,7 +13,6 @@ flat in uvec4 v_atlas;
 flat in vec2 v_params;
 flat in uint v_clip;
 flat in uvec2 v_kind_flags;
-flat in int v_halo_taps;  // 0 unless a halo (ui.vert)
 flat in int v_shadow_steps;  // 0 unless a shadow (ui.vert)
 flat in uint v_occlusion; // lucid::pack_occlusion's word, 0 = not tested
 
@@ -44,7 +43,6 @@ const uint KIND_GLYPH_HALO = 4u;
 const uint FLAG_GRAYSCALE = 1u;
 const uint FLAG_COVERAGE_POW = 2u;
 const uint FLAG_SINGLE_ALPHA = 4u;
-const uint FLAG_HALO_SOFT = 8u;
 const int MAX_CLIP_DEPTH = 16;
 const float RADIUS_UNITS_PER_PX = 16.0;
 
@@ -62,7 +60,7 @@ vec3 glyph_texel(ivec2 p) {
 // (Rougier 2013, "Higher Quality 2D Text Rendering", 2.3). The six
 // subpixels previous.rgb, current.rgb read as windows of three, each one
 // subpixel further left; the result lies between two neighbouring windows.
-// Selects, not branches: llvmpipe would run every branch (see halo_coverage).
+// Selects, not branches: llvmpipe would run every branch (see shadow_coverage).
 vec3 shifted_coverage(vec3 previous, vec3 current, float shift) {
     float z = shift * 3.0;
     vec3 w0 = current, w1 = vec3(previous.b, current.rg), w2 = vec3(previous.gb, current.r), w3 = previous;
@@ -77,57 +75,6 @@ vec3 adjust_coverage(vec3 c, float adjust, bool use_pow) {
     if (use_pow) return pow(c, vec3(adjust));  // exponent > 0; 1 is neutral
     if (adjust >= 0.0) return min(c * (1.0 + adjust), 1.0);
     return max(1.0 - (1.0 - c) * (1.0 - adjust), 0.0);
-}
-
-// ---- text halos (outline, soft shadow) -----------------------------------
-
-// Grey coverage of the glyph's entry at q (entry pixels, texel centres at
-// i + 0.5), bilinear between texels; zero outside the entry.
-float glyph_grey(vec2 q) {
-    vec2 u = q - 0.5;
-    ivec2 i = ivec2(floor(u));
-    vec2 f = u - vec2(i);
-    const vec3 third = vec3(1.0 / 3.0);
-    float a = dot(glyph_texel(i), third), b = dot(glyph_texel(i + ivec2(1, 0)), third);
-    float c = dot(glyph_texel(i + ivec2(0, 1)), third), d = dot(glyph_texel(i + ivec2(1, 1)), third);
-    return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
-}
-
-// Twelve directions, 30 degrees apart (gfx/shading_model.cpp has the same table).
-const vec2 HALO_DIRECTIONS[12] = vec2[](
-    vec2(1.0, 0.0), vec2(0.8660254, 0.5), vec2(0.5, 0.8660254), vec2(0.0, 1.0),
-    vec2(-0.5, 0.8660254), vec2(-0.8660254, 0.5), vec2(-1.0, 0.0), vec2(-0.8660254, -0.5),
-    vec2(-0.5, -0.8660254), vec2(0.0, -1.0), vec2(0.5, -0.8660254), vec2(0.8660254, -0.5));
-
-// Gaussian weights of a 3x3 grid 1.5 sigma apart: exp(-1.125 * (i*i + j*j)),
-// by i*i + j*j = 0, 1, 2, normalized (gfx/shading_model.cpp has the same).
-const float HALO_SOFT_WEIGHT_0 = 0.36761911, HALO_SOFT_WEIGHT_1 = 0.11934845, HALO_SOFT_WEIGHT_2 = 0.03874677;
-
-// Outline: the coverage dilated by `radius`, the largest of the centre and
-// 12 taps on the circle (and 12 on the half circle past 1.5 px, where the
-// ring's taps lie more than a pixel apart). Soft: a Gaussian of sigma
-// `radius` sampled on a 3x3 grid 1.5 sigma apart, row by row.
-//
-// The tap count comes from the vertex shader, not a constant, on purpose: a
-// software rasterizer (llvmpipe) runs every branch of this shader, masked,
-// for every fragment of every instance kind, and a loop of known length is
-// unrolled into that straight code (a frame of 100k rects took 15x as
-// long); a loop of unknown length runs one masked pass where no fragment
-// of the vector is a halo. That pass is kept short: one atlas read for
-// either mode, and the tap's offset and weight picked without integer
-// division or a table read.
-float halo_coverage(vec2 q, float radius, bool soft, int taps) {
-    float sum = 0.0, m = 0.0;
-    for (int t = 0; t < taps; ++t) {
-        int row = t >= 6 ? 1 : (t >= 3 ? 0 : -1), col = t - 3 * row - 4;  // soft: t = 3 (row + 1) + col + 1
-        int ring = t > 12 ? t - 13 : max(t - 1, 0);                         // outline: t = 0 the centre
-        vec2 outline = t == 0 ? vec2(0.0) : HALO_DIRECTIONS[ring] * (t <= 12 ? radius : 0.5 * radius);
-        float g = glyph_grey(q + (soft ? vec2(float(col), float(row)) * (1.5 * radius) : outline));
-        int n = row * row + col * col;
-        sum += (n == 0 ? HALO_SOFT_WEIGHT_0 : (n == 1 ? HALO_SOFT_WEIGHT_1 : HALO_SOFT_WEIGHT_2)) * g;
-        m = max(m, g);
-    }
-    return soft ? sum : m;
 }
 
 // ---- rounded rectangles ---------------------------------------------------
@@ -193,8 +140,12 @@ float erf_approx(float x) {
 
 // The rounded box convolved with a Gaussian of `sigma`: exact (erf) across x
 // for each row of the box, integrated over y with a midpoint rule of
-// `steps` rows: 8, from the vertex shader for the reason halo_coverage gives
-// (as a constant, its unrolled rows cost every fragment of every kind).
+// `steps` rows: 8, from the vertex shader, not a constant, on purpose: a
+// software rasterizer (llvmpipe) runs every branch of this shader, masked,
+// for every fragment of every instance kind, and a loop of known length is
+// unrolled into that straight code (a frame of 100k rects took 15x as
+// long); a loop of unknown length runs one masked pass where no fragment of
+// the vector is a shadow.
 float shadow_coverage(vec2 p, vec2 lo, vec2 hi, vec4 radii, float sigma, int steps) {
     if (sigma < 0.01) return box_coverage(p, lo, hi, radii);
     vec2 half_size = (hi - lo) * 0.5;
@@ -225,12 +176,15 @@ void main() {
     // Clip and occlusion scale every kind's coverage alike.
     float clip = clip_coverage(v_pixel) * occlusion_factor();
     vec2 lo = v_rect.xy, hi = v_rect.xy + v_rect.zw;
-    if (kind == KIND_GLYPH) {
+    // A halo is a grey entry of its own (lucid/text/glyph_halo.hpp), drawn
+    // as a grayscale glyph: its shifted mean is the halo interpolated across
+    // the shift, and its adjustment is 0.
+    if (kind == KIND_GLYPH || kind == KIND_GLYPH_HALO) {
         ivec2 p = ivec2(floor(v_pixel - v_rect.xy));
         vec3 c = shifted_coverage(glyph_texel(p - ivec2(1, 0)), glyph_texel(p), v_params.x);
         c = clamp(adjust_coverage(c, v_params.y, (flags & FLAG_COVERAGE_POW) != 0u), 0.0, 1.0) * clip;
         float mean = (c.r + c.g + c.b) / 3.0;
-        if ((flags & FLAG_GRAYSCALE) != 0u) {
+        if ((flags & FLAG_GRAYSCALE) != 0u || kind == KIND_GLYPH_HALO) {
             o_color = P * mean;
             o_weight = vec4(P.a * mean);
         } else if ((flags & FLAG_SINGLE_ALPHA) != 0u) {
@@ -240,12 +194,6 @@ void main() {
             o_color = vec4(P.rgb * c, P.a * mean);
             o_weight = vec4(P.a * c, P.a * mean);
         }
-    } else if (kind == KIND_GLYPH_HALO) {
-        // The glyph is drawn `shift` px right of its entry's pixel grid.
-        vec2 q = v_pixel - v_rect.xy - vec2(v_params.x, 0.0);
-        float k = clamp(halo_coverage(q, v_params.y, (flags & FLAG_HALO_SOFT) != 0u, v_halo_taps), 0.0, 1.0) * clip;
-        o_color = P * k;
-        o_weight = vec4(P.a * k);
     } else if (kind == KIND_IMAGE) {
         // Bilinear inside the entry only: the sample point stays half a texel in.
         vec2 size = vec2(textureSize(u_image_atlas, 0));

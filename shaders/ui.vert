@@ -33,21 +33,14 @@ flat out uint v_clip;
 flat out uvec2 v_kind_flags;
 flat out uint v_occlusion;
 flat out int v_shadow_steps;       // ui.frag's shadow rows, 0 for other kinds
-flat out int v_halo_taps;           // ui.frag's halo loop count, 0 for other kinds
 
 const uint KIND_GLYPH = 1u;
 const uint KIND_SHADOW = 3u;
 const uint KIND_GLYPH_HALO = 4u;
-const uint FLAG_HALO_SOFT = 8u;
 
-// How far an instance's pixels reach past its rect.
-float reach(uint kind, uint flags, vec2 params) {
-    if (kind == KIND_SHADOW) return 3.0 * params.x;
-    // The halo's taps reach its radius (soft: 2 sigma), plus the shift and
-    // the bilinear footprint.
-    if (kind == KIND_GLYPH_HALO) return ((flags & FLAG_HALO_SOFT) != 0u ? 1.5 : 1.0) * params.y + 2.0;
-    return 0.0;
-}
+// How far an instance's pixels reach past its rect (halos: their entry
+// holds their reach, as a glyph's holds its bitmap).
+float reach(uint kind, vec2 params) { return kind == KIND_SHADOW ? 3.0 * params.x : 0.0; }
 
 vec3 srgb_to_linear(vec3 c) {
     // IEC 61966-2-1, matching GL's own sRGB decode.
@@ -69,11 +62,11 @@ vec4 premultiply(vec4 straight) {
 
 void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
-    // Quads cover whole pixels: glyphs are pixel-aligned already, other
+    // Quads cover whole pixels: glyphs and halos are pixel-aligned already, other
     // kinds grow to the pixels they touch (shadows by their blur reach).
     vec2 lo = a_rect.xy, hi = a_rect.xy + a_rect.zw;
-    if (a_kind_flags.x != KIND_GLYPH) {
-        float r = reach(a_kind_flags.x, a_kind_flags.y, a_params);
+    if (a_kind_flags.x != KIND_GLYPH && a_kind_flags.x != KIND_GLYPH_HALO) {
+        float r = reach(a_kind_flags.x, a_params);
         lo = floor(lo - r);
         hi = ceil(hi + r);
     }
@@ -95,8 +88,4 @@ void main() {
     v_kind_flags = a_kind_flags;
     v_occlusion = a_occlusion;
     v_shadow_steps = a_kind_flags.x == KIND_SHADOW ? 8 : 0;
-    // Soft: a 3x3 grid; outline: the centre and a ring of 12, and a second
-    // ring past 1.5 px (ui.frag's halo_coverage).
-    bool soft = (a_kind_flags.y & FLAG_HALO_SOFT) != 0u;
-    v_halo_taps = a_kind_flags.x != KIND_GLYPH_HALO ? 0 : soft ? 9 : a_params.y > 1.5 ? 25 : 13;
 }

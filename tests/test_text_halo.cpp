@@ -1,7 +1,8 @@
 // Text outlines and soft shadows (TextStyle::outline, TextStyle::shadow):
 // HUD text that stays legible over a bright sky and a dark sea. They are
-// drawn in the same draw call as the text, before it, from the same atlas
-// entries; GL's pixels equal the CPU model's within one level.
+// drawn in the same draw call as the text, before it, from halo entries of
+// the same atlas (lucid/text/glyph_halo.hpp); GL's pixels equal the CPU
+// model's within one level.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,17 +73,21 @@ TEST_F(TextHalos, OutlineAndShadowAreDrawnBeforeTheGlyphsTheyRing) {
         const Instance& glyph = instances[2 + 2 * glyphs + i];
         EXPECT_EQ(shadow.flags, flag_halo_soft);
         EXPECT_EQ(outline.flags, 0);
-        EXPECT_FLOAT_EQ(outline.param1, 1.5f);
-        EXPECT_FLOAT_EQ(shadow.param1, 2.0f);
-        // The outline rings the glyph exactly: same entry, place and shift.
-        EXPECT_EQ(outline.x, glyph.x);
-        EXPECT_EQ(outline.y, glyph.y);
+        EXPECT_EQ(outline.param1, 0.0f);  // the entry holds the halo; no coverage adjustment
+        EXPECT_EQ(shadow.param1, 0.0f);
+        // The outline rings the glyph exactly: its entry is the glyph's box
+        // grown by the margin (one more column right), at the same shift.
+        const int m = glyph_halo_margin({HaloShape::outline, 1.5f});
+        EXPECT_EQ(outline.x, glyph.x - m);
+        EXPECT_EQ(outline.y, glyph.y - m);
+        EXPECT_EQ(outline.width, glyph.width + 2 * m + 1);
+        EXPECT_EQ(outline.height, glyph.height + 2 * m);
         EXPECT_EQ(outline.param0, glyph.param0);
-        EXPECT_EQ(outline.atlas_x, glyph.atlas_x);
-        EXPECT_EQ(outline.atlas_y, glyph.atlas_y);
+        EXPECT_FALSE(outline.atlas_x == glyph.atlas_x && outline.atlas_y == glyph.atlas_y);
         // The shadow is the same glyph one pixel right and two down.
-        EXPECT_EQ(shadow.y, glyph.y + 2);
-        EXPECT_DOUBLE_EQ(shadow.x + shadow.param0, glyph.x + glyph.param0 + 1.0);
+        const int ms = glyph_halo_margin({HaloShape::soft, 2.0f});
+        EXPECT_EQ(shadow.y + ms, glyph.y + 2);
+        EXPECT_DOUBLE_EQ(shadow.x + ms + shadow.param0, glyph.x + glyph.param0 + 1.0);
     }
 }
 

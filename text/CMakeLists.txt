@@ -18,6 +18,7 @@ lucid_library(lucid_text text
   atlas_allocator.cpp
   glyph_atlas.cpp
   glyph_cache.cpp
+  glyph_halo.cpp
   glyph_placement.cpp
   line_layout.cpp
   font_fallback.cpp

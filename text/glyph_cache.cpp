@@ -25,7 +25,7 @@ std::size_t GlyphCache::KeyHash::operator()(const Key& k) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
     for (std::uint64_t v : {std::uint64_t{k.font_id}, std::uint64_t{k.size_steps},
                             std::uint64_t{k.glyph}, std::uint64_t{k.mode_and_flatness},
-                            std::uint64_t{k.offset_units}}) {
+                            std::uint64_t{k.offset_units}, std::uint64_t{k.halo}}) {
         h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
     }
     return static_cast<std::size_t>(h);
@@ -48,7 +48,8 @@ void GlyphCache::unlink(Entry& e) {
 }
 
 Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, double size_px,
-                                              const RasterSettings& settings, ShiftVariant variant) {
+                                              const RasterSettings& settings, ShiftVariant variant,
+                                              const GlyphHalo& halo) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
     if (variant.count < 1 || variant.count > max_shift_variants || variant.index < 0 ||
         variant.index >= variant.count ||
@@ -58,6 +59,16 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
                               " does not exist (1 to " + std::to_string(max_shift_variants) +
                               " variants, numbered from 0)");
     }
+    const bool has_halo = halo.shape != HaloShape::none;
+    if (has_halo && (!(halo.radius > 0.0f && halo.radius <= max_glyph_halo_px) ||
+                     (halo.shape != HaloShape::outline && halo.shape != HaloShape::soft))) {
+        return make_error(ErrorCode::invalid_argument, "glyph halo radius " + std::to_string(halo.radius) +
+                                                           " px is outside (0, " + std::to_string(max_glyph_halo_px) +
+                                                           "] (or its shape is unknown)");
+    }
+    const auto halo_steps = has_halo ? std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(
+                                                                      halo.radius * glyph_halo_steps_per_px)))
+                                     : 0u;
     const auto size_steps = static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px));
     const auto flatness = static_cast<std::uint32_t>(std::lround(
         std::fmin(std::fmax(settings.curve_flatness_px, 0.0), 10.0) * 1024.0));
@@ -65,7 +76,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
                                (variant.spacing == ShiftSpacing::subpixel ? 3 : 1);
     const auto offset_units = static_cast<std::uint32_t>(variant.index * units_per_step);
     const Key key{font.id(), size_steps, glyph, static_cast<std::uint32_t>(settings.mode) | (flatness << 8),
-                  offset_units};
+                  offset_units, (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
     if (auto it = entries_.find(key); it != entries_.end()) {
         ++stats_.hits;
         Entry& e = it->second;
@@ -95,6 +106,10 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     // the budget is gone. The first miss of a frame is never deferred.
     const bool budgeted = frame_ > 0 && raster_budget_ != no_raster_budget;
     if (budgeted && frame_work_ >= raster_budget_) return defer();
+    if (has_halo) {
+        const GlyphHalo quantized{halo.shape, static_cast<float>(halo_steps) / glyph_halo_steps_per_px};
+        return insert_halo(key, font, glyph, size_px, settings, variant, quantized);
+    }
     const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
     auto plan = plan_glyph_raster(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
     if (!plan) return plan.error();
@@ -127,10 +142,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
             if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
                 if (auto ok = insert_replacement(font, glyph, quantized_size, placed.error(), entry); !ok) return ok.error();
             } else if (!placed) {
-                if (placed.error().code == ErrorCode::atlas_full) {
-                    if (failed_.empty()) failed_epoch_ = epoch();
-                    if (failed_epoch_ == epoch()) failed_.emplace(key, placed.error());
-                }
+                if (placed.error().code == ErrorCode::atlas_full) remember_failure(key, placed.error());
                 return placed.error();
             } else {
                 entry.glyph.rect = placed->rect;
@@ -138,9 +150,78 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
             }
         }
     }
-    Entry& stored = entries_.emplace(key, entry).first->second;
+    return store(entry).glyph;
+}
+
+GlyphCache::Entry& GlyphCache::store(Entry entry) {
+    Entry& stored = entries_.emplace(entry.key, entry).first->second;
     if (!stored.glyph.empty()) link_newest(stored);
-    return stored.glyph;
+    return stored;
+}
+
+void GlyphCache::remember_failure(const Key& key, const Error& error) {
+    if (failed_.empty()) failed_epoch_ = epoch();
+    if (failed_epoch_ == epoch()) failed_.emplace(key, error);
+}
+
+Result<CachedGlyph> GlyphCache::insert_halo(const Key& key, const Font& font, GlyphId glyph, double size_px,
+                                            const RasterSettings& settings, ShiftVariant variant,
+                                            const GlyphHalo& halo) {
+    auto base = get_or_insert(font, glyph, size_px, settings, variant);
+    if (!base) return base.error();
+    if (base->deferred) return *base;  // counted as deferred by the glyph's own lookup
+    Entry entry;
+    entry.key = key;
+    entry.last_frame = frame_;
+    if (!base->empty()) {
+        const std::uint64_t work = glyph_halo_work(base->rect.width, base->rect.height, halo);
+        const bool budgeted = frame_ > 0 && raster_budget_ != no_raster_budget;
+        const char* name = halo.shape == HaloShape::soft ? "shadow" : "outline";
+        const auto skip = [&](const std::string& why) {
+            font.warn_once(FontWarning::glyph_replaced,
+                           "'" + font.name() + "': glyph " + std::to_string(glyph) + " at " + size_text(size_px) +
+                               " px: its " + name + " " + why + "; it is drawn without it (the font's other such "
+                               "glyphs are replaced without another warning)");
+        };
+        if (raster_budget_ != no_raster_budget && work > raster_budget_) {
+            skip("would cost " + std::to_string(work) + ", more than a frame's raster budget of " +
+                 std::to_string(raster_budget_));
+        } else if (budgeted && frame_work_ > 0 && work > raster_budget_ - std::min(frame_work_, raster_budget_)) {
+            return defer();  // the glyph's own entry stays; next frame the halo is the first miss
+        } else {
+            frame_work_ += work;
+            stats_.raster_work += work;
+            ++stats_.halos;
+            GlyphBitmap source;
+            source.width = base->rect.width;
+            source.height = base->rect.height;
+            source.left = base->left;
+            source.top = base->top;
+            source.rgb.resize(static_cast<std::size_t>(source.width) * source.height * 3);
+            const auto pixels = atlas_.pixels();
+            const std::size_t row = static_cast<std::size_t>(source.width) * 3;
+            for (int y = 0; y < source.height; ++y) {
+                const std::size_t at = (static_cast<std::size_t>(base->rect.y + y) * atlas_.width() + base->rect.x) * 3;
+                std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(at), row,
+                            source.rgb.begin() + static_cast<std::ptrdiff_t>(row * y));
+            }
+            const GlyphBitmap made = make_glyph_halo(source, halo);
+            auto placed = insert_evicting(made);
+            if (!placed && placed.error().code == ErrorCode::glyph_too_large) {
+                skip("does not fit an atlas page (" + placed.error().message + ")");
+            } else if (!placed) {
+                if (placed.error().code == ErrorCode::atlas_full) remember_failure(key, placed.error());
+                return placed.error();
+            } else {
+                entry.glyph.rect = placed->rect;
+                entry.glyph.left = made.left;
+                entry.glyph.top = made.top;
+                entry.atlas_id = placed->id;
+            }
+        }
+    }
+    ++stats_.misses;
+    return store(entry).glyph;
 }
 
 CachedGlyph GlyphCache::defer() {

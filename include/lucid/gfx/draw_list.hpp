@@ -113,9 +113,10 @@ class LUCID_API DrawList {
     struct GlyphPass {
         InstanceKind kind = InstanceKind::glyph;
         std::uint8_t flags = 0;
-        float param1 = 0;          // coverage adjustment, or the halo's radius in target px
+        float param1 = 0;          // coverage adjustment (halos: 0, their entry holds their shape)
         Rgba8 color{};
         double dx = 0, dy = 0;     // target px
+        GlyphHalo halo{};          // the halo's entry to draw (radius in target px), or none
     };
     using GlyphPasses = std::array<GlyphPass, 3>;
 

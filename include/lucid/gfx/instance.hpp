@@ -16,8 +16,8 @@ enum class InstanceKind : std::uint8_t {
     glyph = 1,   // RGB atlas entry, subpixel shift, per-subpixel blending
     image = 2,   // RGBA8 image-atlas entry, tinted, premultiplied in the shader
     shadow = 3,  // analytic Gaussian shadow of a rounded rectangle
-    glyph_halo = 4,  // a glyph entry's grey coverage dilated (outline) or blurred (soft
-                     // shadow), premultiplied "over"; drawn before the glyphs it rings
+    glyph_halo = 4,  // a glyph's halo entry (lucid/text/glyph_halo.hpp: its grey coverage
+                     // dilated or blurred), drawn as a grayscale glyph before the glyphs it rings
 };
 
 // Bits of Instance::flags.
@@ -26,8 +26,8 @@ enum InstanceFlag : std::uint8_t {
     flag_coverage_pow = 1u << 1,    // glyph: coverage_adjust is a pow exponent, else a linear slope
     flag_single_alpha = 1u << 2,    // glyph: per-subpixel colour but one blend weight per
                                     // pixel, as before dual-source blending (comparisons only)
-    flag_halo_soft = 1u << 3,       // glyph_halo: a Gaussian blur of sigma param1, else an
-                                    // outline of radius param1
+    flag_halo_soft = 1u << 3,       // glyph_halo: the entry is a soft shadow, else an outline
+                                    // (which pass of a text it is; the entry holds the shape)
 };
 
 // Corner radii of rects and shadows, stored in the atlas fields, are in
@@ -42,7 +42,7 @@ struct Instance {                        // 48 bytes
     std::uint32_t color;                 //  4  straight-alpha sRGB RGBA8, R in the low byte
     std::uint32_t color2;                //  4  rect: border colour (straight RGBA8)
     float param0;                        //  4  glyph, halo: shift [0,1) px; rect: border width; shadow: blur sigma
-    float param1;                        //  4  glyph: coverage adjustment; halo: radius or sigma, px
+    float param1;                        //  4  glyph: coverage adjustment; halo: 0
     std::uint16_t clip;                  //  2  index into the clip table; 0 = unclipped
     std::uint8_t kind;                   //  1  InstanceKind
     std::uint8_t flags;                  //  1  InstanceFlag bits

@@ -38,11 +38,6 @@ LUCID_API float shadow_coverage(Vec2 p, Vec2 lo, Vec2 hi, Vec4 radii, float sigm
 LUCID_API float erf_approx(float x);
 LUCID_API float clip_coverage(Vec2 p, std::uint16_t clip, std::span<const ClipRect> clips);
 
-// ui.frag, text halos: a glyph entry's grey coverage at q (entry pixels),
-// bilinear; then dilated by `radius` (outline) or blurred (soft, sigma).
-using GreyTexel = float (*)(const void* entry, int x, int y);
-LUCID_API float glyph_grey(Vec2 q, GreyTexel texel, const void* entry);
-LUCID_API float halo_coverage(Vec2 q, float radius, bool soft, GreyTexel texel, const void* entry);
 // ui.vert: how far an instance's quad reaches past its rect, px.
 LUCID_API float instance_reach(const Instance& instance);
 

@@ -1,5 +1,5 @@
-// The glyph cache: (font, size, glyph, raster settings, shift variant) -> atlas entry and
-// placement box. A hit is one hash lookup and allocates nothing. When the
+// The glyph cache: (font, size, glyph, raster settings, shift variant, halo) -> atlas
+// entry and placement box. A hit is one hash lookup and allocates nothing. When the
 // atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
 // but never one used in the current frame (see begin_frame()). The raster
 // work of new glyphs is budgeted per frame, so that no font, however hostile,
@@ -12,6 +12,7 @@
 #include <unordered_map>
 
 #include <lucid/text/glyph_atlas.hpp>
+#include <lucid/text/glyph_halo.hpp>
 #include <lucid/text/glyph_raster.hpp>
 
 namespace lucid {
@@ -39,7 +40,8 @@ struct GlyphCacheStats {
     std::uint64_t rasterizations = 0;     // glyphs rasterized (misses not answered by a remembered failure)
     std::uint64_t remembered_failures = 0;  // misses answered atlas_full again without rasterizing
     std::uint64_t deferred = 0;           // lookups left to a later frame by the raster budget (not misses)
-    std::uint64_t raster_work = 0;        // raster work of the glyphs rasterized (lucid/text/glyph_raster.hpp)
+    std::uint64_t raster_work = 0;        // raster work of the glyphs rasterized and halos made (lucid/text/glyph_raster.hpp)
+    std::uint64_t halos = 0;              // halo entries made (lucid/text/glyph_halo.hpp)
 };
 
 // Raster work (lucid/text/glyph_raster.hpp) the new glyphs of one frame may
@@ -97,8 +99,18 @@ public:
     // stats().deferred; looked up again in a later frame it is drawn (the
     // UI repaints for it: lucid/ui/ui.hpp). The first miss of a frame always
     // fits, so every frame makes progress.
+    //
+    // With a halo (shape other than none), the entry is that glyph's halo
+    // (make_glyph_halo of its bitmap, at the radius quantized to
+    // 1/glyph_halo_steps_per_px px), and the glyph's own entry is looked up
+    // or made first; its cost counts against the raster budget as
+    // glyph_halo_work. A halo whose work alone exceeds the budget, or that
+    // no atlas page can hold, is empty (the glyph is drawn without it) and
+    // the font warns once (FontWarning::glyph_replaced). Errors as above,
+    // and invalid_argument for a radius outside (0, max_glyph_halo_px].
     Result<CachedGlyph> get_or_insert(const Font& font, GlyphId glyph, double size_px,
-                                      const RasterSettings& settings = {}, ShiftVariant variant = {});
+                                      const RasterSettings& settings = {}, ShiftVariant variant = {},
+                                      const GlyphHalo& halo = {});
 
     // Raster work per frame (default_raster_budget); no_raster_budget turns
     // both the deferral and the per-glyph limit off. Cached glyphs stay.
@@ -121,6 +133,7 @@ private:
         GlyphId glyph;
         std::uint32_t mode_and_flatness;  // RasterMode in the low byte, flatness in 1/1024 px above
         std::uint32_t offset_units;       // the variant's raster offset in 1/shift_offset_units_per_px px
+        std::uint32_t halo;               // HaloShape above bit 16, radius in 1/glyph_halo_steps_per_px px below
         bool operator==(const Key&) const = default;
     };
     struct KeyHash {
@@ -137,6 +150,12 @@ private:
     };
 
     CachedGlyph defer();  // a miss left to a later frame
+    // The halo entry of `key` (a miss): made from the glyph's own entry.
+    Result<CachedGlyph> insert_halo(const Key& key, const Font& font, GlyphId glyph, double size_px,
+                                    const RasterSettings& settings, ShiftVariant variant, const GlyphHalo& halo);
+    // Remembers an atlas_full failure of `key` until the atlas can have changed.
+    void remember_failure(const Key& key, const Error& error);
+    Entry& store(Entry entry);  // a new entry, linked as the newest when it has texels
     Result<AtlasAllocation> insert_evicting(const GlyphBitmap& bitmap);
     // What could have made room since the remembered failures (see get_or_insert).
     struct AtlasEpoch {
