@@ -33,4 +33,8 @@ if(LUCID_FUZZ)
   # filter was 23% of fuzz_font's time (perf, after the target's own cuts).
   # Edge coverage, ASan and UBSan stay on.
   set_source_files_properties(lcd_filter.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
+  # So is a halo's sampling (glyph_halo.cpp): 55 % of fuzz_font's time went
+  # to its bounds checks and their comparison tracing (perf) once the
+  # target drew a halo per input.
+  set_source_files_properties(glyph_halo.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize-coverage=trace-cmp)
 endif()
