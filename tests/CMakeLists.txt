@@ -215,12 +215,14 @@ add_subdirectory(fuzz)
 
 lucid_apply_build_flags()
 
-# LeakSanitizer's tracer crashes at this binary's exit when ctest runs it
-# ("Tracer caught signal 11", after both its tests passed; run alone it
-# passes), so its leak check is off; AddressSanitizer and UBSan stay on.
-if(LUCID_SANITIZE)
-  set_tests_properties(test_widget_panel PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-endif()
+# LeakSanitizer's tracer crashed at exit now and then, after every test of
+# a binary had passed ("Tracer caught signal 11"; test_widget_panel, then
+# test_widget_separator): the sanitizer runtimes of GCC 12 and LLVM 14 take
+# a dynamic TLS block (Mesa's) for a pre-2.25 glibc header when its offset
+# happens to match, and read past it. tools/dev.sh runs the sanitized
+# suite and the fuzz targets with ASAN_OPTIONS=intercept_tls_get_addr=0,
+# which stops it with the leak check on everywhere; run ctest in
+# build-asan with that option too.
 
 # Lucid used from other projects: install, find_package, add_subdirectory,
 # pkg-config and a shared build (tests/consumer/check_consumers.sh). Not

@@ -67,7 +67,7 @@ fuzz_one() {  # fuzz_one TARGET SECONDS
   # The font target ignores inputs above 64 KB (tests/fuzz/fuzz_font.cpp).
   [ "$t" = fuzz_font ] && options+=(-max_len=65536)
   local rc=0
-  ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1} \
+  ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:intercept_tls_get_addr=0} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     nice -n 10 "build-fuzz/tests/fuzz/$t" "${options[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
   local runs rate cov files result=ok
@@ -100,7 +100,7 @@ case "${1:-}" in
   sanitize)
     install_deps
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DLUCID_SANITIZE=ON -DLUCID_BUILD_BENCHMARKS=OFF
-    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1} \
+    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0} \
     UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
       run_tests build-asan ;;
   fuzz)
