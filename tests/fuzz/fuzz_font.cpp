@@ -198,32 +198,43 @@ void check_font(const Font& font, std::span<const std::uint8_t> bytes, fuzz::Byt
     auto again = cache.get_or_insert(font, glyphs[0], size_px, settings);
     LUCID_REQUIRE(again.ok() && cache.stats().hits >= 1);
 
-    // One halo (an outline or a soft shadow) of the chosen glyph: the
-    // glyph's own entry grown by the margin, its texels make_glyph_halo's.
-    cache.begin_frame();
-    const GlyphHalo halo{glyph_pick & 1 ? HaloShape::soft : HaloShape::outline, glyph_pick & 2 ? 2.0f : 1.25f};
-    auto base = cache.get_or_insert(font, glyphs[2], size_px, settings);
-    auto ringed = cache.get_or_insert(font, glyphs[2], size_px, settings, {}, halo);
-    LUCID_REQUIRE(base.ok() && ringed.ok());
-    if (!ringed->empty() && !ringed->deferred) {
-        LUCID_REQUIRE(!base->empty());
-        const int margin = glyph_halo_margin(halo);
-        const AtlasRect r = ringed->rect;
-        LUCID_REQUIRE(r.x + r.width <= atlas.width() && r.y + r.height <= atlas.height());
-        LUCID_REQUIRE(r.width == base->rect.width + 2 * margin + 1 && r.height == base->rect.height + 2 * margin);
-        LUCID_REQUIRE(ringed->left == base->left - margin && ringed->top == base->top - margin);
-        GlyphBitmap source{base->rect.width, base->rect.height, base->left, base->top, {}};
-        const auto pixels = atlas.pixels();
-        for (int y = 0; y < source.height; ++y) {
-            const std::size_t row = (static_cast<std::size_t>(base->rect.y + y) * atlas.width() + base->rect.x) * 3;
-            source.rgb.insert(source.rgb.end(), pixels.begin() + static_cast<std::ptrdiff_t>(row),
-                              pixels.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(source.width) * 3));
-        }
-        const GlyphBitmap expected = make_glyph_halo(source, halo);
-        for (int y = 0; y < r.height; ++y) {
-            const std::size_t row = (static_cast<std::size_t>(r.y + y) * atlas.width() + r.x) * 3;
-            LUCID_REQUIRE(std::memcmp(pixels.data() + row, expected.rgb.data() + static_cast<std::size_t>(y) * r.width * 3,
-                                      static_cast<std::size_t>(r.width) * 3) == 0);
+    // For half the inputs, one halo (an outline or a soft shadow) of the
+    // chosen glyph: the glyph's own entry grown by the margin, its last
+    // column empty, and for a quarter its texels make_glyph_halo's (making
+    // it again was half of the halo's cost, and halos a quarter of the
+    // target's time when every input made one and checked it).
+    if (glyph_pick & 4) {
+        cache.begin_frame();
+        const GlyphHalo halo{glyph_pick & 1 ? HaloShape::soft : HaloShape::outline, glyph_pick & 2 ? 2.0f : 1.25f};
+        auto base = cache.get_or_insert(font, glyphs[2], size_px, settings);
+        auto ringed = cache.get_or_insert(font, glyphs[2], size_px, settings, {}, halo);
+        LUCID_REQUIRE(base.ok() && ringed.ok());
+        if (!ringed->empty() && !ringed->deferred) {
+            LUCID_REQUIRE(!base->empty());
+            const int margin = glyph_halo_margin(halo);
+            const AtlasRect r = ringed->rect;
+            LUCID_REQUIRE(r.x + r.width <= atlas.width() && r.y + r.height <= atlas.height());
+            LUCID_REQUIRE(r.width == base->rect.width + 2 * margin + 1 && r.height == base->rect.height + 2 * margin);
+            LUCID_REQUIRE(ringed->left == base->left - margin && ringed->top == base->top - margin);
+            const auto pixels = atlas.pixels();
+            for (int y = 0; y < r.height; ++y) {
+                const std::size_t last = (static_cast<std::size_t>(r.y + y) * atlas.width() + r.x + r.width - 1) * 3;
+                LUCID_REQUIRE(pixels[last] == 0 && pixels[last + 1] == 0 && pixels[last + 2] == 0);
+            }
+            if (glyph_pick & 8) {
+                GlyphBitmap source{base->rect.width, base->rect.height, base->left, base->top, {}};
+                for (int y = 0; y < source.height; ++y) {
+                    const std::size_t row = (static_cast<std::size_t>(base->rect.y + y) * atlas.width() + base->rect.x) * 3;
+                    source.rgb.insert(source.rgb.end(), pixels.begin() + static_cast<std::ptrdiff_t>(row),
+                                      pixels.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(source.width) * 3));
+                }
+                const GlyphBitmap expected = make_glyph_halo(source, halo);
+                for (int y = 0; y < r.height; ++y) {
+                    const std::size_t row = (static_cast<std::size_t>(r.y + y) * atlas.width() + r.x) * 3;
+                    LUCID_REQUIRE(std::memcmp(pixels.data() + row, expected.rgb.data() + static_cast<std::size_t>(y) * r.width * 3,
+                                              static_cast<std::size_t>(r.width) * 3) == 0);
+                }
+            }
         }
     }
 
