@@ -155,4 +155,14 @@ double GlyphAtlas::occupancy() const {
     return static_cast<double>(allocator_.allocated_texels()) / (static_cast<double>(width_) * height_);
 }
 
+std::vector<std::uint8_t> GlyphAtlas::copy_rect(AtlasRect rect) const {
+    const std::size_t row = static_cast<std::size_t>(rect.width) * 3;
+    std::vector<std::uint8_t> rgb(row * static_cast<std::size_t>(rect.height));
+    for (int y = 0; y < rect.height; ++y) {
+        const std::size_t at = (static_cast<std::size_t>(rect.y + y) * width_ + rect.x) * 3;
+        std::memcpy(rgb.data() + row * y, pixels_.data() + at, row);
+    }
+    return rgb;
+}
+
 }  // namespace lucid

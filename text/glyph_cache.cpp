@@ -192,19 +192,8 @@ Result<CachedGlyph> GlyphCache::insert_halo(const Key& key, const Font& font, Gl
             frame_work_ += work;
             stats_.raster_work += work;
             ++stats_.halos;
-            GlyphBitmap source;
-            source.width = base->rect.width;
-            source.height = base->rect.height;
-            source.left = base->left;
-            source.top = base->top;
-            source.rgb.resize(static_cast<std::size_t>(source.width) * source.height * 3);
-            const auto pixels = atlas_.pixels();
-            const std::size_t row = static_cast<std::size_t>(source.width) * 3;
-            for (int y = 0; y < source.height; ++y) {
-                const std::size_t at = (static_cast<std::size_t>(base->rect.y + y) * atlas_.width() + base->rect.x) * 3;
-                std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(at), row,
-                            source.rgb.begin() + static_cast<std::ptrdiff_t>(row * y));
-            }
+            const GlyphBitmap source{base->rect.width, base->rect.height, base->left, base->top,
+                                     atlas_.copy_rect(base->rect)};
             const GlyphBitmap made = make_glyph_halo(source, halo);
             auto placed = insert_evicting(made);
             if (!placed && placed.error().code == ErrorCode::glyph_too_large) {

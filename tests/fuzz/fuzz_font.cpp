@@ -222,12 +222,8 @@ void check_font(const Font& font, std::span<const std::uint8_t> bytes, fuzz::Byt
                 LUCID_REQUIRE(pixels[last] == 0 && pixels[last + 1] == 0 && pixels[last + 2] == 0);
             }
             if (glyph_pick & 8) {
-                GlyphBitmap source{base->rect.width, base->rect.height, base->left, base->top, {}};
-                for (int y = 0; y < source.height; ++y) {
-                    const std::size_t row = (static_cast<std::size_t>(base->rect.y + y) * atlas.width() + base->rect.x) * 3;
-                    source.rgb.insert(source.rgb.end(), pixels.begin() + static_cast<std::ptrdiff_t>(row),
-                                      pixels.begin() + static_cast<std::ptrdiff_t>(row + static_cast<std::size_t>(source.width) * 3));
-                }
+                const GlyphBitmap source{base->rect.width, base->rect.height, base->left, base->top,
+                                         atlas.copy_rect(base->rect)};
                 const GlyphBitmap expected = make_glyph_halo(source, halo);
                 for (int y = 0; y < r.height; ++y) {
                     const std::size_t row = (static_cast<std::size_t>(r.y + y) * atlas.width() + r.x) * 3;

@@ -36,6 +36,8 @@ public:
     int height() const { return height_; }
     int max_side() const { return max_side_; }
     std::span<const std::uint8_t> pixels() const { return pixels_; }  // RGB, row-major
+    // A copy of the texels of `rect` (inside the image), rows packed.
+    std::vector<std::uint8_t> copy_rect(AtlasRect rect) const;
 
     // What changed since the last call (nullopt: nothing). `rects` cover
     // every changed texel, at most max_dirty_rects of them (they may
