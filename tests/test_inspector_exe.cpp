@@ -582,4 +582,11 @@ TEST_F(InspectorExe, MalformedScriptsOptionsAndFilesAreRefused) {
     EXPECT_NE(r.output.find("one file at a time"), std::string::npos) << r.output;
     r = run({"--bogus"}, dir_);
     EXPECT_NE(r.output.find("unknown option '--bogus'"), std::string::npos) << r.output;
+    for (const char* side : {"255", "16385", "4k", ""}) {
+        r = run({"--headless", "--glyph-atlas-max", side}, dir_);
+        EXPECT_EQ(r.exit_code, 1) << side;
+        EXPECT_NE(r.output.find("--glyph-atlas-max needs a side in texels from 256 to 16384, not '" + std::string(side) + "'"),
+                  std::string::npos)
+            << r.output;
+    }
 }

@@ -6,6 +6,7 @@
 // runs and their figures are in docs/RELIABILITY.md ("Soak").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -39,6 +40,11 @@ constexpr std::uint64_t rss_growth_bound_kib = 16 * 1024;
 // The glyph atlas starts at 1024 x 256 texels (RGB) and doubles its height
 // when full; a few hundred frames of UI text in two fonts fit in 1024 x 1024.
 constexpr int atlas_side_bound = 1024;
+// The inspector's atlas under pressure (--glyph-atlas-max): the smallest
+// cap it takes, 256 x 256 texels. Seed 12 fills it near frame 450 (a large
+// resize at content scale 2); by frame 600 it has evicted hundreds of glyphs.
+constexpr int pressed_atlas_side = 256;
+constexpr int pressed_frames = 600;
 
 std::vector<std::string> stream(std::uint64_t seed, int frames, const examples::RandomInputDesc& desc) {
     examples::RandomInput input(seed, desc);
@@ -132,7 +138,7 @@ std::uint64_t number(const std::map<std::string, std::string>& f, const std::str
 }
 
 void expect_bounded_soak(const test::ProcessResult& r, const std::string& program, std::uint64_t seed, int frames,
-                         const examples::RandomInputDesc& desc) {
+                         const examples::RandomInputDesc& desc, int atlas_max_side = GlyphAtlas::default_max_side) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto f = summary_fields(r.output);
     ASSERT_FALSE(f.empty()) << r.output;
@@ -151,8 +157,9 @@ void expect_bounded_soak(const test::ProcessResult& r, const std::string& progra
     const std::string atlas = f.count("atlas") ? f.at("atlas") : "";
     ASSERT_TRUE(std::regex_match(atlas, m, std::regex("([0-9]+)x([0-9]+)"))) << r.output;
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    EXPECT_LE(w, atlas_side_bound) << r.output;
-    EXPECT_LE(h, atlas_side_bound) << r.output;
+    EXPECT_LE(w, std::min(atlas_side_bound, atlas_max_side)) << r.output;
+    EXPECT_LE(h, std::min(atlas_side_bound, atlas_max_side)) << r.output;
+    EXPECT_EQ(number(f, "atlas_max_side"), static_cast<std::uint64_t>(atlas_max_side)) << r.output;
     EXPECT_EQ(number(f, "atlas_bytes"), static_cast<std::uint64_t>(w) * h * 3);
     EXPECT_GT(number(f, "glyphs"), 10u);
     // Memory: measured, and flat after warm-up within the bound. Under
@@ -206,6 +213,19 @@ TEST_F(SoakExe, InspectorRunsSeededRandomInputWithTheAtlasAndMemoryBoundedAndWri
     const auto f = summary_fields(r.output);
     EXPECT_LE(number(f, "log_lines"), inspector::InspectorUi::max_log_lines);
     EXPECT_TRUE(fs::is_empty(dir_)) << "Save As in a soak run must write no file";
+}
+
+// An atlas capped below what the run's text needs: the glyphs longest
+// unused are evicted and drawn again when they come back, every frame is
+// drawn, the atlas keeps its cap and memory its bound.
+TEST_F(SoakExe, InspectorUnderAtlasPressureEvictsAndKeepsTheAtlasAtItsCap) {
+    const auto r = test::run_process(LUCID_INSPECTOR_EXE,
+                                     {"--soak", "12", "--frames", std::to_string(pressed_frames), "--size", "160x120",
+                                      "--glyph-atlas-max", std::to_string(pressed_atlas_side)},
+                                     dir_.string());
+    expect_bounded_soak(r, "inspector", 12, pressed_frames, {160, 120, 2, true}, pressed_atlas_side);
+    const auto f = summary_fields(r.output);
+    EXPECT_GT(number(f, "evictions"), 0u) << r.output;
 }
 
 TEST_F(SoakExe, ABadSeedFailsWithOneLine) {

@@ -40,6 +40,10 @@ GlyphAtlas::GlyphAtlas(int width, int initial_height, int max_side)
     set_max_dirty_rects(default_max_dirty_rects);
 }
 
+GlyphAtlas GlyphAtlas::bounded(int max_side) {
+    return GlyphAtlas(std::min(default_width, max_side), std::min(default_initial_height, max_side), max_side);
+}
+
 Result<AtlasAllocation> GlyphAtlas::insert(int w, int h, std::span<const std::uint8_t> rgb) {
     if (w <= 0 || h <= 0 || rgb.size() != static_cast<std::size_t>(w) * h * 3) {
         return make_error(ErrorCode::invalid_argument, "atlas entry has an invalid size");

@@ -26,7 +26,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
         if (!loaded) return loaded.error();
         script = std::move(loaded).value();
     }
-    auto session = HeadlessSession::create();
+    auto session = HeadlessSession::create(options.glyph_atlas_max);
     if (!session) return session.error();
     HeadlessSession& gl = **session;
     auto app = InspectorApp::create(options, nullptr);
@@ -49,7 +49,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
     std::optional<examples::RandomInput> random;
     std::optional<examples::SoakMeter> meter;
     examples::RandomFrame input;
-    std::uint64_t saves = 0, opens = 0, quits = 0;
+    std::uint64_t saves = 0, opens = 0, quits = 0, glyphs_missing = 0;
     const std::uint64_t frames = std::max<std::uint64_t>(options.frames ? options.frames : 1, script.last_frame() + 1);
     if (options.soak) {
         examples::RandomInputDesc desc;
@@ -81,6 +81,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
                 {"atlas_max_side", n(gl.glyphs.max_side())},
                 {"glyphs", n(gl.cache.size())},
                 {"evictions", n(gl.cache.stats().evictions)},
+                {"glyphs_missing", n(glyphs_missing)},
                 {"image_atlas", n(images.width()) + "x" + n(images.height())},
                 {"image_atlas_bytes", n(images.pixels().size())},
                 {"events", n(random->counts().events())},
@@ -114,6 +115,7 @@ Result<RunSummary> run_headless(const InspectorOptions& options) {
         target->bind();
         auto drawn = (*app)->frame(list, gl.cache, gl.glyphs, gl.renderer, w, h, resized);
         if (!drawn) return drawn.error();
+        glyphs_missing += (*app)->context().ui().stats().glyphs_missing;
         if (drawn->drawn) {
             ++summary.frames_drawn;
             summary.last_drawn = gl.renderer.last_frame();

@@ -10,7 +10,7 @@ namespace lucid::inspector {
 const char* const inspector_usage =
     "usage: lucid-inspector [FILE.gltf|FILE.glb] [--open FILE] [--headless] [--frames N] [--screenshot FILE.png]\n"
     "                       [--script FILE] [--theme light|dark] [--size WxH] [--scale S] [--dump-layout FILE]\n"
-    "                       [--soak SEED]\n"
+    "                       [--soak SEED] [--glyph-atlas-max SIDE]\n"
     "  Opens FILE (default: the project's harbour scene) to inspect and edit.\n"
     "  In a window when a display exists (it sleeps until input arrives and prints the\n"
     "  frames it drew on exit); --headless renders offscreen, frame by frame, and writes\n"
@@ -18,7 +18,10 @@ const char* const inspector_usage =
     "  --dump-layout writes 'name x y width height' for every named box on screen.\n"
     "  --size is in logical units; --scale is the headless content scale (a window\n"
     "  takes its monitor's). --soak runs headless with seeded random input every frame\n"
-    "  (docs/RELIABILITY.md) and prints a summary line; it saves nothing.\n";
+    "  (docs/RELIABILITY.md) and prints a summary line; it saves nothing.\n"
+    "  --glyph-atlas-max caps the glyph atlas at SIDE x SIDE texels (256 to 16384,\n"
+    "  default 4096, never past the GL's largest texture); past it, the glyphs\n"
+    "  longest unused are evicted.\n";
 
 namespace {
 
@@ -63,7 +66,8 @@ Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>&
             continue;
         }
         const bool takes_value = a == "--open" || a == "--frames" || a == "--screenshot" || a == "--script" || a == "--theme" ||
-                                 a == "--size" || a == "--scale" || a == "--dump-layout" || a == "--soak";
+                                 a == "--size" || a == "--scale" || a == "--dump-layout" || a == "--soak" ||
+                                 a == "--glyph-atlas-max";
         if (!takes_value) return bad("unknown option '" + a + "' (--help lists them)");
         if (i + 1 >= args.size()) return bad(a + " needs a value");
         const std::string& v = args[++i];
@@ -87,6 +91,13 @@ Result<InspectorOptions> parse_inspector_options(const std::vector<std::string>&
             }
             o.soak = true;
             o.headless = true;
+        } else if (a == "--glyph-atlas-max") {
+            int side = 0;
+            const auto r = std::from_chars(v.data(), v.data() + v.size(), side);
+            if (r.ec != std::errc{} || r.ptr != v.data() + v.size() || side < 256 || side > 16384) {
+                return bad("--glyph-atlas-max needs a side in texels from 256 to 16384, not '" + v + "'");
+            }
+            o.glyph_atlas_max = side;
         } else if (a == "--theme") {
             if (v == "light") o.theme = ThemeName::light;
             else if (v == "dark") o.theme = ThemeName::dark;

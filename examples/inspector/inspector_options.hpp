@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <lucid/text/error.hpp>
+#include <lucid/text/glyph_atlas.hpp>
 
 namespace lucid::inspector {
 
@@ -24,6 +25,7 @@ struct InspectorOptions {
     bool scale_given = false;
     bool soak = false;             // headless: seeded random input every frame, and a summary line
     std::uint64_t seed = 0;        // --soak's seed
+    int glyph_atlas_max = GlyphAtlas::default_max_side;  // the glyph atlas's largest side; past it, glyphs are evicted
     bool help = false;
 };
 

@@ -37,7 +37,7 @@ Result<RunSummary> run_loop(GLFWwindow* window, const InspectorOptions& options)
     }
     auto renderer = Renderer::create();
     if (!renderer) return renderer.error();
-    GlyphAtlas glyphs(1024, 256, renderer->capabilities().max_texture_size);
+    GlyphAtlas glyphs = GlyphAtlas::bounded(std::min(options.glyph_atlas_max, renderer->capabilities().max_texture_size));
     GlyphCache cache(glyphs);
 
     widgets::GlfwAdapter adapter(window);

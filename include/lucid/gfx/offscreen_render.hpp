@@ -16,7 +16,7 @@
 namespace lucid {
 
 // Everything a headless program draws with: a current GL 4.5 context, a
-// renderer, and a glyph atlas (up to the GL's largest texture) with its cache.
+// renderer, and a glyph atlas with its cache.
 struct LUCID_API HeadlessSession {
     HeadlessGlContext context;
     Renderer renderer;
@@ -24,7 +24,10 @@ struct LUCID_API HeadlessSession {
     GlyphCache cache{glyphs};
 
     // Heap-allocated: the cache refers to the atlas, which must not move.
-    static Result<std::unique_ptr<HeadlessSession>> create();
+    // The atlas grows up to atlas_max_side texels a side (GlyphAtlas::bounded),
+    // or, for 0, up to the GL's largest texture (a tool that draws a glyph
+    // of thousands of pixels); never past the GL's largest texture.
+    static Result<std::unique_ptr<HeadlessSession>> create(int atlas_max_side = 0);
 };
 
 LUCID_API Result<ImageRgba8> render_offscreen(Renderer& renderer, DrawList& list, GlyphAtlas& glyphs, int width, int height,

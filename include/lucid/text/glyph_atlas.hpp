@@ -19,10 +19,19 @@ namespace lucid {
 class LUCID_API GlyphAtlas {
 public:
     // Starts at width x initial_height texels. When full, the height doubles
-    // up to max_side (the renderer passes GL_MAX_TEXTURE_SIZE); the width
+    // up to max_side (at most GL_MAX_TEXTURE_SIZE, which the renderer checks); the width
     // doubles, up to max_side too, only for an entry wider than any column
     // can become (a glyph of several hundred pixels).
-    explicit GlyphAtlas(int width = 1024, int initial_height = 256, int max_side = 4096);
+    explicit GlyphAtlas(int width = default_width, int initial_height = default_initial_height,
+                        int max_side = default_max_side);
+    // The default start, cut down to a max_side below it: an atlas that
+    // never grows past max_side x max_side texels.
+    static GlyphAtlas bounded(int max_side);
+
+    static constexpr int default_width = 1024, default_initial_height = 256;
+    // The largest side of an atlas made without one: 4096 texels, 48 MiB of
+    // RGB, which holds tens of thousands of UI glyphs before any eviction.
+    static constexpr int default_max_side = 4096;
 
     // Copies a width x height RGB bitmap in, growing the page if needed.
     // Errors: invalid_argument, glyph_too_large (wider or taller than
