@@ -175,7 +175,7 @@ void expect_bounded_soak(const test::ProcessResult& r, const std::string& progra
     EXPECT_GT(number(f, "frame_us_median"), 0u) << r.output;
     // A progress line after each tenth, with the program's figures, so that
     // a step in memory can be matched to what grew.
-    const std::regex progress("(^|\n)soak progress program=" + program + " frame=([0-9]+) rss_kib=[0-9]+ heap_kib=([0-9]+) atlas=[0-9]+x[0-9]+ [^\n]*glyphs=[0-9]+");
+    const std::regex progress("(^|\n)soak progress program=" + program + " frame=([0-9]+) rss_kib=[0-9]+ heap_kib=([0-9]+) heap_free_kib=[0-9]+ atlas=[0-9]+x[0-9]+ [^\n]*glyphs=[0-9]+");
     int lines = 0;
     for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), progress); it != std::sregex_iterator(); ++it) {
         ++lines;

@@ -65,6 +65,14 @@ std::uint64_t heap_in_use_kib() {
 #endif
 }
 
+std::uint64_t heap_free_kib() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+    return mallinfo2().fordblks / 1024;
+#else
+    return 0;
+#endif
+}
+
 namespace {
 
 std::string with_fields(std::string line, const SoakFields& fields) {
@@ -96,9 +104,10 @@ void SoakMeter::frame_done(std::uint64_t f, double frame_us, const std::function
     const std::uint64_t tenth = std::clamp<std::uint64_t>(frames_ / 10, 1, 10'000);
     if (done % tenth == 0 || done == frames_) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "soak progress program=%s frame=%llu rss_kib=%llu heap_kib=%llu", program_.c_str(),
-                      static_cast<unsigned long long>(done), static_cast<unsigned long long>(resident_kib()),
-                      static_cast<unsigned long long>(heap_in_use_kib()));
+        std::snprintf(buf, sizeof buf, "soak progress program=%s frame=%llu rss_kib=%llu heap_kib=%llu heap_free_kib=%llu",
+                      program_.c_str(), static_cast<unsigned long long>(done),
+                      static_cast<unsigned long long>(resident_kib()), static_cast<unsigned long long>(heap_in_use_kib()),
+                      static_cast<unsigned long long>(heap_free_kib()));
         std::printf("%s\n", with_fields(buf, fields ? fields() : SoakFields{}).c_str());
         std::fflush(stdout);
     }

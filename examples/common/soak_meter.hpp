@@ -21,6 +21,11 @@ std::uint64_t resident_kib();       // now (/proc/self/statm)
 // resident memory would be without the driver's mappings and freed pages
 // the allocator keeps; 0 where it cannot be read.
 std::uint64_t heap_in_use_kib();
+// Bytes freed to malloc that it keeps in its arenas (mallinfo2's fordblks),
+// in KiB: resident where they were touched, reused by later allocations.
+// A resident figure that grows with this and not with heap_in_use_kib()
+// is the allocator's fragmentation, not a leak.
+std::uint64_t heap_free_kib();
 
 // A program's own figures, (name, value), printed after the common ones.
 using SoakFields = std::vector<std::pair<std::string, std::string>>;
