@@ -168,7 +168,9 @@ TEST_F(HudOverScene, OccludedHudPixelsEqualTheCpuModelOverTheScenesDepth) {
         }
         EXPECT_GT(nearer, 2000u);
         EXPECT_GT(farther, 2000u);
-        if (occluded == 0.0f) EXPECT_EQ(kept, nearer) << "hidden pixels must show the scene untouched";
+        if (occluded == 0.0f) {
+            EXPECT_EQ(kept, nearer) << "hidden pixels must show the scene untouched";
+        }
         (void)write_png(::testing::TempDir() + (occluded == 0.0f ? "lucid_hud_occluded_hidden.png" : "lucid_hud_occluded_faded.png"),
                         {width, height, after});
     }

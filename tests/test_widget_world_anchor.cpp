@@ -248,13 +248,17 @@ TEST_F(WorldAnchorTest, FarAndDegenerateProjectionsGiveNoNaN) {
         const ui::Node& n = node(plate.node());
         EXPECT_TRUE(std::isfinite(n.abs_x) && std::isfinite(n.abs_y));
         expect_no_nan();
-        if (c.m == glm::dmat4(0.0)) EXPECT_FALSE(s.visible);
+        if (c.m == glm::dmat4(0.0)) {
+            EXPECT_FALSE(s.visible);
+        }
         if (c.m == tiny_w) {  // clamped onto the right edge, pointing right
             EXPECT_TRUE(s.clamped);
             EXPECT_EQ(s.direction, 0);
             EXPECT_EQ(n.abs_x, 800 - 8 - n.rect.width);
         }
-        if (c.m == overflow) EXPECT_FALSE(s.visible);
+        if (c.m == overflow) {
+            EXPECT_FALSE(s.visible);
+        }
     }
     // Matrices with NaN or Inf are refused; the last good one stays.
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
@@ -428,11 +432,11 @@ TEST_F(WorldAnchorTest, OcclusionTestsTheAnchorsBiasedDepthInEveryInstance) {
         const auto content = h.list.layer_instances(Layer::content);
         std::vector<ui::NodeId> stack{w.node()}, children;
         while (!stack.empty()) {
-            const ui::NodeId id = stack.back();
+            const ui::NodeId at = stack.back();
             stack.pop_back();
-            const ui::Node& n = node(id);
+            const ui::Node& n = node(at);
             for (std::size_t k = 0; k < n.instances.size(); ++k) words.push_back(content[n.first_instance + k].occlusion);
-            EXPECT_TRUE(h.ctx.tree().children(id, children).ok());
+            EXPECT_TRUE(h.ctx.tree().children(at, children).ok());
             stack.insert(stack.end(), children.begin(), children.end());
         }
         return words;
