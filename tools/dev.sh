@@ -21,6 +21,11 @@ packages=(
   libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
 )
+# The sanitizers' settings for `sanitize` and `fuzz` (the caller's own win).
+# intercept_tls_get_addr=0: LeakSanitizer's tracer otherwise crashes now and
+# then at exit on Mesa's dynamic TLS (tests/CMakeLists.txt).
+asan_options=abort_on_error=1:detect_leaks=1:intercept_tls_get_addr=0
+ubsan_options=print_stacktrace=1:halt_on_error=1
 # Only for `fuzz`: Debian's clang and its libFuzzer runtime.
 fuzz_packages=(clang libclang-rt-14-dev)
 
@@ -67,8 +72,7 @@ fuzz_one() {  # fuzz_one TARGET SECONDS
   # The font target ignores inputs above 64 KB (tests/fuzz/fuzz_font.cpp).
   [ "$t" = fuzz_font ] && options+=(-max_len=65536)
   local rc=0
-  ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:intercept_tls_get_addr=0} \
-  UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+  ASAN_OPTIONS=${ASAN_OPTIONS:-$asan_options} UBSAN_OPTIONS=${UBSAN_OPTIONS:-$ubsan_options} \
     nice -n 10 "build-fuzz/tests/fuzz/$t" "${options[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
   local runs rate cov files result=ok
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/log" | tail -1)
@@ -100,8 +104,7 @@ case "${1:-}" in
   sanitize)
     install_deps
     build build-asan -DCMAKE_BUILD_TYPE=Debug -DLUCID_SANITIZE=ON -DLUCID_BUILD_BENCHMARKS=OFF
-    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0} \
-    UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+    ASAN_OPTIONS=${ASAN_OPTIONS:-$asan_options} UBSAN_OPTIONS=${UBSAN_OPTIONS:-$ubsan_options} \
       run_tests build-asan ;;
   fuzz)
     seconds=${2:-30}

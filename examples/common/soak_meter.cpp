@@ -56,20 +56,12 @@ std::uint64_t peak_resident_kib() {
     return kib;
 }
 
-std::uint64_t heap_in_use_kib() {
+HeapKib heap_kib() {
 #if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
     const struct mallinfo2 m = mallinfo2();
-    return (m.uordblks + m.hblkhd) / 1024;  // small blocks in use, and blocks mapped on their own
+    return {(m.uordblks + m.hblkhd) / 1024, m.fordblks / 1024};  // small blocks in use and blocks mapped on their own
 #else
-    return 0;
-#endif
-}
-
-std::uint64_t heap_free_kib() {
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
-    return mallinfo2().fordblks / 1024;
-#else
-    return 0;
+    return {};
 #endif
 }
 
@@ -97,17 +89,18 @@ void SoakMeter::frame_done(std::uint64_t f, double frame_us, const std::function
     const std::uint64_t done = f + 1;
     if (done == warm_frame_) {
         rss_warm_ = rss_max_after_warm_ = resident_kib();
-        heap_warm_ = heap_in_use_kib();
+        heap_warm_ = heap_kib().in_use;
     }
     if (done > warm_frame_ && (done % rss_sample_every == 0 || done == frames_))
         rss_max_after_warm_ = std::max(rss_max_after_warm_, resident_kib());
     const std::uint64_t tenth = std::clamp<std::uint64_t>(frames_ / 10, 1, 10'000);
     if (done % tenth == 0 || done == frames_) {
         char buf[160];
+        const HeapKib heap = heap_kib();
         std::snprintf(buf, sizeof buf, "soak progress program=%s frame=%llu rss_kib=%llu heap_kib=%llu heap_free_kib=%llu",
                       program_.c_str(), static_cast<unsigned long long>(done),
-                      static_cast<unsigned long long>(resident_kib()), static_cast<unsigned long long>(heap_in_use_kib()),
-                      static_cast<unsigned long long>(heap_free_kib()));
+                      static_cast<unsigned long long>(resident_kib()), static_cast<unsigned long long>(heap.in_use),
+                      static_cast<unsigned long long>(heap.free));
         std::printf("%s\n", with_fields(buf, fields ? fields() : SoakFields{}).c_str());
         std::fflush(stdout);
     }
@@ -137,7 +130,7 @@ std::string SoakMeter::summary(std::uint64_t frames_run, const SoakFields& field
                   static_cast<unsigned long long>(std::max(rss_max_after_warm_, end)),
                   static_cast<unsigned long long>(peak_resident_kib()), percentile(0.5), percentile(0.99), max_us_,
                   soak_stop_requested() ? 1 : 0, static_cast<unsigned long long>(heap_warm_),
-                  static_cast<unsigned long long>(heap_in_use_kib()));
+                  static_cast<unsigned long long>(heap_kib().in_use));
     return with_fields(buf, fields);
 }
 

@@ -17,15 +17,17 @@
 namespace lucid::examples {
 
 std::uint64_t resident_kib();       // now (/proc/self/statm)
-// Bytes the program holds from malloc now (glibc's mallinfo2), in KiB: what
+// The heap now (glibc's mallinfo2, one read), in KiB; zeros where it cannot
+// be read. `in_use`: what the program holds from malloc, which is what
 // resident memory would be without the driver's mappings and freed pages
-// the allocator keeps; 0 where it cannot be read.
-std::uint64_t heap_in_use_kib();
-// Bytes freed to malloc that it keeps in its arenas (mallinfo2's fordblks),
-// in KiB: resident where they were touched, reused by later allocations.
-// A resident figure that grows with this and not with heap_in_use_kib()
-// is the allocator's fragmentation, not a leak.
-std::uint64_t heap_free_kib();
+// the allocator keeps. `free`: bytes freed to malloc that it keeps in its
+// arenas (fordblks), resident where they were touched, reused by later
+// allocations. A resident figure that grows with `free` and not with
+// `in_use` is the allocator's fragmentation, not a leak.
+struct HeapKib {
+    std::uint64_t in_use = 0, free = 0;
+};
+HeapKib heap_kib();
 
 // A program's own figures, (name, value), printed after the common ones.
 using SoakFields = std::vector<std::pair<std::string, std::string>>;
