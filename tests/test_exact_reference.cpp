@@ -785,6 +785,102 @@ TEST(ReferenceRender, GrayscaleUsesOneCoveragePerPixel) {
     EXPECT_TRUE(inked);
 }
 
+TEST(ReferenceRender, ExactGrayscaleIsEachPixelsCoveredArea) {
+    // Unfiltered and one coverage per pixel: the mean of a pixel's three
+    // exact thirds is the exact area of the pixel, as a grid of whole pixels
+    // covers it.
+    const ReferenceFont font = open_dejavu();
+    ReferenceTextOptions o;
+    o.size_px = 15;
+    o.pen_x = 2.37;
+    o.baseline_y = 13;
+    o.subpixel = false;
+    o.filter = ReferenceFilter::none;
+    const ReferenceImage img = render_reference_text(font, U"e", o, 14, 17);
+    ASSERT_EQ(img.rgba.size(), 14u * 17u * 4u);
+    const CoverageGrid pixels = reference_glyph_coverage(font, font.glyph_index(U'e'), o.size_px, o.pen_x,
+                                                         o.baseline_y, 14, 17, 1.0, 1.0);
+    ASSERT_EQ(pixels.coverage.size(), 14u * 17u);
+    double ink = 0;
+    for (std::size_t p = 0; p < pixels.coverage.size(); ++p) {
+        for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(1.0 - img.rgba[4 * p + k], pixels.coverage[p], 1e-12) << p;
+        ink += pixels.coverage[p];
+    }
+    EXPECT_GT(ink, 10.0);
+}
+
+TEST(ReferenceRender, BgrShowsTheSameSubpixelsInReverse) {
+    // Black on white, perceptual: channel k is 1 - coverage of its subpixel,
+    // so BGR's red is RGB's blue, exactly.
+    const ReferenceFont font = open_dejavu();
+    ReferenceTextOptions o;
+    o.size_px = 14;
+    o.pen_x = 3.2;
+    o.baseline_y = 12;
+    ReferenceTextOptions bgr = o;
+    bgr.order = ReferenceSubpixelOrder::bgr;
+    const ReferenceImage a = render_reference_text(font, U"Aw", o, 24, 16);
+    const ReferenceImage b = render_reference_text(font, U"Aw", bgr, 24, 16);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    ASSERT_FALSE(a.rgba.empty());
+    bool coloured = false;
+    for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+        EXPECT_EQ(b.rgba[i], a.rgba[i + 2]);
+        EXPECT_EQ(b.rgba[i + 1], a.rgba[i + 1]);
+        EXPECT_EQ(b.rgba[i + 2], a.rgba[i]);
+        coloured = coloured || std::abs(a.rgba[i] - a.rgba[i + 2]) > 0.1;
+    }
+    EXPECT_TRUE(coloured);  // the two orders do differ
+}
+
+TEST(ReferenceRender, VerticalOrdersStackTheSubpixelsAndShiftByThirdRows) {
+    const ReferenceFont font = open_dejavu();
+    for (ReferenceFilter filter : {ReferenceFilter::none, ReferenceFilter::default_weights}) {
+        ReferenceTextOptions o;
+        o.size_px = 13;
+        o.pen_x = 2.0;
+        o.baseline_y = 11.2;
+        o.order = ReferenceSubpixelOrder::vrgb;
+        o.filter = filter;
+        ReferenceTextOptions lower = o;
+        lower.baseline_y += 1.0 / 3.0;
+        const ReferenceImage a = render_reference_text(font, U"ae", o, 16, 16);
+        const ReferenceImage b = render_reference_text(font, U"ae", lower, 16, 16);
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        // Subpixel s of column x: row s / 3, channel s % 3 (red on top).
+        const auto sub = [](const ReferenceImage& img, int x, int s) {
+            return img.rgba[(static_cast<std::size_t>(s / 3) * 16 + static_cast<std::size_t>(x)) * 4 +
+                            static_cast<std::size_t>(s % 3)];
+        };
+        for (int x = 0; x < 16; ++x)
+            for (int s = 0; s + 1 < 48; ++s) EXPECT_NEAR(sub(b, x, s + 1), sub(a, x, s), 1e-12) << x << "," << s;
+        // The ink is the glyph's area, in thirds of a pixel.
+        const ReferenceImage o_img = render_reference_text(font, U"o", o, 16, 16);
+        ASSERT_FALSE(o_img.rgba.empty());
+        double ink = 0;
+        for (std::size_t i = 0; i < o_img.rgba.size(); i += 4)
+            for (std::size_t k = 0; k < 3; ++k) ink += 1.0 - o_img.rgba[i + k];
+        const double area = std::abs(signed_area(flatten_outline(
+            *font.outline(font.glyph_index(U'o')), {o.size_px / font.units_per_em(), o.pen_x, o.baseline_y})));
+        EXPECT_NEAR(ink / 3.0, area, 1e-9 * ink);
+        // VBGR is VRGB with each pixel's channels reversed.
+        ReferenceTextOptions v = o;
+        v.order = ReferenceSubpixelOrder::vbgr;
+        const ReferenceImage r = render_reference_text(font, U"ae", v, 16, 16);
+        ASSERT_EQ(r.rgba.size(), a.rgba.size());
+        for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+            EXPECT_EQ(r.rgba[i], a.rgba[i + 2]);
+            EXPECT_EQ(r.rgba[i + 2], a.rgba[i]);
+        }
+    }
+    ReferenceTextOptions bad;
+    bad.baseline_y = 12;
+    bad.order = static_cast<ReferenceSubpixelOrder>(9);
+    std::string error;
+    EXPECT_TRUE(render_reference_text(font, U"A", bad, 10, 16, &error).rgba.empty());
+    EXPECT_NE(error.find("subpixel order"), std::string::npos);
+}
+
 TEST(ReferenceRender, FortyCharacterLineIsFast) {
     const std::u32string text = U"The quick brown fox jumps over lazy dogs!";
     ASSERT_GE(text.size(), 40u);

@@ -51,13 +51,15 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
                                               const RasterSettings& settings, ShiftVariant variant,
                                               const GlyphHalo& halo) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
-    if (variant.count < 1 || variant.count > max_shift_variants || variant.index < 0 ||
-        variant.index >= variant.count ||
-        (variant.spacing != ShiftSpacing::subpixel && variant.spacing != ShiftSpacing::pixel)) {
+    const bool pixel_spacing = variant.spacing == ShiftSpacing::pixel;
+    if (variant.count < 1 || variant.count > (pixel_spacing ? max_pixel_shift_variants : max_shift_variants) ||
+        variant.index < 0 || variant.index >= variant.count ||
+        (variant.spacing != ShiftSpacing::subpixel && !pixel_spacing) ||
+        shift_offset_units_per_px % (variant.count * (pixel_spacing ? 1 : 3)) != 0) {
         return make_error(ErrorCode::invalid_argument,
                           "shift variant " + std::to_string(variant.index) + " of " + std::to_string(variant.count) +
-                              " does not exist (1 to " + std::to_string(max_shift_variants) +
-                              " variants, numbered from 0)");
+                              " does not exist (1 to " + std::to_string(max_shift_variants) + " per subpixel, or " +
+                              "1, 2, 3, 4, 6, 9 or 12 per pixel; numbered from 0)");
     }
     const bool has_halo = halo.shape != HaloShape::none;
     if (has_halo && (!(halo.radius > 0.0f && halo.radius <= max_glyph_halo_px) ||
@@ -75,7 +77,9 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     const int units_per_step = shift_offset_units_per_px / variant.count /
                                (variant.spacing == ShiftSpacing::subpixel ? 3 : 1);
     const auto offset_units = static_cast<std::uint32_t>(variant.index * units_per_step);
-    const Key key{font.id(), size_steps, glyph, static_cast<std::uint32_t>(settings.mode) | (flatness << 8),
+    const bool vertical = settings.axis == RasterAxis::vertical && settings.mode != RasterMode::pixel;
+    const Key key{font.id(), size_steps, glyph,
+                  static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8),
                   offset_units, (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
     if (auto it = entries_.find(key); it != entries_.end()) {
         ++stats_.hits;

@@ -45,6 +45,27 @@ Bounds shape_bounds(const stbtt_vertex* v, int count) {
 
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
+// Raster samples per pixel in x and y.
+struct RasterGrid {
+    int x = 3, y = 1;
+    bool vertical = false;
+};
+RasterGrid raster_grid(const RasterSettings& settings) {
+    if (settings.mode == RasterMode::pixel) return {1, 1, false};
+    if (settings.axis == RasterAxis::vertical) return {1, 3, true};
+    return {3, 1, false};
+}
+
+// A vertical raster's samples, column by column, so the row filter runs
+// down the columns: out[x * height + y] = in[y * width + x].
+std::vector<std::uint8_t> transposed(const std::vector<std::uint8_t>& in, int width, int height) {
+    std::vector<std::uint8_t> out(in.size());
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            out[static_cast<std::size_t>(x) * height + y] = in[static_cast<std::size_t>(y) * width + x];
+    return out;
+}
+
 // Whole pixels [lo, hi) along one axis.
 struct Span {
     int lo, hi;
@@ -129,9 +150,9 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
     }
     if (plan.vertices_.empty()) return plan;
 
-    const int samples_per_px = settings.mode != RasterMode::pixel ? 3 : 1;
+    const RasterGrid grid = raster_grid(settings);
     const double scale = font.scale_for_size(size_px) * unit;  // per vertex unit
-    const double scale_x = scale * samples_per_px;
+    const double scale_x = scale * grid.x, scale_y = scale * grid.y;
     const Bounds outline = shape_bounds(plan.vertices_.data(), static_cast<int>(plan.vertices_.size()));
     // In vertex units around the origin: the part of the outline rasterized.
     const double reach = max_glyph_reach_em * font.metrics().units_per_em / unit;
@@ -145,26 +166,27 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
         return plan;
     }
     // In raster samples, and as the float stb adds to every vertex.
-    plan.shift_x_ = static_cast<float>(offset_px * samples_per_px);
+    plan.shift_x_ = static_cast<float>(offset_px * grid.x);
 
     // Box in raster samples, then widened to whole pixels so each atlas pixel
-    // holds exactly one screen pixel's R, G and B subpixels.
+    // holds exactly one screen pixel's three subpixels.
     const double sx0 = std::floor(b.x0 * scale_x + plan.shift_x_), sx1 = std::ceil(b.x1 * scale_x + plan.shift_x_);
-    const double ty = std::floor(-b.y1 * scale), by = std::ceil(-b.y0 * scale);
-    const Span columns{floor_div(static_cast<int>(sx0), samples_per_px),
-                       -floor_div(-static_cast<int>(sx1), samples_per_px)};
-    const Span rows{static_cast<int>(ty), std::max(static_cast<int>(ty) + 1, static_cast<int>(by))};
+    const double sy0 = std::floor(-b.y1 * scale_y), sy1 = std::ceil(-b.y0 * scale_y);
+    const Span columns{floor_div(static_cast<int>(sx0), grid.x), -floor_div(-static_cast<int>(sx1), grid.x)};
+    const int row0 = floor_div(static_cast<int>(sy0), grid.y);
+    const Span rows{row0, std::max(row0 + 1, -floor_div(-static_cast<int>(sy1), grid.y))};
     const int em_px = static_cast<int>(std::ceil(size_px));
     // The em square: from the origin 1 em right, from the baseline 1 em up.
-    const int most_columns = max_glyph_bitmap_px - glyph_pad_left_px - glyph_pad_right_px;
-    const Span kept_columns = cap_span(columns, most_columns, {0, em_px});
-    const Span kept_rows = cap_span(rows, max_glyph_bitmap_px, {-em_px, 0});
+    // The padding lies along the raster axis.
+    const int pads = glyph_pad_left_px + glyph_pad_right_px;
+    const Span kept_columns = cap_span(columns, max_glyph_bitmap_px - (grid.vertical ? 0 : pads), {0, em_px});
+    const Span kept_rows = cap_span(rows, max_glyph_bitmap_px - (grid.vertical ? pads : 0), {-em_px, 0});
     const bool capped = kept_columns.lo != columns.lo || kept_columns.hi != columns.hi || kept_rows.lo != rows.lo ||
                         kept_rows.hi != rows.hi;
-    plan.left_ = kept_columns.lo - glyph_pad_left_px;
-    plan.top_ = kept_rows.lo;
-    plan.width_ = kept_columns.hi - kept_columns.lo + glyph_pad_left_px + glyph_pad_right_px;
-    plan.height_ = kept_rows.hi - kept_rows.lo;
+    plan.left_ = kept_columns.lo - (grid.vertical ? 0 : glyph_pad_left_px);
+    plan.top_ = kept_rows.lo - (grid.vertical ? glyph_pad_left_px : 0);
+    plan.width_ = kept_columns.hi - kept_columns.lo + (grid.vertical ? 0 : pads);
+    plan.height_ = kept_rows.hi - kept_rows.lo + (grid.vertical ? pads : 0);
     plan.scale_ = scale;
     plan.cut_sideways_ = b.x0 != outline.x0 || b.x1 != outline.x1 || kept_columns.lo != columns.lo ||
                          kept_columns.hi != columns.hi;
@@ -176,7 +198,8 @@ Result<GlyphRasterPlan> plan_glyph_raster(const Font& font, GlyphId glyph, doubl
 
 std::uint64_t GlyphRasterPlan::work() const {
     if (vertices_.empty()) return 0;
-    const std::uint64_t samples_per_px = settings_.mode != RasterMode::pixel ? 3 : 1;
+    const RasterGrid grid = raster_grid(settings_);
+    const auto samples_per_px = static_cast<std::uint64_t>(grid.x * grid.y);
     return glyph_raster_overhead_work +
            samples_per_px * static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(height_);
 }
@@ -188,55 +211,75 @@ GlyphBitmap GlyphRasterPlan::rasterize() const {
     out.top = top_;
     out.width = width_;
     out.height = height_;
-    const int samples_per_px = settings_.mode != RasterMode::pixel ? 3 : 1;
-    const int raster_w = out.width * samples_per_px;
-    std::vector<std::uint8_t> coverage(static_cast<std::size_t>(raster_w) * out.height, 0);
-    stbtt__bitmap target{raster_w, out.height, raster_w, coverage.data()};
-    // stb divides the flatness by its smaller scale (the vertical one), so
-    // passing it in pixels of that scale gives the same distance in pixels.
+    const RasterGrid grid = raster_grid(settings_);
+    const int raster_w = out.width * grid.x, raster_h = out.height * grid.y;
+    std::vector<std::uint8_t> coverage(static_cast<std::size_t>(raster_w) * raster_h, 0);
+    stbtt__bitmap target{raster_w, raster_h, raster_w, coverage.data()};
+    // stb divides the flatness by its smaller scale (the 1x one), so passing
+    // it in pixels of that scale gives the same distance in pixels.
     const float flatness = static_cast<float>(settings_.curve_flatness_px);
     // stb only reads the vertices; its signature predates const.
     auto* vertices = const_cast<stbtt_vertex*>(vertices_.data());
     const int count = static_cast<int>(vertices_.size());
-    const auto scale_x = static_cast<float>(scale_ * samples_per_px), scale = static_cast<float>(scale_);
+    const auto scale_x = static_cast<float>(scale_ * grid.x), scale_y = static_cast<float>(scale_ * grid.y);
     void* userdata = font_->stb_info().userdata;
     if (cut_sideways_) {
         // Edges beside the bitmap would each cost stb a loop over the row,
         // for every row (text/column_clip.hpp): the outline is clipped to
-        // the columns first, inside the padding, which is cleared below.
-        rasterize_in_columns(&target, flatness, vertices, count, scale_x, scale, shift_x_, 0.0f,
-                             out.left * samples_per_px, out.top, 1, 1.0f, static_cast<float>(raster_w - 1), userdata);
+        // the columns first, inside the padding, which is cleared below (a
+        // vertical raster has none sideways: clipped at its edges).
+        const float keep = grid.vertical ? 0.0f : 1.0f;
+        rasterize_in_columns(&target, flatness, vertices, count, scale_x, scale_y, shift_x_, 0.0f,
+                             out.left * grid.x, out.top * grid.y, 1, keep, static_cast<float>(raster_w) - keep,
+                             userdata);
     } else {
-        stbtt_Rasterize(&target, flatness, vertices, count, scale_x, scale, shift_x_, 0.0f,
-                        out.left * samples_per_px, out.top, 1, userdata);
+        stbtt_Rasterize(&target, flatness, vertices, count, scale_x, scale_y, shift_x_, 0.0f, out.left * grid.x,
+                        out.top * grid.y, 1, userdata);
     }
     if (clear_padding_) {
         // stb drew the outline across the padding too; it stays empty, as
         // the shader's shift and the filter's spill expect.
-        for (int y = 0; y < out.height; ++y) {
-            std::uint8_t* row = coverage.data() + static_cast<std::size_t>(y) * raster_w;
-            std::fill(row, row + glyph_pad_left_px * samples_per_px, std::uint8_t{0});
-            std::fill(row + raster_w - glyph_pad_right_px * samples_per_px, row + raster_w, std::uint8_t{0});
+        if (grid.vertical) {
+            const auto pad_top = static_cast<std::size_t>(glyph_pad_left_px * grid.y) * raster_w;
+            const auto pad_bottom = static_cast<std::size_t>(glyph_pad_right_px * grid.y) * raster_w;
+            std::fill(coverage.begin(), coverage.begin() + static_cast<std::ptrdiff_t>(pad_top), std::uint8_t{0});
+            std::fill(coverage.end() - static_cast<std::ptrdiff_t>(pad_bottom), coverage.end(), std::uint8_t{0});
+        } else {
+            for (int y = 0; y < out.height; ++y) {
+                std::uint8_t* row = coverage.data() + static_cast<std::size_t>(y) * raster_w;
+                std::fill(row, row + glyph_pad_left_px * grid.x, std::uint8_t{0});
+                std::fill(row + raster_w - glyph_pad_right_px * grid.x, row + raster_w, std::uint8_t{0});
+            }
         }
     }
 
-    out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+    // The filter runs along the raster axis: a vertical raster is filtered
+    // as the rows of its transpose, then each column's thirds are packed
+    // into its pixels' r, g, b.
+    if (grid.vertical) coverage = transposed(coverage, raster_w, raster_h);
+    const int line = grid.vertical ? raster_h : raster_w, lines = grid.vertical ? raster_w : raster_h;
+    std::vector<std::uint8_t> samples(coverage.size());
     switch (settings_.mode) {
-        case RasterMode::lcd:
-            apply_lcd_filter(coverage, out.rgb, raster_w, out.height, lcd_filter_default);
-            break;
-        case RasterMode::lcd_light:
-            apply_lcd_filter(coverage, out.rgb, raster_w, out.height, lcd_filter_light);
-            break;
-        case RasterMode::lcd_unfiltered:
-            out.rgb = std::move(coverage);
-            break;
+        case RasterMode::lcd: apply_lcd_filter(coverage, samples, line, lines, lcd_filter_default); break;
+        case RasterMode::lcd_light: apply_lcd_filter(coverage, samples, line, lines, lcd_filter_light); break;
+        case RasterMode::lcd_unfiltered: samples = std::move(coverage); break;
         case RasterMode::pixel:
+            out.rgb.resize(coverage.size() * 3);
             for (std::size_t i = 0; i < coverage.size(); ++i) {
                 out.rgb[3 * i] = out.rgb[3 * i + 1] = out.rgb[3 * i + 2] = coverage[i];
             }
-            break;
+            return out;
     }
+    if (!grid.vertical) {
+        out.rgb = std::move(samples);
+        return out;
+    }
+    out.rgb.resize(samples.size());
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int k = 0; k < 3; ++k)
+                out.rgb[(static_cast<std::size_t>(y) * out.width + x) * 3 + k] =
+                    samples[static_cast<std::size_t>(x) * raster_h + 3 * y + k];
     return out;
 }
 

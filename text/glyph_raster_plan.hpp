@@ -28,7 +28,7 @@ private:
     const Font* font_ = nullptr;
     RasterSettings settings_;
     std::vector<stbtt_vertex> vertices_;  // empty: nothing to draw
-    double scale_ = 0;                    // px per vertex unit, vertically
+    double scale_ = 0;                    // px per vertex unit, at 1x
     float shift_x_ = 0;                   // the offset in raster samples
     int left_ = 0, top_ = 0, width_ = 0, height_ = 0;
     bool cut_sideways_ = false;   // the outline is clipped to the columns before stb sees it

@@ -30,6 +30,9 @@ std::string check_inputs(const ReferenceTextOptions& o, int width, int height) {
         return "pen_x and baseline_y must be finite and within +-1e9";
     if (!valid_color(o.foreground) || !valid_color(o.background))
         return "colour channels must be finite and in [0, 1]";
+    if (o.order != ReferenceSubpixelOrder::rgb && o.order != ReferenceSubpixelOrder::bgr &&
+        o.order != ReferenceSubpixelOrder::vrgb && o.order != ReferenceSubpixelOrder::vbgr)
+        return "unknown subpixel order";
     if (width < 1 || height < 1 || width > max_reference_side || height > max_reference_side)
         return "width and height must be in [1, max_reference_side]";
     return {};
@@ -52,6 +55,28 @@ bool may_touch_image(std::span<const OutlineContour> outline, const Placement& p
                 y1 = std::max(y1, q.y);
             }
     return x1 > 0.0 && x0 < width && y1 > 0.0 && y0 < height;
+}
+
+// Stacked cells (rows of `width`, 3 per pixel row) column by column, so
+// that the row filter runs down the columns: out[x * rows + y] = in[y * width + x].
+std::vector<double> transpose_cells(const std::vector<double>& in, int width, int rows) {
+    std::vector<double> out(in.size());
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < width; ++x)
+            out[static_cast<std::size_t>(x) * rows + y] = in[static_cast<std::size_t>(y) * width + x];
+    return out;
+}
+
+// Columns of 3 * height stacked cells back to pixels, each pixel's three
+// cells top to bottom: out[3 (y width + x) + k] = in[x * 3 height + 3 y + k].
+std::vector<double> pixel_order_from_columns(const std::vector<double>& in, int width, int height) {
+    std::vector<double> out(in.size());
+    const auto rows = static_cast<std::size_t>(3 * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int k = 0; k < 3; ++k)
+                out[3 * (static_cast<std::size_t>(y) * width + x) + k] = in[x * rows + 3 * y + k];
+    return out;
 }
 
 double to_level(double v) { return std::floor(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); }
@@ -123,22 +148,30 @@ ReferenceImage render_reference_text(const ReferenceFont& font, std::u32string_v
         for (Contour& c : flatten_outline(it->second, placement)) polygons.push_back(std::move(c));
     }
 
-    const int columns = 3 * width;  // subpixels: 3x red, 3x+1 green, 3x+2 blue
-    CoverageGrid grid = rasterize_nonzero(polygons, columns, height, 1.0 / 3.0, 1.0);
+    // Three cells per pixel along the subpixel axis: side by side (x in
+    // thirds) or stacked (y in thirds).
+    const bool vertical = options.order == ReferenceSubpixelOrder::vrgb || options.order == ReferenceSubpixelOrder::vbgr;
+    const int columns = vertical ? width : 3 * width, rows = vertical ? 3 * height : height;
+    CoverageGrid grid = rasterize_nonzero(polygons, columns, rows, vertical ? 1.0 : 1.0 / 3.0, vertical ? 1.0 / 3.0 : 1.0);
     if (grid.coverage.empty()) {
         set_error(error, "rasterizer rejected the geometry");
         return {};
     }
-    std::vector<double> coverage;
+    // cells[3 p + k]: pixel p's k-th subpixel, leftmost or topmost first.
+    std::vector<double> cells = vertical ? transpose_cells(grid.coverage, columns, rows) : std::move(grid.coverage);
+    const int line = vertical ? rows : columns;
+    std::vector<double> filtered;
     switch (options.filter) {
-        case ReferenceFilter::default_weights: coverage = lcd_filter_rows(grid.coverage, columns); break;
-        case ReferenceFilter::light: coverage = lcd_filter_rows(grid.coverage, columns, lcd_filter_light_weights); break;
-        case ReferenceFilter::none: coverage = std::move(grid.coverage); break;
+        case ReferenceFilter::default_weights: filtered = lcd_filter_rows(cells, line); break;
+        case ReferenceFilter::light: filtered = lcd_filter_rows(cells, line, lcd_filter_light_weights); break;
+        case ReferenceFilter::none: filtered = std::move(cells); break;
     }
-    if (coverage.empty()) {
+    if (filtered.empty()) {
         set_error(error, "unknown filter");
         return {};
     }
+    std::vector<double> coverage = vertical ? pixel_order_from_columns(filtered, width, height) : std::move(filtered);
+    const bool reversed = options.order == ReferenceSubpixelOrder::bgr || options.order == ReferenceSubpixelOrder::vbgr;
 
     ReferenceImage image;
     image.width = width;
@@ -146,7 +179,7 @@ ReferenceImage render_reference_text(const ReferenceFont& font, std::u32string_v
     image.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     for (std::size_t p = 0; p < image.rgba.size() / 4; ++p) {
         std::array<double, 3> c{};
-        for (std::size_t k = 0; k < 3; ++k) c[k] = std::clamp(coverage[3 * p + k], 0.0, 1.0);
+        for (std::size_t k = 0; k < 3; ++k) c[reversed ? 2 - k : k] = std::clamp(coverage[3 * p + k], 0.0, 1.0);
         if (!options.subpixel) c.fill((c[0] + c[1] + c[2]) / 3.0);
         const auto px = blend_pixel(options.foreground, options.background, options.blend, c);
         std::copy(px.begin(), px.end(), image.rgba.begin() + static_cast<std::ptrdiff_t>(4 * p));

@@ -54,6 +54,16 @@ enum class ReferenceFilter {
     none,             // the coverage itself (RasterMode::lcd_unfiltered)
 };
 
+// Where a pixel's three subpixels lie, and which colour each one shows:
+// side by side, red (or blue) leftmost; or stacked, red (or blue) on top.
+// The filter runs along the same axis.
+enum class ReferenceSubpixelOrder {
+    rgb,
+    bgr,
+    vrgb,
+    vbgr,
+};
+
 struct ReferenceTextOptions {
     double size_px = 16.0;    // em square in pixels
     double pen_x = 0.0;       // origin of the first glyph, pixels from the left edge
@@ -63,7 +73,11 @@ struct ReferenceTextOptions {
     ReferenceColor background{1, 1, 1, 1};
     ReferenceBlend blend = ReferenceBlend::perceptual;
     ReferenceFilter filter = ReferenceFilter::default_weights;
-    bool subpixel = true;    // false: one coverage per pixel, the mean of its three subpixels
+    ReferenceSubpixelOrder order = ReferenceSubpixelOrder::rgb;
+    // false: one coverage per pixel, the mean of its three subpixels. With
+    // filter `none` that mean is the exact area of the pixel the outline
+    // covers: the exact grayscale image.
+    bool subpixel = true;
 };
 
 // Top row first, 4 doubles per pixel (r, g, b, a). The colour channels are

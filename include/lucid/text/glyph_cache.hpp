@@ -1,4 +1,4 @@
-// The glyph cache: (font, size, glyph, raster settings, shift variant, halo) -> atlas
+// The glyph cache: (font, size, glyph, raster settings (axis included), shift variant, halo) -> atlas
 // entry and placement box. A hit is one hash lookup and allocates nothing. When the
 // atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
 // but never one used in the current frame (see begin_frame()). The raster
@@ -131,7 +131,7 @@ private:
         std::uint32_t font_id;
         std::uint32_t size_steps;
         GlyphId glyph;
-        std::uint32_t mode_and_flatness;  // RasterMode in the low byte, flatness in 1/1024 px above
+        std::uint32_t mode_and_flatness;  // RasterMode in the low 7 bits, 0x80 a vertical axis, flatness in 1/1024 px above
         std::uint32_t offset_units;       // the variant's raster offset in 1/shift_offset_units_per_px px
         std::uint32_t halo;               // HaloShape above bit 16, radius in 1/glyph_halo_steps_per_px px below
         bool operator==(const Key&) const = default;

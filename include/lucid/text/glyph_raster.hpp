@@ -1,7 +1,8 @@
-// Glyph rasterization: stb_truetype at 3x horizontal resolution into a
-// padded bitmap, then the LCD filter into a second buffer. The result is one
-// RGB bitmap per (font, size, glyph, mode, shift variant); the rest of the
-// subpixel shift happens later, in the fragment shader.
+// Glyph rasterization: stb_truetype at 3x horizontal (or, for displays whose
+// subpixels are stacked, vertical) resolution into a padded bitmap, then the
+// LCD filter into a second buffer. The result is one RGB bitmap per (font,
+// size, glyph, mode, axis, shift variant); the rest of the subpixel shift
+// happens later, in the fragment shader.
 #pragma once
 
 #include <lucid/export.hpp>
@@ -23,6 +24,17 @@ enum class RasterMode : std::uint8_t {
     pixel,           // 1x grayscale, replicated into R, G and B (for comparison)
 };
 
+// Which way the three samples of a pixel lie (the LCD modes): side by side,
+// as on a display with horizontal RGB or BGR stripes, or stacked, as on one
+// with vertical stripes (a rotated monitor). A vertical raster is 3x
+// vertically and 1x horizontally; the filter runs down the columns; a
+// texel's r, g, b are its pixel's top, middle and bottom thirds. Pixel mode
+// ignores it.
+enum class RasterAxis : std::uint8_t {
+    horizontal,
+    vertical,
+};
+
 struct RasterSettings {
     RasterMode mode = RasterMode::lcd;
     // Maximum distance between a curve and its flattened polygon, in pixels.
@@ -32,12 +44,15 @@ struct RasterSettings {
     // told from 0.001 px (within 2 levels; docs/ACCURACY.md, "Curve
     // flatness"), at 1.4x-2.2x stb's raster cost, paid on cache misses only.
     double curve_flatness_px = 0.005;
+    // Horizontal for displays with side-by-side stripes, vertical for stacked ones.
+    RasterAxis axis = RasterAxis::horizontal;
 };
 
 // stb_truetype's own flatness, for comparisons.
 inline constexpr double stb_default_flatness_px = 0.35;
 
-// Whole-pixel padding around every glyph bitmap. Left: one pixel that the
+// Whole-pixel padding around every glyph bitmap, along its raster axis (left
+// and right; top and bottom for a vertical raster). Left: one pixel that the
 // shader shift reads as zero, and one for the filter's spill. Right: one for
 // the spill and one so that a shift of almost 1 px loses nothing.
 inline constexpr int glyph_pad_left_px = 2;
@@ -86,6 +101,10 @@ struct LUCID_API GlyphBitmap {
 // pixel (the classic 1/2, 1/4 px grids) only move it (measured in
 // docs/ACCURACY.md, "Subpixel positioning").
 inline constexpr int max_shift_variants = 4;
+// Pixel spacing may use more (the x phases of text on stacked stripes,
+// lucid/gfx/draw_list.hpp): any count up to this that divides
+// shift_offset_units_per_px (lucid/text/glyph_cache.hpp), 1, 2, 3, 4, 6, 9 or 12.
+inline constexpr int max_pixel_shift_variants = 12;
 
 enum class ShiftSpacing : std::uint8_t {
     subpixel,  // offsets index / (3 count) px: a shift's phase within its subpixel picks the variant
@@ -94,7 +113,7 @@ enum class ShiftSpacing : std::uint8_t {
 
 struct ShiftVariant {
     int index = 0;  // 0 .. count - 1
-    int count = 1;  // 1 .. max_shift_variants; 1: one raster, the shader shifts everything
+    int count = 1;  // 1 .. max_shift_variants (pixel spacing: max_pixel_shift_variants); 1: one raster
     ShiftSpacing spacing = ShiftSpacing::subpixel;
     bool operator==(const ShiftVariant&) const = default;
 };
@@ -128,7 +147,8 @@ inline SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = 
 }
 
 // offset_px: draws the outline that much to the right of its origin, in
-// [0, 1) px (stb_truetype's subpixel shift, applied at 3x). The bitmap's
+// [0, 1) px (stb_truetype's subpixel shift, applied at the raster's
+// horizontal resolution). The bitmap's
 // box follows the shifted outline; `left` stays relative to the unshifted
 // origin. Cached shift variants (below) are such offsets.
 // An outline reaching past max_glyph_reach_em, or needing more than
