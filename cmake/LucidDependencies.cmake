@@ -19,6 +19,12 @@ if(NOT EPOXY_FOUND)
   lucid_missing("libepoxy (the OpenGL/EGL loader)" "libepoxy-dev")
 endif()
 
+# The display's subpixel order (its `rgba` setting).
+pkg_check_modules(FONTCONFIG IMPORTED_TARGET fontconfig)
+if(NOT FONTCONFIG_FOUND)
+  lucid_missing("fontconfig" "libfontconfig-dev")
+endif()
+
 find_package(glfw3 3.3 CONFIG QUIET)
 if(NOT glfw3_FOUND)
   lucid_missing("GLFW 3.3 or newer" "libglfw3-dev")

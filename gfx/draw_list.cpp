@@ -69,6 +69,11 @@ Status check_text_style(const TextStyle& style) {
                                                            std::to_string(max_shift_variants) + ", not " +
                                                            std::to_string(style.shift_variants));
     }
+    if (style.stacked_x_phases < 1 || style.stacked_x_phases > max_pixel_shift_variants ||
+        shift_offset_units_per_px % style.stacked_x_phases != 0) {
+        return make_error(ErrorCode::invalid_argument, "stacked x phases must be 1, 2, 3, 4, 6, 9 or 12, not " +
+                                                           std::to_string(style.stacked_x_phases));
+    }
     if (style.shift_spacing != ShiftSpacing::subpixel && style.shift_spacing != ShiftSpacing::pixel) {
         return make_error(ErrorCode::invalid_argument, "shift spacing must be subpixel or pixel");
     }
@@ -288,16 +293,41 @@ Status DrawList::add_image(double x, double y, double w, double h, const ImageEn
     return Ok{};
 }
 
-std::uint8_t DrawList::glyph_flags(const TextStyle& style) {
+TextStyle DrawList::style_on_target(const TextStyle& style) const {
+    TextStyle drawn = style;
+    if (drawn.render != TextRender::grayscale && !subpixel_text_possible(target_)) drawn.render = TextRender::grayscale;
+    if (drawn.render == TextRender::grayscale) {
+        // The filter spreads edges to hide colour fringes grey text does not
+        // have: unfiltered, the mean of a pixel's three samples, shifted, is
+        // the area of the pixel the outline covers.
+        if (drawn.raster.mode != RasterMode::pixel) drawn.raster.mode = RasterMode::lcd_unfiltered;
+        drawn.raster.axis = RasterAxis::horizontal;
+    } else {
+        drawn.raster.axis = stacked_stripes(target_.order) ? RasterAxis::vertical : RasterAxis::horizontal;
+    }
+    return drawn;
+}
+
+bool DrawList::stacks_text(const TextStyle& style) const {
+    // As style_on_target decides it, without the copy (paint asks per node).
+    return style.render != TextRender::grayscale && subpixel_text_possible(target_) &&
+           stacked_stripes(target_.order) && style.raster.mode != RasterMode::pixel;
+}
+
+std::uint8_t DrawList::glyph_flags(const TextStyle& style) const {
     std::uint8_t flags = 0;
     if (style.render == TextRender::grayscale) flags |= flag_grayscale;
     if (style.render == TextRender::single_alpha) flags |= flag_single_alpha;
     if (style.curve == CoverageCurve::pow) flags |= flag_coverage_pow;
+    if (style.render != TextRender::grayscale && blue_first(target_.order)) flags |= flag_blue_first;
     return flags;
 }
 
 std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) const {
     std::size_t n = 0;
+    const std::uint8_t stacked = style.raster.axis == RasterAxis::vertical && style.raster.mode != RasterMode::pixel
+                                     ? std::uint8_t{flag_stacked}
+                                     : std::uint8_t{0};
     // Halos first, so that no glyph's halo covers its neighbour's glyph.
     for (const auto& [halo, flags] : {std::pair{&style.shadow, std::uint8_t{flag_halo_soft}},
                                       std::pair{&style.outline, std::uint8_t{0}}}) {
@@ -305,22 +335,39 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
         // The radius in target px, capped where a content scale past 8 would take it.
         const GlyphHalo entry{flags & flag_halo_soft ? HaloShape::soft : HaloShape::outline,
                               std::min(halo->radius * scale_, max_glyph_halo_px)};
-        passes[n++] = {InstanceKind::glyph_halo, flags, 0.0f, halo->color,
+        passes[n++] = {InstanceKind::glyph_halo, static_cast<std::uint8_t>(flags | stacked), 0.0f, halo->color,
                        static_cast<double>(halo->offset_x) * scale_, static_cast<double>(halo->offset_y) * scale_, entry};
     }
-    passes[n++] = {InstanceKind::glyph, glyph_flags(style), style.coverage_adjust, style.color, 0, 0};
+    passes[n++] = {InstanceKind::glyph, static_cast<std::uint8_t>(glyph_flags(style) | stacked), style.coverage_adjust,
+                   style.color, 0, 0};
     return n;
 }
 
 Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
                             double baseline, const TextStyle& style, const GlyphPass& pass) {
     pen_x += pass.dx;
-    baseline += std::round(pass.dy);  // halos keep the glyphs' whole-pixel rows
+    baseline += std::round(pass.dy);  // halos keep the glyphs' rows
     // The pen's whole pixel and fraction first: the fraction picks the variant,
     // whose own box then places the bitmap.
-    const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
-    if (!on_float_grid(at.pixel_x)) return Ok{};  // far off any target (or infinite after scaling)
-    const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+    GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
+    if (!on_float_grid(at.pixel_x) || !std::isfinite(baseline)) return Ok{};  // far off any target (or infinite after scaling)
+    SplitShift split{};
+    if ((pass.flags & flag_stacked) == 0) {
+        split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+    } else {
+        // Stacked stripes: the nearest of the x phases, and the shader
+        // shifts the baseline's fraction down.
+        const int phases = style.stacked_x_phases;
+        int phase = static_cast<int>(std::lround(at.shift * phases));
+        if (phase == phases) {
+            at.pixel_x += 1;
+            phase = 0;
+        }
+        const double row = std::floor(baseline);
+        split = {ShiftVariant{phase, phases, ShiftSpacing::pixel}, static_cast<float>(baseline - row)};
+        if (split.remainder >= 1.0f) split.remainder = std::nextafter(1.0f, 0.0f);  // a fraction rounded up to 1 in float
+        baseline = row;
+    }
     auto cached = cache.get_or_insert(font, glyph, target_size, style.raster, split.variant, pass.halo);
     if (!cached) return cached.error();
     if (cached->empty()) return Ok{};
@@ -352,13 +399,13 @@ Status DrawList::add_text(GlyphCache& cache, const Font& font, double size_px, c
     }
     auto run = begin_text(size_px, style);
     if (!run) return run.error();
-    const double baseline = std::floor(baseline_y * scale_ + 0.5);
+    const double baseline = placed_baseline(baseline_y * scale_, stacks_text(style));
     const double origin = origin_x * scale_;
     Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
     for (std::size_t p = 0; p < run->pass_count_; ++p) {
         for (const PositionedGlyph& g : line.glyphs) {
             const double pen = origin + g.x * scale_;
-            if (auto ok = push_glyph(cache, font, run->target_size_, g.glyph, pen, baseline, style, run->passes_[p]);
+            if (auto ok = push_glyph(cache, font, run->target_size_, g.glyph, pen, baseline, run->style_, run->passes_[p]);
                 !ok) {
                 if (ok.error().code != ErrorCode::atlas_full) return ok;
                 if (full) full = ok;
@@ -373,17 +420,19 @@ Result<DrawList::TextRun> DrawList::begin_text(double size_px, const TextStyle& 
     TextRun run;
     run.target_size_ = size_px * scale_;
     if (auto ok = check_font_size(run.target_size_); !ok) return ok.error();
-    run.style_ = style;
-    run.pass_count_ = glyph_passes(style, run.passes_);
+    run.style_ = style_on_target(style);
+    run.pass_count_ = glyph_passes(run.style_, run.passes_);
     return run;
 }
 
 // Glyph positions (alignment included) are relative to the layout origin;
-// baselines snap to whole target pixels, pens keep their fractions.
+// baselines snap to whole target pixels (but on stacked stripes), pens keep
+// their fractions.
 Status DrawList::push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
                                    const TextGlyph& g, double origin_x, double origin_y, std::size_t pass) {
     if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
-    const double baseline = std::floor((origin_y + g.y) * scale_ + 0.5);
+    const bool stacked = (run.passes_[pass].flags & flag_stacked) != 0;
+    const double baseline = placed_baseline((origin_y + g.y) * scale_, stacked);
     const double pen = (origin_x + g.x) * scale_;
     return push_glyph(cache, fonts.font(g.font), run.target_size_, g.glyph, pen, baseline, run.style_, run.passes_[pass]);
 }

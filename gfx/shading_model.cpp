@@ -228,9 +228,11 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
             const GlyphEntryView entry{&in, &glyphs};
             auto texel = [&](int tx, int ty) { return entry.rgb(tx, ty); };
             const int lx = static_cast<int>(std::floor(p[0] - in.x)), ly = static_cast<int>(std::floor(p[1] - in.y));
-            Vec3 c = shifted_coverage(texel(lx - 1, ly), texel(lx, ly), in.param0);
+            const bool stacked = (in.flags & flag_stacked) != 0;
+            Vec3 c = shifted_coverage(texel(lx - (stacked ? 0 : 1), ly - (stacked ? 1 : 0)), texel(lx, ly), in.param0);
             c = adjust_coverage(c, in.param1, (in.flags & flag_coverage_pow) != 0);
             for (float& v : c) v *= clip;
+            if (in.flags & flag_blue_first) std::swap(c[0], c[2]);
             const bool halo = in.kind == static_cast<std::uint8_t>(InstanceKind::glyph_halo);
             return glyph_sources(P, c, halo ? static_cast<std::uint8_t>(in.flags | flag_grayscale) : in.flags);
         }

@@ -43,6 +43,8 @@ const uint KIND_GLYPH_HALO = 4u;
 const uint FLAG_GRAYSCALE = 1u;
 const uint FLAG_COVERAGE_POW = 2u;
 const uint FLAG_SINGLE_ALPHA = 4u;
+const uint FLAG_BLUE_FIRST = 16u;
+const uint FLAG_STACKED = 32u;
 const int MAX_CLIP_DEPTH = 16;
 const float RADIUS_UNITS_PER_PX = 16.0;
 
@@ -181,8 +183,13 @@ void main() {
     // the shift, and its adjustment is 0.
     if (kind == KIND_GLYPH || kind == KIND_GLYPH_HALO) {
         ivec2 p = ivec2(floor(v_pixel - v_rect.xy));
-        vec3 c = shifted_coverage(glyph_texel(p - ivec2(1, 0)), glyph_texel(p), v_params.x);
+        // The shift runs along the stripes: across a row, or down a column
+        // where they are stacked (the texel above holds the subpixels before).
+        ivec2 before = (flags & FLAG_STACKED) != 0u ? ivec2(0, 1) : ivec2(1, 0);
+        vec3 c = shifted_coverage(glyph_texel(p - before), glyph_texel(p), v_params.x);
         c = clamp(adjust_coverage(c, v_params.y, (flags & FLAG_COVERAGE_POW) != 0u), 0.0, 1.0) * clip;
+        // The entry holds the subpixels in screen order; the first is blue on BGR displays.
+        c = (flags & FLAG_BLUE_FIRST) != 0u ? c.bgr : c;
         float mean = (c.r + c.g + c.b) / 3.0;
         if ((flags & FLAG_GRAYSCALE) != 0u || kind == KIND_GLYPH_HALO) {
             o_color = P * mean;

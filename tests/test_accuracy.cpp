@@ -10,6 +10,7 @@
 // larger corpus; run the binary to see this corpus's table.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -77,6 +78,28 @@ protected:
         return m ? m->stats : ref::ErrorStats{};
     }
 
+    // The same for one text target and render mode, against the exact image
+    // of that mode: the target's stripe order, or exact grayscale.
+    ref::ErrorStats measure_on(const std::string& font_path, double size, double pen, const TextTarget& target,
+                               TextRender render, double baseline_fraction = 0) {
+        LineCase c;
+        c.font = &font(font_path);
+        c.size_px = size;
+        c.pen_x = pen;
+        c.text = decode_utf8(sample);
+        c.target = target;
+        c.baseline_fraction = baseline_fraction;
+        if (render == TextRender::grayscale) {
+            c.reference.subpixel = false;
+            c.reference.filter = ref::ReferenceFilter::none;
+        }
+        TextStyle style;
+        style.render = render;
+        auto m = measure_line(*session_, c, style);
+        EXPECT_TRUE(m) << m.error().message;
+        return m ? m->stats : ref::ErrorStats{};
+    }
+
     static inline std::unique_ptr<HeadlessSession> session_;
     static inline std::map<std::string, CorpusFont> fonts_;  // by path, opened once
 };
@@ -134,4 +157,50 @@ TEST_F(AccuracyTest, TheDemosFlawsCostAccuracyAndLucidAvoidsThem) {
     // Measured: 1.85 vs 6.4 (stb flatness) vs 14.9 (demo placement).
     EXPECT_LT(lucid_default.mean() * min_stb_flatness_error_ratio, coarse.mean());
     EXPECT_LT(lucid_default.mean() * min_demo_placement_error_ratio, misplaced.mean());
+}
+
+// Issue #19: grayscale text and every stripe order, each against its own
+// exact image, on the same lines as RGB subpixel text against its own.
+TEST_F(AccuracyTest, GrayscaleAndEveryStripeOrderAreNearlyAsCloseAsRgb) {
+    struct Mode {
+        const char* name;
+        TextTarget target;
+        TextRender render;
+        Accumulator error;
+    };
+    Mode modes[] = {
+        {"rgb", {}, TextRender::subpixel, {}},
+        {"bgr", {SubpixelOrder::bgr}, TextRender::subpixel, {}},
+        {"vrgb", {SubpixelOrder::vrgb}, TextRender::subpixel, {}},
+        {"vbgr", {SubpixelOrder::vbgr}, TextRender::subpixel, {}},
+        {"grayscale", {}, TextRender::grayscale, {}},
+        {"no stripes", {SubpixelOrder::none}, TextRender::subpixel, {}},  // falls back to grayscale
+    };
+    for (const std::string& f : fonts) {
+        for (double size : {9.0, 12.0, 16.0}) {
+            for (double pen : {4.1, 4.45, 4.8}) {
+                for (Mode& m : modes) {
+                    // Stacked stripes keep a fractional baseline: several of them.
+                    const double fraction = stacked_stripes(m.target.order) ? std::fmod(pen * 3.7, 1.0) : 0.0;
+                    const ref::ErrorStats s = measure_on(font_path(f), size, pen, m.target, m.render, fraction);
+                    m.error.add(s);
+                    EXPECT_LT(s.mean_abs, max_mode_error_ratio * max_line_mean_error) << m.name << " " << f << " " << size;
+                }
+            }
+        }
+    }
+    const Accumulator& rgb = modes[0].error;
+    for (const Mode& m : modes) {
+        std::printf("%-10s mean %.3f levels, worst %.1f, PSNR %.1f dB (%.2fx rgb)\n", m.name, m.error.mean(),
+                    m.error.worst, m.error.psnr(), m.error.mean() / rgb.mean());
+        EXPECT_LT(m.error.mean(), max_mode_error_ratio * rgb.mean()) << m.name;  // measured up to 1.41x
+    }
+    EXPECT_LT(rgb.mean(), max_corpus_mean_error);
+    // BGR is RGB with two channels exchanged, against a reference exchanged alike.
+    // (The same errors, summed over the channels in another order.)
+    EXPECT_NEAR(modes[1].error.mean(), rgb.mean(), 1e-9);
+    EXPECT_NEAR(modes[1].error.worst, rgb.worst, 1e-9);
+    // A target without stripes draws exactly what grayscale draws.
+    EXPECT_EQ(modes[5].error.mean(), modes[4].error.mean());
+    EXPECT_EQ(modes[5].error.worst, modes[4].error.worst);
 }

@@ -50,6 +50,24 @@ TEST(CommandLine, ParsesEveryOption) {
     EXPECT_EQ(r->job.style.raster.mode, RasterMode::lcd_light);
 }
 
+TEST(CommandLine, SubpixelOrderNamesTheDisplaysStripes) {
+    EXPECT_EQ(parse_render_command(base())->job.target, TextTarget{});
+    for (const auto& [word, order] : {std::pair{"rgb", SubpixelOrder::rgb}, std::pair{"bgr", SubpixelOrder::bgr},
+                                      std::pair{"vrgb", SubpixelOrder::vrgb}, std::pair{"vbgr", SubpixelOrder::vbgr},
+                                      std::pair{"none", SubpixelOrder::none}}) {
+        auto r = parse_render_command(with({"--subpixel-order", word}));
+        ASSERT_TRUE(r) << word << ": " << r.error().message;
+        EXPECT_EQ(r->job.target.order, order) << word;
+    }
+    // system: whatever fontconfig says, unknown included (drawn grayscale).
+    auto system = parse_render_command(with({"--subpixel-order", "system"}));
+    ASSERT_TRUE(system) << system.error().message;
+    EXPECT_EQ(system->job.target.order, system_subpixel_order());
+    for (const char* bad : {"unknown", "RGB", "horizontal", ""}) {
+        EXPECT_NE(error_of(with({"--subpixel-order", bad})).find("--subpixel-order"), std::string::npos) << bad;
+    }
+}
+
 TEST(CommandLine, PowCurveDefaultsToTheNeutralExponent) {
     auto r = parse_render_command(with({"--coverage-curve", "pow"}));
     ASSERT_TRUE(r);

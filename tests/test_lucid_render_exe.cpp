@@ -93,6 +93,59 @@ TEST_F(LucidRenderExe, WrapsAlignsAndFallsBack) {
     EXPECT_NE(bad.output.find("--align"), std::string::npos);
 }
 
+TEST_F(LucidRenderExe, SubpixelOrderPicksTheStripesOrGrey) {
+    const auto render = [&](const char* order, const char* extra = nullptr) {
+        const std::string png = out((std::string(order) + ".png").c_str());
+        std::vector<std::string> args{"--font", lucid::test::dejavu_sans(), "--size", "15", "--text", "Ravg",
+                                      "--fg", "202020", "--bg", "e0e0e0", "--subpixel-order", order, "--out", png};
+        if (extra) args.insert(args.end(), {"--mode", extra});
+        const ProcessResult r = run(args);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto image = lucid::read_png(png);
+        EXPECT_TRUE(image) << order;
+        return image ? image->pixels : std::vector<std::uint8_t>{};
+    };
+    const auto rgb = render("rgb"), bgr = render("bgr"), none = render("none"), grey = render("rgb", "grayscale");
+    ASSERT_FALSE(rgb.empty());
+    ASSERT_EQ(bgr.size(), rgb.size());
+    int coloured = 0;
+    for (std::size_t i = 0; i < rgb.size(); i += 4) {
+        EXPECT_EQ(bgr[i], rgb[i + 2]);
+        EXPECT_EQ(bgr[i + 2], rgb[i]);
+        coloured += rgb[i] != rgb[i + 2];
+    }
+    EXPECT_GT(coloured, 10);
+    EXPECT_EQ(none, grey);  // no stripes: drawn grayscale
+    // A background that is not opaque: nothing opaque to weigh stripes against, grey too.
+    const auto over = [&](const char* bg, const char* mode) {
+        const std::string png = out((std::string("over-") + bg + mode + ".png").c_str());
+        const ProcessResult r = run({"--font", lucid::test::dejavu_sans(), "--size", "15", "--text", "Ravg", "--fg",
+                                     "202020", "--bg", bg, "--mode", mode, "--out", png});
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto image = lucid::read_png(png);
+        return image ? image->pixels : std::vector<std::uint8_t>{};
+    };
+    const auto translucent = over("e0e0e000", "subpixel");
+    ASSERT_FALSE(translucent.empty());
+    EXPECT_EQ(translucent, over("e0e0e000", "grayscale"));
+    EXPECT_NE(over("e0e0e0ff", "subpixel"), over("e0e0e0ff", "grayscale"));
+    // The scene path takes the order too: its text is drawn otherwise.
+    const auto scene = [&](const char* order) {
+        const std::string png = out((std::string("scene-") + order + ".png").c_str());
+        const ProcessResult r = run({"--scene", std::string(LUCID_TEST_DATA_DIR) + "/scenes/panels.json",
+                                     "--subpixel-order", order, "--out", png});
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        auto image = lucid::read_png(png);
+        return image ? image->pixels : std::vector<std::uint8_t>{};
+    };
+    const auto scene_rgb = scene("rgb"), scene_none = scene("none");
+    ASSERT_FALSE(scene_rgb.empty());
+    EXPECT_EQ(scene_rgb.size(), scene_none.size());
+    EXPECT_NE(scene_rgb, scene_none);
+    expect_refused({"--font", lucid::test::dejavu_sans(), "--size", "15", "--text", "a", "--subpixel-order", "diagonal"},
+                   "--subpixel-order");
+}
+
 TEST_F(LucidRenderExe, MissingFontIsRefused) {
     expect_refused({"--font", out("nope.ttf"), "--size", "16", "--text", "a"}, "does not exist");
 }

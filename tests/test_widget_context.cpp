@@ -5,6 +5,7 @@
 
 #include "support/widget_harness.hpp"
 #include <lucid/ui/theme.hpp>
+#include <lucid/widgets/label.hpp>
 #include <lucid/widgets/widget.hpp>
 
 using namespace lucid;
@@ -97,6 +98,31 @@ TEST(WidgetContext, ResizeAndContentScaleReachLayoutAndTheDrawList) {
     h.ctx.handle(ContentScale{std::numeric_limits<float>::quiet_NaN()});
     EXPECT_EQ(h.ctx.content_scale(), 1.5f);
     (void)s;
+}
+
+TEST(WidgetContext, TheTextTargetRepaintsTheTextForItsStripesOrGrayscale) {
+    test::WidgetHarness h;
+    h.ctx.make<widgets::Label>(h.ctx.root(), "Target");
+    h.frame();
+    const auto glyph_flags = [&] {
+        std::vector<std::uint8_t> flags;
+        for (const Instance& i : h.list.layer_instances(Layer::content))
+            if (i.kind == static_cast<std::uint8_t>(InstanceKind::glyph)) flags.push_back(i.flags);
+        return flags;
+    };
+    ASSERT_EQ(glyph_flags().size(), 6u);
+    for (std::uint8_t f : glyph_flags()) EXPECT_EQ(f, 0);
+    // A transparent HUD texture: nothing else changed, yet the text repaints, grey.
+    h.ctx.set_text_target({SubpixelOrder::rgb, false});
+    EXPECT_TRUE(h.frame());
+    EXPECT_EQ(h.list.text_target(), (TextTarget{SubpixelOrder::rgb, false}));
+    EXPECT_EQ(h.ctx.ui().stats().layout_calls, 0u);
+    for (std::uint8_t f : glyph_flags()) EXPECT_EQ(f, flag_grayscale);
+    // A rotated monitor: stacked rasters, blue on top.
+    h.ctx.set_text_target({SubpixelOrder::vbgr});
+    EXPECT_TRUE(h.frame());
+    for (std::uint8_t f : glyph_flags()) EXPECT_EQ(f, flag_stacked | flag_blue_first);
+    EXPECT_FALSE(h.frame());  // and then idle again
 }
 
 TEST(WidgetContext, DestroyingAWidgetRemovesItsNodesAndHandler) {

@@ -18,7 +18,7 @@ packages=(
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libglm-dev
   libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev libimgui-dev
   fonts-dejavu-core fonts-liberation fonts-urw-base35
-  libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
+  libfontconfig-dev libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
 )
 # The sanitizers' settings for `sanitize` and `fuzz` (the caller's own win).

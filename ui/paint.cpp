@@ -95,6 +95,9 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         // glyphs, as DrawList orders a whole text. The style is checked once.
         auto run = scratch_.begin_text(n.layout.font_size, style);
         if (!run) return run.error();
+        // On stacked stripes a glyph's x phase and row come from its
+        // baseline and pen in ways translate_node does not redo: repainted.
+        if (scratch_.stacks_text(style)) n.translatable = false;
         for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
             const TextGlyph& g = n.text_layout.glyphs[j];
             const std::size_t before = scratch_.layer_instances(Layer::content).size();
@@ -309,11 +312,14 @@ Status PaintPass::rebuild(NodeTree& tree, DrawList& list) {
 
 Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts, DrawList& list, GlyphCache& cache) {
     stats = {};
-    const bool same_scale = list.scale() == list_scale_ && list.snaps_rects() == list_snap_;
+    const bool same_scale = list.scale() == list_scale_ && list.snaps_rects() == list_snap_ &&
+                            list.text_target() == list_target_;
     const bool same_list = list.id() == list_id_ && same_scale && list.size() == list_size_;
     if (same_list && !tree.needs_paint()) return false;
-    if (!same_scale) tree.mark_paint_subtree(0);  // glyphs and snapped edges depend on the scale
+    // Glyphs and snapped edges depend on the scale, glyphs on the text target.
+    if (!same_scale) tree.mark_paint_subtree(0);
     scratch_.set_scale(list.scale(), list.snaps_rects());
+    scratch_.set_text_target(list.text_target());
     repainted_.clear();
     counts_changed_ = false;
     clip_moved_ = false;
@@ -333,6 +339,7 @@ Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts
     list_id_ = list.id();
     list_scale_ = list.scale();
     list_snap_ = list.snaps_rects();
+    list_target_ = list.text_target();
     if (auto ok = rebuild(tree, list); !ok) {
         list_id_ = 0;  // half-built: rebuild on the next run
         return ok.error();

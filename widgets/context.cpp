@@ -44,6 +44,7 @@ bool Context::handle(const ui::Event& event) {
 
 Result<bool> Context::frame(DrawList& list, GlyphCache& cache) {
     if (list.scale() != scale_) list.set_scale(scale_, true);
+    if (list.text_target() != text_target_) list.set_text_target(text_target_);
     return ui_.frame(list, cache);
 }
 

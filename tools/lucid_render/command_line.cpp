@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 namespace lucid {
 
@@ -17,13 +18,17 @@ const char* const lucid_render_usage =
     "                    [--shift-variants 1..4] [--shift-spacing subpixel|pixel]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
     "                    [--wrap WIDTH] [--align left|center|right]\n"
+    "                    [--subpixel-order rgb|bgr|vrgb|vbgr|none|system]\n"
     "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
     "OpenGL 4.5 path, headless, into an RGBA PNG.\n"
     "--font may repeat: the first is the primary font, the others fallbacks for\n"
     "characters it lacks. Newlines in --text break lines; --wrap wraps at a width.\n"
     "--x is the pen position of the first glyph origin (fractional: subpixel positioned);\n"
-    "--y is the baseline from the top edge (rounded to a whole pixel). Colours are\n"
-    "straight-alpha sRGB hex; the default is black on white, kerning on.\n";
+    "--y is the baseline from the top edge (rounded to a whole pixel, but on the\n"
+    "vertical orders vrgb and vbgr). Colours are straight-alpha sRGB hex; the default\n"
+    "is black on white, kerning on. --subpixel-order is the display's stripe order\n"
+    "(default rgb; system: fontconfig's, and grayscale where it says none or nothing);\n"
+    "a --bg that is not opaque leaves transparent pixels under the text: grayscale.\n";
 
 namespace {
 
@@ -156,6 +161,13 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
                 else if (s == "light") job.style.raster.mode = RasterMode::lcd_light;
                 else if (s == "none") job.style.raster.mode = RasterMode::lcd_unfiltered;
                 else return bad("--filter must be 'default', 'light' or 'none', not '" + s + "'");
+            } else if (a == "--subpixel-order") {
+                const auto order = s == "system" ? std::optional(system_subpixel_order()) : parse_subpixel_order(s);
+                if (!order || (s != "system" && *order == SubpixelOrder::unknown)) {
+                    return bad("--subpixel-order must be 'rgb', 'bgr', 'vrgb', 'vbgr', 'none' or 'system', not '" +
+                               s + "'");
+                }
+                job.target.order = *order;
             } else {
                 return bad("unknown option '" + a + "'");
             }

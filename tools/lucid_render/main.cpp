@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
         std::fputs(lucid_render_usage, stdout);
         return 0;
     }
-    auto out = cmd->scene_path.empty() ? render_text_job(cmd->job) : render_scene_file(cmd->scene_path);
+    auto out = cmd->scene_path.empty() ? render_text_job(cmd->job) : render_scene_file(cmd->scene_path, cmd->job.target);
     if (!out) {
         std::fprintf(stderr, "lucid-render: %s\n", out.error().message.c_str());
         return 1;

@@ -94,13 +94,14 @@ private:
 
 }  // namespace
 
-Result<TextRenderOutput> render_scene(const scene_file::Description& scene) {
+Result<TextRenderOutput> render_scene(const scene_file::Description& scene, const TextTarget& target) {
     auto session = HeadlessSession::create();
     if (!session) return session.error();
     Renderer& renderer = (*session)->renderer;
     GlyphAtlas& glyphs = (*session)->glyphs;
     ImageAtlas images(512, 512, (*session)->context.capabilities().max_texture_size);
     DrawList list;
+    list.set_text_target(target_over(target, scene.background));
     list.set_scale(static_cast<float>(scene.scale), true);
     SceneDrawer drawer(list, (*session)->cache, images);
     if (auto ok = drawer.load(scene); !ok) return ok.error();
@@ -120,10 +121,10 @@ Result<TextRenderOutput> render_scene(const scene_file::Description& scene) {
     return out;
 }
 
-Result<TextRenderOutput> render_scene_file(const std::string& path) {
+Result<TextRenderOutput> render_scene_file(const std::string& path, const TextTarget& target) {
     auto scene = parse_scene_file(path);
     if (!scene) return scene.error();
-    return render_scene(*scene);
+    return render_scene(*scene, target);
 }
 
 }  // namespace lucid

@@ -16,9 +16,9 @@ namespace lucid {
 // can tell, named by the font, image or item: "fonts.sans: '/x/y.ttf':
 // font table 'head' is missing (it is required)", "items[3]: glyph atlas
 // is full: ...".
-Result<TextRenderOutput> render_scene(const scene_file::Description& scene);
+Result<TextRenderOutput> render_scene(const scene_file::Description& scene, const TextTarget& target = {});
 
 // parse_scene_file, then render_scene.
-Result<TextRenderOutput> render_scene_file(const std::string& path);
+Result<TextRenderOutput> render_scene_file(const std::string& path, const TextTarget& target = {});
 
 }  // namespace lucid

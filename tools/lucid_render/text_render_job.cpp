@@ -20,6 +20,11 @@ Status check_side(const char* what, int value) {
 
 }  // namespace
 
+TextTarget target_over(TextTarget target, Rgba8 background) {
+    if (background.a < 255) target.opaque_background = false;
+    return target;
+}
+
 Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     if (auto bad = find_invalid_utf8(job.text)) {
         return make_error(ErrorCode::invalid_utf8, "text is not valid UTF-8 (bad byte at offset " +
@@ -70,6 +75,7 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     GlyphAtlas& atlas = (*session)->glyphs;
     GlyphCache& cache = (*session)->cache;
     DrawList list;
+    list.set_text_target(target_over(job.target, job.background));
     if (auto ok = list.add_text_layout(cache, *fallback, job.size_px, *layout, job.x, origin_y, style); !ok) {
         return ok.error();
     }

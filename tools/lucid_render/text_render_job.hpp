@@ -31,6 +31,7 @@ struct TextRenderJob {
     bool kerning = true;
     TextStyle style;                // colour is taken from foreground
     BlendSpace blend = BlendSpace::perceptual;
+    TextTarget target{};            // the display's stripe order (--subpixel-order); see target_over
 };
 
 struct TextRenderOutput {
@@ -42,5 +43,10 @@ struct TextRenderOutput {
 };
 
 Result<TextRenderOutput> render_text_job(const TextRenderJob& job);
+
+// The target text is drawn for over `background`: one that is not opaque
+// leaves transparent pixels under the text, so it is drawn grayscale
+// (lucid/gfx/subpixel_order.hpp). Both the text and the scene path use it.
+TextTarget target_over(TextTarget target, Rgba8 background);
 
 }  // namespace lucid

@@ -69,19 +69,31 @@ ref::ReferenceBlend to_reference_blend(BlendSpace space) {
     return ref::ReferenceBlend::perceptual;
 }
 
+ref::ReferenceSubpixelOrder to_reference_order(SubpixelOrder order) {
+    switch (order) {
+        case SubpixelOrder::bgr: return ref::ReferenceSubpixelOrder::bgr;
+        case SubpixelOrder::vrgb: return ref::ReferenceSubpixelOrder::vrgb;
+        case SubpixelOrder::vbgr: return ref::ReferenceSubpixelOrder::vbgr;
+        default: return ref::ReferenceSubpixelOrder::rgb;
+    }
+}
+
 Result<LineReference> prepare_line_reference(const LineCase& c) {
     if (!c.font) return make_error(ErrorCode::invalid_argument, "a line case needs a font");
     if (c.text.empty()) return make_error(ErrorCode::invalid_argument, "a line case needs a non-empty text");
     if (!std::isfinite(c.pen_x) || c.pen_x < 0)
         return make_error(ErrorCode::invalid_argument, "a line case's pen must be finite and inside the frame");
+    if (!(c.baseline_fraction >= 0 && c.baseline_fraction < 1))
+        return make_error(ErrorCode::invalid_argument, "a line case's baseline fraction must be in [0, 1)");
     auto layout = layout_line(c.font->font(), c.size_px, c.text, c.layout);
     if (!layout) return layout.error();
 
     LineReference out;
     out.layout = std::move(layout).value();
-    // add_text rounds the baseline to a whole pixel; keep it whole so both
-    // renderers put it in the same place.
-    out.baseline = line_margin_px + std::ceil(out.layout.ascent);
+    // add_text rounds the baseline to a whole pixel (but on stacked
+    // stripes): keep it whole, plus the case's fraction, so both renderers
+    // put it in the same place.
+    out.baseline = line_margin_px + std::ceil(out.layout.ascent) + c.baseline_fraction;
     const double right = std::ceil(c.pen_x + out.layout.advance) + 2 * line_margin_px;
     const double bottom = std::ceil(out.baseline + out.layout.descent) + line_margin_px;
     if (!(right <= ref::max_reference_side && bottom <= ref::max_reference_side))
@@ -98,6 +110,11 @@ Result<LineReference> prepare_line_reference(const LineCase& c) {
     out.options.foreground = to_reference_color(c.foreground);
     out.options.background = to_reference_color(c.background);
     out.options.blend = to_reference_blend(c.blend);
+    out.options.order = to_reference_order(c.target.order);
+    if (!subpixel_text_possible(c.target)) {  // Lucid draws it grayscale: the exact grayscale image
+        out.options.subpixel = false;
+        out.options.filter = ref::ReferenceFilter::none;
+    }
     std::string error;
     out.exact = ref::render_reference_text(c.font->reference(), c.text, out.options, out.width, out.height, &error);
     if (!error.empty()) return make_error(ErrorCode::invalid_argument, "the exact reference rejected the line: " + error);
@@ -105,16 +122,19 @@ Result<LineReference> prepare_line_reference(const LineCase& c) {
 }
 
 Result<LineMeasurement> measure_line(HeadlessSession& gl, const LineCase& c, const LineReference& prepared,
-                                     const TextStyle& style, const LineLayout* layout) {
+                                     const TextStyle& style, const LineLayout* layout,
+                                     const std::function<void(DrawList&)>& alter) {
     if (!c.font) return make_error(ErrorCode::invalid_argument, "a line case needs a font");
     TextStyle coloured = style;
     coloured.color = c.foreground;
     gl.cache.begin_frame();
     DrawList list;
+    list.set_text_target(c.target);
     if (auto ok = list.add_text(gl.cache, c.font->font(), c.size_px, layout ? *layout : prepared.layout, c.pen_x,
                                 prepared.baseline, coloured);
         !ok)
         return ok.error();
+    if (alter) alter(list);
     auto image = render_offscreen(gl.renderer, list, gl.glyphs, prepared.width, prepared.height, c.background, c.blend);
     if (!image) return image.error();
     auto stats = ref::compare_with_reference(prepared.exact, image->pixels, prepared.options);

@@ -92,9 +92,17 @@ struct LineCase {
     Rgba8 foreground{0, 0, 0, 255}, background{255, 255, 255, 255};
     BlendSpace blend = BlendSpace::perceptual;  // the GL target; the reference blends the same way
     LineLayoutOptions layout{};
+    // What the DrawList draws for (lucid/gfx/subpixel_order.hpp). The
+    // reference follows it: its stripe order, or exact grayscale (one
+    // unfiltered coverage per pixel) where subpixel text cannot be right.
+    TextTarget target{};
+    // Added to the whole-pixel baseline, in [0, 1): only text on stacked
+    // stripes keeps it (elsewhere add_text rounds the baseline).
+    double baseline_fraction = 0;
     // The reference's own switches (filter, subpixel, and any later one)
-    // pass through; size, pen, baseline, colours, blend and kerning are
-    // filled in from the fields above.
+    // pass through; size, pen, baseline, colours, blend, kerning and (from
+    // the target) the order are filled in from the fields above. For
+    // grayscale text set subpixel false and filter none: the exact image.
     reference::ReferenceTextOptions reference{};
 };
 
@@ -102,7 +110,7 @@ struct LineCase {
 struct LineReference {
     LineLayout layout;                         // Lucid's layout of case.text
     int width = 0, height = 0;
-    double baseline = 0;                       // whole pixels from the top
+    double baseline = 0;                       // px from the top: whole, plus the case's baseline_fraction
     reference::ReferenceTextOptions options;   // exactly what the reference rendered
     reference::ReferenceImage exact;
 };
@@ -119,10 +127,13 @@ struct LineMeasurement {
 // Renders the case with `style` (its colour replaced by case.foreground),
 // glyphs placed from `layout` when given (to measure a deliberately altered
 // placement), else from prepared.layout, and measures it against the
-// reference. Starts a cache frame first, so a long corpus can evict.
+// reference. `alter`, when given, edits the list before it is drawn (to
+// measure a deliberately altered instance, such as an earlier shader
+// path). Starts a cache frame first, so a long corpus can evict.
 // Errors: those of add_text and render_offscreen.
 Result<LineMeasurement> measure_line(HeadlessSession& gl, const LineCase& line_case, const LineReference& prepared,
-                                     const TextStyle& style, const LineLayout* layout = nullptr);
+                                     const TextStyle& style, const LineLayout* layout = nullptr,
+                                     const std::function<void(DrawList&)>& alter = {});
 
 // prepare_line_reference and measure_line in one call, for a single style.
 Result<LineMeasurement> measure_line(HeadlessSession& gl, const LineCase& line_case, const TextStyle& style = {});
@@ -152,11 +163,18 @@ inline constexpr ColourCase colour_cases[] = {dark_on_light, light_on_dark, colo
 inline constexpr double max_line_mean_error = 4.5;    // every line's mean
 inline constexpr double max_corpus_mean_error = 3.0;  // a corpus's mean of line means
 inline constexpr double min_corpus_psnr_db = 33.0;    // a corpus's mean PSNR
+// Grayscale text against exact pixel coverage, and text on stacked stripes
+// against its exact image, at most this many times the error of RGB
+// subpixel text against its own on the same lines (issue #19); each line
+// within this many times max_line_mean_error.
+inline constexpr double max_mode_error_ratio = 1.5;
 // How much worse than Lucid's default the demo's flaws must measure at least.
 inline constexpr double min_stb_flatness_error_ratio = 2.0;
 inline constexpr double min_demo_placement_error_ratio = 4.0;
 
 reference::ReferenceColor to_reference_color(Rgba8 c);
 reference::ReferenceBlend to_reference_blend(BlendSpace space);
+// The reference's stripe order for a striped SubpixelOrder (rgb otherwise).
+reference::ReferenceSubpixelOrder to_reference_order(SubpixelOrder order);
 
 }  // namespace lucid::report

@@ -57,35 +57,9 @@ LineCorpus corpus_for(bool quick) {
 }
 
 struct Cost {
-    std::size_t entries = 0;      // atlas entries the corpus needs
-    double atlas_kib = 0;         // their texels, RGB8
+    ColdFill fill;                // what the corpus stores
     double fill_ms = 0;           // a cold cache filled with the corpus: median
-    std::uint64_t rasters = 0;    // cache misses of that fill
 };
-
-// Every line of the corpus through a fresh atlas and cache: what the setting
-// stores (into `cost`) and, timed by the caller, what filling it costs
-// (layout excluded: done once, outside).
-Status fill_cold_cache(const std::vector<CorpusFont>& fonts, const std::vector<std::vector<LineLayout>>& lines,
-                       const LineCorpus& corpus, const TextStyle& style, Cost& cost) {
-    GlyphAtlas atlas;
-    GlyphCache cache(atlas);
-    DrawList list;
-    for (std::size_t f = 0; f < fonts.size(); ++f) {
-        for (std::size_t s = 0; s < corpus.sizes.size(); ++s) {
-            for (double pen : corpus.pens) {
-                if (auto ok = list.add_text(cache, fonts[f].font(), corpus.sizes[s], lines[f][s], line_margin_px + pen,
-                                            20, style);
-                    !ok)
-                    return ok;
-            }
-        }
-    }
-    cost.entries = atlas.entry_count();
-    cost.atlas_kib = atlas.occupancy() * atlas.width() * atlas.height() * 3 / 1024.0;
-    cost.rasters = cache.stats().misses;
-    return Ok{};
-}
 
 Result<std::vector<Section>> shift_section(Context& ctx) {
     const LineCorpus corpus = corpus_for(ctx.quick);
@@ -93,15 +67,9 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
     auto opened = open_corpus_fonts(corpus, ctx.dejavu_dir, ctx.liberation_dir);
     if (!opened) return opened.error();
     const std::vector<CorpusFont> fonts = std::move(opened).value();  // the cases point into it
-    std::vector<std::vector<LineLayout>> lines;  // [font][size]
-    for (const CorpusFont& font : fonts) {
-        lines.emplace_back();
-        for (double size : corpus.sizes) {
-            auto line = layout_line(font.font(), size, text);
-            if (!line) return line.error();
-            lines.back().push_back(std::move(line).value());
-        }
-    }
+    auto laid_out = layout_corpus_lines(fonts, corpus, text);
+    if (!laid_out) return laid_out.error();
+    const std::vector<std::vector<LineLayout>> lines = std::move(laid_out).value();  // [font][size]
 
     // Error: every line's reference once, every setting against it.
     std::map<std::string, ref::ErrorSummary> error;
@@ -124,7 +92,7 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
     std::vector<std::function<void()>> fills;
     for (const ShiftSetting& s : settings) {
         fills.push_back([&, label = s.label, style = style_for(s)] {
-            if (auto ok = fill_cold_cache(fonts, lines, corpus, style, cost[label]); !ok) failure = ok;
+            if (auto ok = fill_cold_cache(fonts, lines, corpus, style, cost[label].fill); !ok) failure = ok;
         });
     }
     const std::vector<double> fill_seconds = interleaved_median_seconds(ctx.repetitions, fills);
@@ -167,8 +135,8 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
         const Cost& c = cost.at(s.label);
         const std::string label = is_default(s) ? std::string("**") + s.label + " (default)**" : s.label;
         t.rows.push_back({label, fixed(e.mean(), 3), fixed(e.worst, 1), fixed(e.psnr(), 1) + " dB",
-                          fixed(worst_line.at(s.label), 2), std::to_string(c.entries), fixed(c.atlas_kib, 1),
-                          std::to_string(c.rasters), fixed(c.fill_ms, 2),
+                          fixed(worst_line.at(s.label), 2), std::to_string(c.fill.entries), fixed(c.fill.atlas_kib, 1),
+                          std::to_string(c.fill.rasters), fixed(c.fill_ms, 2),
                           fixed(c.fill_ms / std::max(base.fill_ms, 1e-9), 2) + "x"});
     }
     sec.tables.push_back(std::move(t));
@@ -181,7 +149,7 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
     for (const ShiftSetting& s : settings) {
         if (!s.positioning) continue;  // an order of magnitude above the rest: it would flatten the chart
         const char* grid = s.variants == 1 ? " raster" : s.spacing == ShiftSpacing::subpixel ? "/subpixel" : "/pixel";
-        chart.points.push_back({std::to_string(s.variants) + grid, cost.at(s.label).atlas_kib,
+        chart.points.push_back({std::to_string(s.variants) + grid, cost.at(s.label).fill.atlas_kib,
                                 error.at(s.label).mean(), is_default(s)});
     }
     sec.charts.push_back(std::move(chart));
@@ -197,12 +165,12 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
     sec.conclusion =
         "**Default: " + std::string(baseline->label) + "** (`shift_variants = " +
         std::to_string(TextStyle{}.shift_variants) + "`): " + fixed(base_error.mean(), 2) +
-        " levels mean error (worst pixel " + fixed(base_error.worst, 1) + "), " + std::to_string(base.entries) +
-        " atlas entries (" + fixed(base.atlas_kib, 1) + " KiB) and a " + fixed(base.fill_ms, 2) +
+        " levels mean error (worst pixel " + fixed(base_error.worst, 1) + "), " + std::to_string(base.fill.entries) +
+        " atlas entries (" + fixed(base.fill.atlas_kib, 1) + " KiB) and a " + fixed(base.fill_ms, 2) +
         " ms cold fill for this corpus. Rounding the pen instead costs " + fixed(rounded.mean(), 2) +
         " levels. Four variants per subpixel cut the error to " + fixed(best_error.mean(), 2) + " levels (" +
         fixed(100.0 * gain / std::max(base_error.mean(), 1e-9), 0) + " % less, worst pixel " +
-        fixed(best_error.worst, 1) + ") for " + fixed(best_cost.atlas_kib / std::max(base.atlas_kib, 1e-9), 1) +
+        fixed(best_error.worst, 1) + ") for " + fixed(best_cost.fill.atlas_kib / std::max(base.fill.atlas_kib, 1e-9), 1) +
         "x the atlas memory and " + fixed(best_cost.fill_ms / std::max(base.fill_ms, 1e-9), 1) +
         "x the cold-fill time; variants spread across a pixel do no better than one raster (best " +
         fixed(pixel_grid_best, 2) +
@@ -216,8 +184,8 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
                             "1 raster, shifted by the shader",
                             "mean " + fixed(base_error.mean(), 2) + " levels (pen rounded: " + fixed(rounded.mean(), 2) +
                                 "; 4 variants per subpixel: " + fixed(best_error.mean(), 2) + ")",
-                            fixed(base.atlas_kib, 1) + " KiB of atlas for the corpus; 4 variants take " +
-                                fixed(best_cost.atlas_kib / std::max(base.atlas_kib, 1e-9), 1) + "x that"});
+                            fixed(base.fill.atlas_kib, 1) + " KiB of atlas for the corpus; 4 variants take " +
+                                fixed(best_cost.fill.atlas_kib / std::max(base.fill.atlas_kib, 1e-9), 1) + "x that"});
     return std::vector<Section>{std::move(sec)};
 }
 

@@ -25,12 +25,51 @@ std::vector<double> interleaved_median_seconds(int repetitions, const std::vecto
     return medians;
 }
 
+Result<std::vector<std::vector<LineLayout>>> layout_corpus_lines(const std::vector<CorpusFont>& fonts,
+                                                                 const LineCorpus& corpus, const std::u32string& text) {
+    std::vector<std::vector<LineLayout>> lines;
+    for (const CorpusFont& font : fonts) {
+        lines.emplace_back();
+        for (double size : corpus.sizes) {
+            auto line = layout_line(font.font(), size, text);
+            if (!line) return line.error();
+            lines.back().push_back(std::move(line).value());
+        }
+    }
+    return lines;
+}
+
+Status fill_cold_cache(const std::vector<CorpusFont>& fonts, const std::vector<std::vector<LineLayout>>& lines,
+                       const LineCorpus& corpus, const TextStyle& style, ColdFill& fill, const TextTarget& target,
+                       double (*baseline_fraction)(double pen)) {
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    DrawList list;
+    list.set_text_target(target);
+    for (std::size_t f = 0; f < fonts.size(); ++f) {
+        for (std::size_t s = 0; s < corpus.sizes.size(); ++s) {
+            for (double pen : corpus.pens) {
+                const double baseline = 20 + (baseline_fraction ? baseline_fraction(pen) : 0.0);
+                if (auto ok = list.add_text(cache, fonts[f].font(), corpus.sizes[s], lines[f][s], line_margin_px + pen,
+                                            baseline, style);
+                    !ok)
+                    return ok;
+            }
+        }
+    }
+    fill.entries = atlas.entry_count();
+    fill.atlas_kib = atlas.occupancy() * atlas.width() * atlas.height() * 3 / 1024.0;
+    fill.rasters = cache.stats().misses;
+    return Ok{};
+}
+
 Result<DrawList> text_page(HeadlessSession& gl, const Font& font, double size_px, const std::u32string& text,
-                           const TextStyle& style, int width, int height) {
+                           const TextStyle& style, int width, int height, const TextTarget& target) {
     auto line = layout_line(font, size_px, text);
     if (!line) return line.error();
     const double row = std::ceil(line->ascent + line->descent);
     DrawList list;
+    list.set_text_target(target);
     int index = 0;
     for (double baseline = std::ceil(line->ascent); baseline + line->descent <= height; baseline += row, ++index) {
         // Pens step by an irrational-looking fraction: no two rows share a shift.

@@ -17,8 +17,30 @@
 
 #include <lucid/gfx/draw_list.hpp>
 #include <lucid/gfx/offscreen_render.hpp>
+#include "tools/lucid_report/line_error.hpp"
 
 namespace lucid::report {
+
+// Each corpus font's line of `text` at each corpus size, [font][size]: laid
+// out once, outside the timed fills. Errors: those of layout_line.
+Result<std::vector<std::vector<LineLayout>>> layout_corpus_lines(const std::vector<CorpusFont>& fonts,
+                                                                 const LineCorpus& corpus, const std::u32string& text);
+
+// What a cold cache holds after a corpus: atlas entries, their texels
+// (RGB8, KiB) and the rasters made.
+struct ColdFill {
+    std::size_t entries = 0;
+    double atlas_kib = 0;
+    std::uint64_t rasters = 0;
+};
+// Every line of the corpus (each pen of each font and size, from `lines`)
+// through a fresh atlas and cache, in a list drawing for `target`, its
+// baseline at 20 px plus baseline_fraction(pen) when given: what the style
+// stores (into `fill`) and, timed by the caller, what filling it costs.
+// Errors: those of add_text.
+Status fill_cold_cache(const std::vector<CorpusFont>& fonts, const std::vector<std::vector<LineLayout>>& lines,
+                       const LineCorpus& corpus, const TextStyle& style, ColdFill& fill, const TextTarget& target = {},
+                       double (*baseline_fraction)(double pen) = nullptr);
 
 // Runs every fn once untimed (unless the caller has just run them, warm_up
 // false), then `repetitions` rounds of all of them in order; returns each
@@ -27,10 +49,10 @@ std::vector<double> interleaved_median_seconds(int repetitions, const std::vecto
                                                bool warm_up = true);
 
 // Rows of `text` at size_px, one line box apart, filling width x height;
-// each row's pen has a different fraction, so every shift occurs.
-// Errors: those of layout_line and add_text.
+// each row's pen has a different fraction, so every shift occurs. The list
+// draws for `target`. Errors: those of layout_line and add_text.
 Result<DrawList> text_page(HeadlessSession& gl, const Font& font, double size_px, const std::u32string& text,
-                           const TextStyle& style, int width, int height);
+                           const TextStyle& style, int width, int height, const TextTarget& target = {});
 
 // One frame to time: a list drawn into a width x height target cleared to
 // `background`, blended in `blend`.

@@ -10,11 +10,13 @@
 #include <lucid/export.hpp>
 
 #include <array>
+#include <cmath>
 #include <span>
 #include <vector>
 
 #include <lucid/gfx/color.hpp>
 #include <lucid/gfx/instance.hpp>
+#include <lucid/gfx/subpixel_order.hpp>
 #include <lucid/text/glyph_cache.hpp>
 #include <lucid/text/line_layout.hpp>
 #include <lucid/text/text_layout.hpp>
@@ -22,8 +24,10 @@
 namespace lucid {
 
 enum class TextRender : std::uint8_t {
-    subpixel,      // per-subpixel coverage and blend weights (opaque targets)
-    grayscale,     // one coverage per pixel (transparent targets, rotated layouts)
+    subpixel,      // per-subpixel coverage and blend weights (opaque targets); grayscale where the
+                   // DrawList's TextTarget cannot show it (lucid/gfx/subpixel_order.hpp)
+    grayscale,     // one coverage per pixel, the exact area the outline covers at the pen's
+                   // fraction: rasterized unfiltered at 3x, the shader shifts and averages
     single_alpha,  // per-subpixel colour, one weight per pixel: the pre-dual-source look
 };
 
@@ -40,6 +44,7 @@ inline constexpr float max_corner_radius_px = 4095.0f;
 inline constexpr float max_shadow_blur_px = 256.0f;
 inline constexpr float max_text_halo_px = 8.0f;         // outline radius or shadow sigma
 inline constexpr float max_text_halo_offset_px = 64.0f;
+
 
 // An outline or a soft shadow under text, for HUD text that must stay
 // legible over a bright sky and a dark sea alike. Drawn in the same draw
@@ -69,6 +74,13 @@ struct TextStyle {
     // (docs/ACCURACY.md, "Subpixel positioning").
     int shift_variants = 1;
     ShiftSpacing shift_spacing = ShiftSpacing::subpixel;
+    // On stacked stripes (DrawList::stacks_text) the shader's shift runs
+    // down the columns, so a glyph's horizontal fraction is served by the
+    // nearest of this many rasters, k/n px apart: 1, 2, 3, 4, 6, 9 or 12
+    // (max_pixel_shift_variants); each is an atlas entry. There it takes the
+    // place of shift_variants and shift_spacing. Measured in
+    // docs/ACCURACY.md, "Grayscale text and subpixel orders".
+    int stacked_x_phases = 12;
     RasterSettings raster{};
     TextHalo outline{};  // drawn under the glyphs...
     TextHalo shadow{};   // ...and this under the outline
@@ -134,6 +146,23 @@ public:
     float scale() const { return scale_; }
     bool snaps_rects() const { return snap_rects_; }
 
+    // Where the text goes (lucid/gfx/subpixel_order.hpp): the stripe order
+    // it is rasterized and blended for, and whether subpixel text can be
+    // right there at all. Applies to text added afterwards; the default is
+    // an opaque, untransformed RGB display. A retained UI repaints its text
+    // when it changes (ui::Ui does).
+    void set_text_target(const TextTarget& target) { target_ = target; }
+    const TextTarget& text_target() const { return target_; }
+    // `style` as this list draws it on its target: grayscale where subpixel
+    // text cannot be right; a grayscale raster unfiltered (its mean is then
+    // the pixel's exact coverage; pixel mode stays as it is); the raster's
+    // axis that of the stripes.
+    TextStyle style_on_target(const TextStyle& style) const;
+    // Whether glyphs of `style` land on stacked stripes: then a glyph's x is
+    // served by one of stacked_x_phases rasters and the shader shifts its
+    // baseline's fraction down, so text keeps fractional baselines.
+    bool stacks_text(const TextStyle& style) const;
+
     void set_layer(Layer layer) { layer_ = layer; }
     Layer layer() const { return layer_; }
 
@@ -153,7 +182,8 @@ public:
     // left out, the rest of the text is still added, and the first such
     // error is returned after it; any other error stops at once.
     // One line of laid-out text with its origin at (origin_x, baseline_y);
-    // the baseline is rounded to a whole target pixel (no vertical shift exists).
+    // the baseline is rounded to a whole target pixel, except on stacked
+    // stripes (stacks_text), where the shader shifts its fraction.
     Status add_text(GlyphCache& cache, const Font& font, double size_px, const LineLayout& line,
                     double origin_x, double baseline_y, const TextStyle& style);
 
@@ -210,7 +240,11 @@ private:
     // One pass of a layout glyph of `run`, at its place from the layout origin.
     Status push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& g,
                              double origin_x, double origin_y, std::size_t pass);
-    static std::uint8_t glyph_flags(const TextStyle& style);
+    std::uint8_t glyph_flags(const TextStyle& style) const;  // of a style on target
+    // A baseline in target px as glyphs are placed on it.
+    double placed_baseline(double baseline, bool stacked) const {
+        return stacked ? baseline : std::floor(baseline + 0.5);
+    }
     static void mark_dirty(LayerData& layer, std::size_t first, std::size_t count);
 
     std::uint64_t id_;
@@ -220,6 +254,7 @@ private:
     Layer layer_ = Layer::content;
     float scale_ = 1.0f;
     bool snap_rects_ = false;
+    TextTarget target_{};
     bool clips_dirty_ = true;
 };
 

@@ -28,6 +28,9 @@ enum InstanceFlag : std::uint8_t {
                                     // pixel, as before dual-source blending (comparisons only)
     flag_halo_soft = 1u << 3,       // glyph_halo: the entry is a soft shadow, else an outline
                                     // (which pass of a text it is; the entry holds the shape)
+    flag_blue_first = 1u << 4,      // glyph: the first subpixel is blue (BGR and VBGR displays)
+    flag_stacked = 1u << 5,         // glyph, halo: a vertical raster (texel r, g, b top to bottom);
+                                    // param0 shifts down instead of right
 };
 
 // Corner radii of rects and shadows, stored in the atlas fields, are in
@@ -41,7 +44,7 @@ struct Instance {                        // 48 bytes
     std::uint16_t atlas_w, atlas_h;      //  4    rect/shadow: radii tl, tr, br, bl (1/16 px)
     std::uint32_t color;                 //  4  straight-alpha sRGB RGBA8, R in the low byte
     std::uint32_t color2;                //  4  rect: border colour (straight RGBA8)
-    float param0;                        //  4  glyph, halo: shift [0,1) px; rect: border width; shadow: blur sigma
+    float param0;                        //  4  glyph, halo: shift [0,1) px (right, or down if stacked); rect: border width; shadow: blur sigma
     float param1;                        //  4  glyph: coverage adjustment; halo: 0
     std::uint16_t clip;                  //  2  index into the clip table; 0 = unclipped
     std::uint8_t kind;                   //  1  InstanceKind

@@ -44,7 +44,8 @@ struct RasterSettings {
     // told from 0.001 px (within 2 levels; docs/ACCURACY.md, "Curve
     // flatness"), at 1.4x-2.2x stb's raster cost, paid on cache misses only.
     double curve_flatness_px = 0.005;
-    // Horizontal for displays with side-by-side stripes, vertical for stacked ones.
+    // Horizontal for displays with side-by-side stripes, vertical for stacked
+    // ones; DrawList sets it from its text target (lucid/gfx/subpixel_order.hpp).
     RasterAxis axis = RasterAxis::horizontal;
 };
 

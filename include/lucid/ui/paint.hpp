@@ -98,6 +98,7 @@ private:
     std::uint64_t list_id_ = 0;          // the list the caches were last emitted into
     float list_scale_ = 0;
     bool list_snap_ = false;
+    TextTarget list_target_{};
     std::size_t list_size_ = 0;          // how many instances that list should hold (all layers)
 };
 

@@ -66,9 +66,16 @@ public:
     bool wants_keyboard() const { return input_.wants_keyboard(); }
     float content_scale() const { return scale_; }
     Status set_viewport(float width, float height);
+    // Where the UI's text lands (lucid/gfx/subpixel_order.hpp): the display's
+    // stripe order (system_subpixel_order() reads fontconfig's), and whether
+    // the target is transparent under the text or transformed afterwards.
+    // All text repaints for it in the next frame.
+    void set_text_target(const TextTarget& target) { text_target_ = target; }
+    const TextTarget& text_target() const { return text_target_; }
 
     // Layout and paint what changed into `list` (at the content scale, rects
-    // snapped to pixels). false: nothing changed, nothing was touched.
+    // snapped to pixels, text for the text target). false: nothing changed,
+    // nothing was touched.
     Result<bool> frame(DrawList& list, GlyphCache& cache);
 
     // Widgets owned by the context, destroyed with it (or by destroy()).
@@ -101,6 +108,7 @@ private:
     std::vector<Widget*> layout_observers_;
     std::vector<std::unique_ptr<Widget>> owned_;
     float scale_ = 1;
+    TextTarget text_target_{};
 };
 
 }  // namespace lucid::widgets
