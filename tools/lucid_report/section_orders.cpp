@@ -27,6 +27,7 @@ struct OrderSetting {
     TextRender render;
     int phases = TextStyle{}.stacked_x_phases;  // stacked stripes: x rasters per pixel
     bool filtered_grayscale = false;            // grayscale as Lucid drew it before: the mean of filtered samples
+    RasterMode mode = RasterSettings{}.mode;    // pixel: one sample per pixel, what a one-channel entry holds
 };
 constexpr OrderSetting settings[] = {
     {"subpixel, RGB", SubpixelOrder::rgb, TextRender::subpixel},
@@ -39,8 +40,10 @@ constexpr OrderSetting settings[] = {
     {"grayscale", SubpixelOrder::rgb, TextRender::grayscale},
     {"grayscale from the LCD-filtered samples (before)", SubpixelOrder::rgb, TextRender::subpixel,
      TextStyle{}.stacked_x_phases, true},
+    {"grayscale from one sample per pixel (a one-channel entry)", SubpixelOrder::rgb, TextRender::grayscale,
+     TextStyle{}.stacked_x_phases, false, RasterMode::pixel},
 };
-constexpr std::size_t rgb_index = 0, vrgb_index = 2, gray_index = 7, before_index = 8;
+constexpr std::size_t rgb_index = 0, vrgb_index = 2, gray_index = 7, before_index = 8, one_channel_index = 9;
 
 bool is_default(const OrderSetting& s) {
     return s.order == TextTarget{}.order && s.render == TextStyle{}.render && !s.filtered_grayscale;
@@ -53,6 +56,7 @@ TextStyle style_for(const OrderSetting& s) {
     TextStyle style;
     style.render = s.render;
     style.stacked_x_phases = s.phases;
+    style.raster.mode = s.mode;
     return style;
 }
 
@@ -205,7 +209,9 @@ Result<std::vector<Section>> orders_section(Context& ctx) {
         "text and averages them, which is the area of the pixel the outline covers at the pen's fraction "
         "(exact up to the shift's linear interpolation inside one third of a pixel). Before, it was the mean "
         "of the *filtered* samples, which spreads every edge over the filter's five taps: the row 'before' "
-        "draws the subpixel entries with the grayscale flag, as that shader path did.\n\n"
+        "draws the subpixel entries with the grayscale flag, as that shader path did. The other way to hold "
+        "grayscale, one coverage per pixel (a one-channel entry, a third of the bytes), is measured by the "
+        "1x raster (`RasterMode::pixel`): the shader's shift then interpolates between whole pixels.\n\n"
         "Error: each line through Lucid's GL path against the exact reference drawn for the same mode "
         "(`ReferenceTextOptions::order`; for grayscale one unfiltered coverage per pixel), " +
         std::to_string(error.at(rgb.label).lines) + " lines per mode = " + std::to_string(fonts.size()) +
@@ -295,6 +301,12 @@ Result<std::vector<Section>> orders_section(Context& ctx) {
         fixed(max_mode_error_ratio, 1) + "x), where the mean of the filtered samples was " +
         fixed(error.at(before.label).mean(), 2) + "; it costs the RGB page's shader time (" +
         times_rgb(gray, Of::page) + ") and an entry of the same size (text drawn both ways keeps both). "
+        "A one-channel entry of one sample per pixel would take a third of the bytes (" +
+        fixed(cost.at(settings[one_channel_index].label).fill.atlas_kib / 3, 1) + " KiB against " +
+        fixed(cost.at(gray.label).fill.atlas_kib, 1) + " for this corpus) but measures " +
+        fixed(error.at(settings[one_channel_index].label).mean(), 2) +
+        " levels, and needs a second atlas format in the one draw: the three unfiltered samples cost less error "
+        "for their bytes. "
         "**BGR** has RGB's error and atlas (the same entries, one swizzle), and " +
         times_rgb(settings[1], Of::page) + " its page time. **Vertical RGB and BGR** measure " +
         fixed(e_vrgb.mean(), 2) + " levels (" + fixed(v_ratio, 2) + "x RGB) with " +
