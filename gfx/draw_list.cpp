@@ -57,6 +57,26 @@ void store_radii(Instance& inst, const CornerRadii& r, float scale) {
     inst.atlas_h = radius_units(r.bottom_left * scale);
 }
 
+// Stacked stripes: the nearest of `phases` x rasters (the pen's pixel moves
+// on where the fraction rounds up), and the shader shifts the baseline's
+// fraction down from its row. Out of line and by value, so the common path
+// of push_glyph keeps its placement in registers.
+struct StackedPlacement {
+    SplitShift split;
+    double pixel_x, row;
+};
+[[gnu::noinline]] StackedPlacement place_stacked(GlyphPlacement at, double baseline, int phases) {
+    int phase = static_cast<int>(std::lround(at.shift * phases));
+    if (phase == phases) {
+        at.pixel_x += 1;
+        phase = 0;
+    }
+    const double row = std::floor(baseline);
+    float fraction = static_cast<float>(baseline - row);
+    if (fraction >= 1.0f) fraction = std::nextafter(1.0f, 0.0f);  // a fraction rounded up to 1 in float
+    return {{ShiftVariant{phase, phases, ShiftSpacing::pixel}, fraction}, at.pixel_x, row};
+}
+
 }  // namespace
 
 Status check_text_style(const TextStyle& style) {
@@ -349,29 +369,22 @@ Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_s
     baseline += std::round(pass.dy);  // halos keep the glyphs' rows
     // The pen's whole pixel and fraction first: the fraction picks the variant,
     // whose own box then places the bitmap.
-    GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
-    if (!on_float_grid(at.pixel_x) || !std::isfinite(baseline)) return Ok{};  // far off any target (or infinite after scaling)
+    const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
+    if (!on_float_grid(at.pixel_x)) return Ok{};  // far off any target (or infinite after scaling)
     SplitShift split{};
-    if ((pass.flags & flag_stacked) == 0) {
+    double pen_pixel = at.pixel_x;
+    if ((pass.flags & flag_stacked) == 0) [[likely]] {
         split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
     } else {
-        // Stacked stripes: the nearest of the x phases, and the shader
-        // shifts the baseline's fraction down.
-        const int phases = style.stacked_x_phases;
-        int phase = static_cast<int>(std::lround(at.shift * phases));
-        if (phase == phases) {
-            at.pixel_x += 1;
-            phase = 0;
-        }
-        const double row = std::floor(baseline);
-        split = {ShiftVariant{phase, phases, ShiftSpacing::pixel}, static_cast<float>(baseline - row)};
-        if (split.remainder >= 1.0f) split.remainder = std::nextafter(1.0f, 0.0f);  // a fraction rounded up to 1 in float
-        baseline = row;
+        const StackedPlacement stacked = place_stacked(at, baseline, style.stacked_x_phases);
+        split = stacked.split;
+        pen_pixel = stacked.pixel_x;
+        baseline = stacked.row;
     }
     auto cached = cache.get_or_insert(font, glyph, target_size, style.raster, split.variant, pass.halo);
     if (!cached) return cached.error();
     if (cached->empty()) return Ok{};
-    const double pixel_x = at.pixel_x + cached->left;
+    const double pixel_x = pen_pixel + cached->left;
     const double top = baseline + cached->top;
     if (!on_float_grid(pixel_x) || !on_float_grid(top)) return Ok{};  // far off any target
     Instance inst{};

@@ -19,15 +19,52 @@ std::string size_text(double px) {
     return text;
 }
 
+// Pixel-spaced counts whose offsets k/n px are whole offset units: the
+// divisors of shift_offset_units_per_px up to max_pixel_shift_variants.
+constexpr unsigned pixel_variant_counts = [] {
+    unsigned mask = 0;
+    for (int n = 1; n <= max_pixel_shift_variants; ++n)
+        if (shift_offset_units_per_px % n == 0) mask |= 1u << n;
+    return mask;
+}();
+static_assert(pixel_variant_counts == (1u << 1 | 1u << 2 | 1u << 3 | 1u << 4 | 1u << 6 | 1u << 9 | 1u << 12));
+static_assert([] {  // and every subpixel-spaced count's offsets k/(3n) px
+    for (int n = 1; n <= max_shift_variants; ++n)
+        if (shift_offset_units_per_px % (3 * n) != 0) return false;
+    return true;
+}());
+
+// On every lookup, so a mask rather than a division, and the message out of line.
+bool valid_variant(ShiftVariant v) {
+    if (v.index < 0 || v.index >= v.count || v.count < 1) return false;
+    if (v.spacing == ShiftSpacing::subpixel) return v.count <= max_shift_variants;
+    return v.spacing == ShiftSpacing::pixel && v.count <= max_pixel_shift_variants &&
+           ((pixel_variant_counts >> v.count) & 1u) != 0;
+}
+
+[[gnu::cold, gnu::noinline]] Error no_such_variant(ShiftVariant v) {
+    return make_error(ErrorCode::invalid_argument,
+                      "shift variant " + std::to_string(v.index) + " of " + std::to_string(v.count) +
+                          " does not exist (1 to " + std::to_string(max_shift_variants) +
+                          " per subpixel, or 1, 2, 3, 4, 6, 9 or 12 per pixel; numbered from 0)");
+}
+
 }  // namespace
 
 std::size_t GlyphCache::KeyHash::operator()(const Key& k) const {
+    // Field by field, not a loop over an initializer list: GCC built that
+    // list with vector stores and read the key's fields with a vector load
+    // that waited on get_or_insert's scalar stores (profiled: the hash went
+    // from 15 % to 31 % of a cache hit, 37.6 ns to 46.3 ns, on an unrelated
+    // change to get_or_insert).
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::uint64_t v : {std::uint64_t{k.font_id}, std::uint64_t{k.size_steps},
-                            std::uint64_t{k.glyph}, std::uint64_t{k.mode_and_flatness},
-                            std::uint64_t{k.offset_units}, std::uint64_t{k.halo}}) {
-        h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-    }
+    const auto mix = [&h](std::uint64_t v) { h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2); };
+    mix(k.font_id);
+    mix(k.size_steps);
+    mix(k.glyph);
+    mix(k.mode_and_flatness);
+    mix(k.offset_units);
+    mix(k.halo);
     return static_cast<std::size_t>(h);
 }
 
@@ -51,16 +88,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
                                               const RasterSettings& settings, ShiftVariant variant,
                                               const GlyphHalo& halo) {
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
-    const bool pixel_spacing = variant.spacing == ShiftSpacing::pixel;
-    if (variant.count < 1 || variant.count > (pixel_spacing ? max_pixel_shift_variants : max_shift_variants) ||
-        variant.index < 0 || variant.index >= variant.count ||
-        (variant.spacing != ShiftSpacing::subpixel && !pixel_spacing) ||
-        shift_offset_units_per_px % (variant.count * (pixel_spacing ? 1 : 3)) != 0) {
-        return make_error(ErrorCode::invalid_argument,
-                          "shift variant " + std::to_string(variant.index) + " of " + std::to_string(variant.count) +
-                              " does not exist (1 to " + std::to_string(max_shift_variants) + " per subpixel, or " +
-                              "1, 2, 3, 4, 6, 9 or 12 per pixel; numbered from 0)");
-    }
+    if (!valid_variant(variant)) return no_such_variant(variant);
     const bool has_halo = halo.shape != HaloShape::none;
     if (has_halo && (!(halo.radius > 0.0f && halo.radius <= max_glyph_halo_px) ||
                      (halo.shape != HaloShape::outline && halo.shape != HaloShape::soft))) {
