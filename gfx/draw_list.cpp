@@ -89,8 +89,7 @@ Status check_text_style(const TextStyle& style) {
                                                            std::to_string(max_shift_variants) + ", not " +
                                                            std::to_string(style.shift_variants));
     }
-    if (style.stacked_x_phases < 1 || style.stacked_x_phases > max_pixel_shift_variants ||
-        shift_offset_units_per_px % style.stacked_x_phases != 0) {
+    if (!valid_pixel_variant_count(style.stacked_x_phases)) {
         return make_error(ErrorCode::invalid_argument, "stacked x phases must be 1, 2, 3, 4, 6, 9 or 12, not " +
                                                            std::to_string(style.stacked_x_phases));
     }

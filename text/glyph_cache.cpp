@@ -19,12 +19,12 @@ std::string size_text(double px) {
     return text;
 }
 
-// Pixel-spaced counts whose offsets k/n px are whole offset units: the
-// divisors of shift_offset_units_per_px up to max_pixel_shift_variants.
+// Pixel-spaced counts valid_pixel_variant_count accepts, as a mask for the
+// lookup path; it names the same offset grid as shift_offset_units_per_px.
 constexpr unsigned pixel_variant_counts = [] {
     unsigned mask = 0;
     for (int n = 1; n <= max_pixel_shift_variants; ++n)
-        if (shift_offset_units_per_px % n == 0) mask |= 1u << n;
+        if (valid_pixel_variant_count(n) && shift_offset_units_per_px % n == 0) mask |= 1u << n;
     return mask;
 }();
 static_assert(pixel_variant_counts == (1u << 1 | 1u << 2 | 1u << 3 | 1u << 4 | 1u << 6 | 1u << 9 | 1u << 12));

@@ -106,6 +106,9 @@ inline constexpr int max_shift_variants = 4;
 // lucid/gfx/draw_list.hpp): any count up to this that divides
 // shift_offset_units_per_px (lucid/text/glyph_cache.hpp), 1, 2, 3, 4, 6, 9 or 12.
 inline constexpr int max_pixel_shift_variants = 12;
+// Whether `n` pixel-spaced variants have offsets k/n px that are whole
+// cache offset units (36 per px): 1, 2, 3, 4, 6, 9 or 12.
+constexpr bool valid_pixel_variant_count(int n) { return n >= 1 && n <= max_pixel_shift_variants && 36 % n == 0; }
 
 enum class ShiftSpacing : std::uint8_t {
     subpixel,  // offsets index / (3 count) px: a shift's phase within its subpixel picks the variant
