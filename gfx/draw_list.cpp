@@ -192,6 +192,24 @@ void DrawList::set_instance(Layer layer, std::size_t i, const Instance& instance
     mark_dirty(l, i, 1);
 }
 
+std::span<Instance> DrawList::append_slots(std::size_t count) {
+    LayerData& l = layers_[index(layer_)];
+    const std::size_t first = l.instances.size();
+    Instance empty{};
+    empty.clip = clip_stack_.empty() ? 0 : clip_stack_.back();
+    l.instances.resize(first + count, empty);
+    if (count > 0) mark_dirty(l, first, count);
+    return std::span<Instance>(l.instances).subspan(first);
+}
+
+std::span<Instance> DrawList::rewrite_slots(Layer layer, std::size_t first, std::size_t count) {
+    LayerData& l = layers_[index(layer)];
+    first = std::min(first, l.instances.size());
+    count = std::min(count, l.instances.size() - first);
+    if (count > 0) mark_dirty(l, first, count);
+    return std::span<Instance>(l.instances).subspan(first, count);
+}
+
 void DrawList::mark_uploaded() {
     for (LayerData& l : layers_) l.dirty.clear();
     clips_dirty_ = false;

@@ -89,3 +89,42 @@ TEST(DrawList, CoverageAdjustmentLimitsAreInclusive) {
         EXPECT_TRUE(check_text_style(s)) << k;
     }
 }
+
+TEST(DrawList, SlotsAppendEmptyUnderTheClipAndRewriteInPlace) {
+    DrawList list;
+    ASSERT_TRUE(list.add_rect(1, 2, 3, 4, Rgba8{10, 20, 30, 255}));
+    list.mark_uploaded();
+    ASSERT_TRUE(list.push_clip(0, 0, 100, 100));
+    const std::span<Instance> slots = list.append_slots(3);
+    ASSERT_EQ(slots.size(), 3u);
+    for (const Instance& s : slots) {
+        EXPECT_EQ(s.width, 0.0f);  // draws nothing until written
+        EXPECT_EQ(s.height, 0.0f);
+        EXPECT_EQ(s.color, 0u);
+        EXPECT_EQ(s.clip, 1u);
+    }
+    slots[1].x = 7;
+    ASSERT_EQ(list.layer_instances(Layer::content).size(), 4u);
+    EXPECT_EQ(list.layer_instances(Layer::content)[2].x, 7.0f);
+    auto dirty = list.dirty_ranges(Layer::content);
+    ASSERT_EQ(dirty.size(), 1u);  // one range for the three, however many slots
+    EXPECT_EQ(dirty[0].first, 1u);
+    EXPECT_EQ(dirty[0].count, 3u);
+
+    list.mark_uploaded();
+    const std::span<Instance> again = list.rewrite_slots(Layer::content, 0, 2);
+    ASSERT_EQ(again.size(), 2u);
+    EXPECT_EQ(again[0].x, 1.0f);  // the instances as they were, to overwrite
+    dirty = list.dirty_ranges(Layer::content);
+    ASSERT_EQ(dirty.size(), 1u);
+    EXPECT_EQ(dirty[0].first, 0u);
+    EXPECT_EQ(dirty[0].count, 2u);
+
+    list.mark_uploaded();
+    EXPECT_EQ(list.rewrite_slots(Layer::content, 3, 10).size(), 1u);  // clamped to the layer
+    EXPECT_TRUE(list.rewrite_slots(Layer::content, 9, 1).empty());
+    EXPECT_TRUE(list.append_slots(0).empty());
+    ASSERT_EQ(list.dirty_ranges(Layer::content).size(), 1u);
+    EXPECT_EQ(list.dirty_ranges(Layer::content)[0].first, 3u);
+    EXPECT_EQ(list.dirty_ranges(Layer::content)[0].count, 1u);
+}

@@ -248,18 +248,18 @@ std::uint32_t PaintPass::reserved_slots(const Node& n) {
     return n.text.empty() ? count : count + count / 8 + 2;
 }
 
-void PaintPass::write_slots(const Node& n, DrawList& list) {
-    const Instance empty{};
+void PaintPass::fill_slots(const Node& n, std::span<Instance> slots) {
     const float opacity = n.effective_opacity;
-    for (std::uint32_t k = 0; k < n.slots; ++k) {
-        Instance instance = k < n.instances.size() ? n.instances[k] : empty;
+    const std::size_t painted = std::min<std::size_t>(n.instances.size(), slots.size());
+    std::copy_n(n.instances.begin(), painted, slots.begin());
+    std::fill(slots.begin() + static_cast<std::ptrdiff_t>(painted), slots.end(), Instance{});  // room to grow
+    for (Instance& instance : slots) {
         instance.clip = n.clip_index;
         instance.occlusion = n.effective_occlusion;
         if (opacity != 1) {
             instance.color = with_opacity(instance.color, opacity);
             instance.color2 = with_opacity(instance.color2, opacity);
         }
-        list.set_instance(n.effective_layer, n.first_instance + k, instance);
     }
 }
 
@@ -276,10 +276,7 @@ Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool lay
     list.set_layer(layer);
     n.first_instance = list.layer_instances(layer).size();
     n.slots = reserved_slots(n);
-    // DrawList appends only through its add_* calls: reserve slots with empty
-    // rects, then overwrite the first ones with the cached instances.
-    for (std::size_t k = 0; k < n.slots; ++k) (void)list.add_rect(0, 0, 0, 0, Rgba8{0, 0, 0, 0});
-    write_slots(n, list);
+    fill_slots(n, list.append_slots(n.slots));
     if (n.box.clip_children) {
         if (auto ok = list.push_clip(n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii); !ok) return ok;
         clip_stack_.push_back(static_cast<std::uint16_t>(list.clips().size() - 1));
@@ -331,7 +328,7 @@ Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts
     if (same_list && !structure_changed && !counts_changed_ && !clip_moved_) {
         for (std::uint32_t i : repainted_) {
             const Node& n = tree.nodes()[i];
-            write_slots(n, list);
+            fill_slots(n, list.rewrite_slots(n.effective_layer, n.first_instance, n.slots));
             stats.instances_updated += n.slots;
         }
         return !repainted_.empty();

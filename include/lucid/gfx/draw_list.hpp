@@ -211,6 +211,15 @@ public:
 
     // Replaces one instance of a layer in place (retained UIs re-emit a node).
     void set_instance(Layer layer, std::size_t index, const Instance& instance);
+    // The bulk forms, for retained UIs that copy instances a DrawList made:
+    // append_slots adds `count` empty instances (zero-sized: they draw
+    // nothing) to the current layer under the current clip, and
+    // rewrite_slots names `count` instances of a layer from `first` (clamped
+    // to the layer's size). Both mark their range dirty once and return it
+    // to be overwritten in place; the span is valid until the next call
+    // that adds instances.
+    std::span<Instance> append_slots(std::size_t count);
+    std::span<Instance> rewrite_slots(Layer layer, std::size_t first, std::size_t count);
 
     std::span<const Instance> layer_instances(Layer layer) const { return layers_[index(layer)].instances; }
     std::size_t size() const;  // all layers

@@ -141,6 +141,9 @@ struct SplitShift {
 inline SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = ShiftSpacing::subpixel) {
     const int n = std::clamp(variants, 1, max_shift_variants);
     const double s = std::isfinite(shift) ? std::clamp(static_cast<double>(shift), 0.0, 1.0) : 0.0;
+    // One raster (the default): the shader shifts it all. What the general
+    // path computes for n == 1, without its floors and division.
+    if (n == 1) return {ShiftVariant{0, 1, spacing}, static_cast<float>(s)};
     // The part of the shift that the variants divide: its phase within a
     // subpixel, or the shift itself. s * 3 is exact in double (a float has
     // 24 bits), so the chosen offset never exceeds the shift.

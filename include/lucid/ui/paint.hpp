@@ -84,7 +84,8 @@ private:
     Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
     Status rebuild(NodeTree& tree, DrawList& list);
     static std::uint32_t reserved_slots(const Node& n);
-    void write_slots(const Node& n, DrawList& list);
+    // The node's instances as the list draws them: clip, occlusion, opacity applied.
+    static void fill_slots(const Node& n, std::span<Instance> slots);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
     static constexpr std::size_t text_passes = 3;  // shadow, outline, glyph (GlyphSource::pass)
