@@ -9,6 +9,7 @@
 #include <lucid/text/text_layout.hpp>
 #include <lucid/ui/layout.hpp>
 #include <lucid/ui/node_tree.hpp>
+#include <lucid/ui/ui.hpp>
 
 namespace lucid::ui {
 namespace {
@@ -308,6 +309,66 @@ TEST_F(TextLayoutFixture, ChangingALabelRelaysOutUpToItsBoundaryOnly) {
     ASSERT_TRUE(pass.run(t, &fonts, 640, 480).ok());
     EXPECT_EQ(pass.stats.layout_calls, 3u);  // root, panel, sibling
     EXPECT_EQ(t.get(labels[0])->layout_count, 1u);
+}
+
+// A text asked again with the same fonts, size and options keeps its layout
+// (a parent measures a child loose, then at its final size); anything that
+// could change the lines lays it out anew.
+TEST_F(TextLayoutFixture, TextIsLaidOutAgainOnlyWhenItsInputsChange) {
+    NodeTree t;
+    NodeId panel = add(t, t.root(), 300);
+    ASSERT_TRUE(t.set_direction(panel, Direction::column).ok());
+    NodeId label = add(t, panel);
+    ASSERT_TRUE(t.set_text(label, "one two three four five six seven").ok());
+    LayoutPass pass;
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+    const TextLayout first = t.get(label)->text_layout;
+
+    // The panel's width changes and comes back: the label is laid out
+    // again (its constraints changed), its text only when its width did.
+    ASSERT_TRUE(t.set_height(panel, Size::px(100)).ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_GE(pass.stats.layout_calls, 1u);
+    EXPECT_EQ(pass.stats.text_layouts, 0u);
+    ASSERT_TRUE(t.set_width(panel, Size::px(60)).ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+    EXPECT_GT(t.get(label)->text_layout.lines.size(), first.lines.size());  // narrower: more lines
+    ASSERT_TRUE(t.set_width(panel, Size::px(300)).ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+    EXPECT_EQ(t.get(label)->text_layout.lines.size(), first.lines.size());
+    EXPECT_EQ(t.get(label)->text_layout.width, first.width);
+
+    ASSERT_TRUE(t.set_text(label, "other words").ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+    ASSERT_TRUE(t.set_font_size(label, 20).ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+    TextOptions options = t.get(label)->layout.text;
+    options.align = TextAlign::right;
+    ASSERT_TRUE(t.set_text_options(label, options).ok());
+    ASSERT_TRUE(pass.run(t, &fonts, 800, 600).ok());
+    EXPECT_EQ(pass.stats.text_layouts, 1u);
+}
+
+TEST_F(TextLayoutFixture, NewFontRolesLayTheTextOutAnew) {
+    Ui ui;
+    ui.set_fonts(&fonts);
+    ASSERT_TRUE(ui.set_viewport(800, 600).ok());
+    NodeTree& t = ui.tree();
+    NodeId label = add(t, t.root());
+    ASSERT_TRUE(t.set_text(label, "iiii").ok());
+    ASSERT_TRUE(ui.layout().ok());
+    const double sans_width = t.get(label)->text_layout.width;
+    Font mono = test::load_font(test::dejavu("DejaVuSansMono.ttf"));
+    FontFallback other = FontFallback::create({&mono}).value();
+    ui.set_fonts(&other);
+    ASSERT_TRUE(ui.layout().ok());
+    EXPECT_EQ(t.get(label)->text_layout.width, measure_text(other, "iiii", 16).value().width);
+    EXPECT_NE(t.get(label)->text_layout.width, sans_width);  // a monospace i is wider
 }
 
 TEST(UiLayout, FarFromTheOriginTheSubtreeLaysOutTheSameAndComposesInDouble) {

@@ -120,7 +120,13 @@ private:
             options.max_lines = s.text.max_lines;
             options.ellipsis = s.text.ellipsis;
             Node& n = node(i);
-            if (auto ok = layout_text(n.text_layout, *fonts, n.text, s.font_size, options); !ok) return ok;
+            const Node::TextLayoutInputs inputs{fonts, s.font_size, options};
+            if (n.text_layout_inputs != inputs) {
+                n.text_layout_inputs = {};  // until it succeeds
+                if (auto ok = layout_text(n.text_layout, *fonts, n.text, s.font_size, options); !ok) return ok;
+                n.text_layout_inputs = inputs;
+                ++stats_.text_layouts;
+            }
             text_w = static_cast<float>(n.text_layout.width);
             text_h = static_cast<float>(n.text_layout.height);
         }

@@ -366,6 +366,7 @@ Status NodeTree::set_text(NodeId id, std::string_view utf8) {
     if (!n) return stale("set_text");
     if (n->text == utf8) return Ok{};
     n->text.assign(utf8);  // reuses the string's storage
+    n->text_layout_inputs = {};
     mark_layout(id.index);
     mark_paint(id.index);  // same size, new glyphs: layout alone would not repaint it
     return Ok{};

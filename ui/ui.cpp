@@ -11,7 +11,10 @@ void Ui::set_font_roles(std::vector<FontFallback*> roles) {
     fonts_ = std::move(roles);
     // Every text measurement is stale; a full pass is the simple answer.
     for (Node& n : tree_.nodes()) {
-        if (n.alive) n.needs_layout = true;
+        if (n.alive) {
+            n.needs_layout = true;
+            n.text_layout_inputs = {};
+        }
     }
     tree_.layout_roots().push_back(0);
     tree_.mark_paint_subtree(0);

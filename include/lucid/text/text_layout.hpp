@@ -80,6 +80,7 @@ enum class TabUnit : std::uint8_t {
 struct TabWidth {
     double value = 4;  // > 0
     TabUnit unit = TabUnit::spaces;
+    bool operator==(const TabWidth&) const = default;
 };
 
 struct TextLayoutOptions {
@@ -92,6 +93,7 @@ struct TextLayoutOptions {
     std::uint32_t max_lines = 0;       // 0: no limit
     bool ellipsis = false;             // end truncated lines with "…" (see the rules above)
     bool kerning = true;
+    bool operator==(const TextLayoutOptions&) const = default;
 };
 
 struct TextGlyph {                // 40 bytes

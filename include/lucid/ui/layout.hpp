@@ -43,6 +43,7 @@ namespace lucid::ui {
 
 struct LayoutStats {
     std::uint32_t layout_calls = 0;  // performLayout runs this pass
+    std::uint32_t text_layouts = 0;  // texts laid out anew (a text asked the same as last time is not)
 };
 
 // One line of flex children while its parent lays out (internal).

@@ -156,6 +156,16 @@ struct LUCID_API Node {                               // internal to ui/: read t
     BoxStyle box{};
     std::string text;
     TextLayout text_layout;                 // valid after layout when text is not empty
+    // What text_layout was made from, beside the text itself: a parent
+    // measures a child loose and again at its final size, and a resize
+    // re-lays out every box, mostly with the same width for its text.
+    struct TextLayoutInputs {
+        const FontFallback* fonts = nullptr;  // nullptr: nothing laid out since the text or fonts changed
+        float font_size = 0;
+        TextLayoutOptions options{};
+        bool operator==(const TextLayoutInputs&) const = default;
+    };
+    TextLayoutInputs text_layout_inputs{};
     Constraints constraints{};
     NodeRect rect{};
     float content_width = 0, content_height = 0;  // children's extent plus padding (scroll ranges)
