@@ -147,6 +147,42 @@ TEST_F(GlyphCacheTest, NeverEvictsAGlyphUsedInTheCurrentFrame) {
     EXPECT_TRUE(cache.get_or_insert(font, o, 16, variant(next)));
 }
 
+// Hits are served by per-face tables (16 at most) over the entries. With
+// more faces than tables, evictions under way and offsets the tables do not
+// hold, every lookup must still hand out its own glyph's bitmap.
+TEST_F(GlyphCacheTest, EveryLookupFindsItsOwnGlyphWithMoreFacesThanTablesAndEvictions) {
+    GlyphAtlas atlas(128, 128, 128);  // far too small for all: evictions are certain
+    GlyphCache cache(atlas);
+    const GlyphId glyphs[] = {o, font.glyph_for(U'A'), font.glyph_for(U'g'), font.glyph_for(U'W')};
+    constexpr int faces = 24;
+    std::uint32_t seed = 12345;
+    const auto next = [&seed](std::uint32_t n) {
+        seed = seed * 1664525u + 1013904223u;
+        return (seed >> 8) % n;
+    };
+    std::uint64_t checked = 0;
+    for (int step = 0; step < 600; ++step) {
+        if (step % 3 == 0) cache.begin_frame();
+        const double size = 10 + 0.5 * static_cast<double>(next(faces));
+        const GlyphId g = glyphs[next(4)];
+        const ShiftVariant shift{static_cast<int>(next(2)), 2};  // index 1: an offset no table holds
+        auto got = cache.get_or_insert(font, g, size, {}, shift);
+        ASSERT_TRUE(got) << got.error().message;
+        auto bitmap = rasterize_glyph(font, g, size, {}, shift_variant_offset_px(shift));
+        ASSERT_TRUE(bitmap);
+        ASSERT_EQ(got->rect.width, bitmap->width) << step;
+        ASSERT_EQ(got->rect.height, bitmap->height) << step;
+        EXPECT_EQ(got->left, bitmap->left) << step;
+        EXPECT_EQ(got->top, bitmap->top) << step;
+        ASSERT_EQ(read_back(atlas, got->rect), bitmap->rgb) << step;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 600u);
+    EXPECT_GT(cache.stats().evictions, 50u);
+    EXPECT_GT(cache.stats().hits, 50u);
+    EXPECT_EQ(cache.stats().hits + cache.stats().misses, 600u);
+}
+
 TEST_F(GlyphCacheTest, WithoutFramesNothingIsEvicted) {
     const int n = capacity();
     GlyphAtlas atlas(64, 64, 64);

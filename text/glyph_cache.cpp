@@ -84,11 +84,10 @@ void GlyphCache::unlink(Entry& e) {
     e.newer = e.older = nullptr;
 }
 
-Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, double size_px,
-                                              const RasterSettings& settings, ShiftVariant variant,
-                                              const GlyphHalo& halo) {
+Status GlyphCache::prepare_face(const Font& font, double size_px, const RasterSettings& settings,
+                                const GlyphHalo& halo) {
+    last_inputs_valid_ = false;
     if (auto size_ok = check_font_size(size_px); !size_ok) return size_ok.error();
-    if (!valid_variant(variant)) return no_such_variant(variant);
     const bool has_halo = halo.shape != HaloShape::none;
     if (has_halo && (!(halo.radius > 0.0f && halo.radius <= max_glyph_halo_px) ||
                      (halo.shape != HaloShape::outline && halo.shape != HaloShape::soft))) {
@@ -99,19 +98,49 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     const auto halo_steps = has_halo ? std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(
                                                                       halo.radius * glyph_halo_steps_per_px)))
                                      : 0u;
-    const auto size_steps = static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px));
     const auto flatness = static_cast<std::uint32_t>(std::lround(
         std::fmin(std::fmax(settings.curve_flatness_px, 0.0), 10.0) * 1024.0));
-    const int units_per_step = shift_offset_units_per_px / variant.count /
-                               (variant.spacing == ShiftSpacing::subpixel ? 3 : 1);
-    const auto offset_units = static_cast<std::uint32_t>(variant.index * units_per_step);
     const bool vertical = settings.axis == RasterAxis::vertical && settings.mode != RasterMode::pixel;
-    const Key key{font.id(), size_steps, glyph,
-                  static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8),
-                  offset_units, (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
-    if (auto it = entries_.find(key); it != entries_.end()) {
+    last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px)),
+                      static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8),
+                      (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
+    last_halo_steps_ = halo_steps;
+    last_inputs_ = {font.id(), size_px, settings, halo.shape, has_halo ? halo.radius : 0.0f};
+    last_inputs_valid_ = true;
+    return Ok{};
+}
+
+Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, double size_px,
+                                              const RasterSettings& settings, ShiftVariant variant,
+                                              const GlyphHalo& halo) {
+    // A text asks glyph after glyph with the same font, size and settings:
+    // their checks and quantization are done once.
+    const bool has_halo = halo.shape != HaloShape::none;
+    const FaceInputs inputs{font.id(), size_px, settings, halo.shape, has_halo ? halo.radius : 0.0f};
+    if (!last_inputs_valid_ || !(inputs == last_inputs_)) {
+        if (auto ok = prepare_face(font, size_px, settings, halo); !ok) return ok.error();
+    }
+    if (!valid_variant(variant)) return no_such_variant(variant);
+    const std::uint32_t halo_steps = last_halo_steps_;
+    const std::uint32_t size_steps = last_face_key_.size_steps;
+    std::uint32_t offset_units = 0;
+    if (variant.count > 1) {
+        const int units_per_step = shift_offset_units_per_px / variant.count /
+                                   (variant.spacing == ShiftSpacing::subpixel ? 3 : 1);
+        offset_units = static_cast<std::uint32_t>(variant.index * units_per_step);
+    }
+    const Key key{font.id(), size_steps, glyph, last_face_key_.mode_and_flatness, offset_units, last_face_key_.halo};
+    Entry** slot = table_slot(key, true);
+    Entry* found = slot ? *slot : nullptr;
+    if (!found) {
+        if (auto it = entries_.find(key); it != entries_.end()) {
+            found = &it->second;
+            if (slot) *slot = found;
+        }
+    }
+    if (found) {
         ++stats_.hits;
-        Entry& e = it->second;
+        Entry& e = *found;
         if (e.last_frame != frame_) {  // first use this frame: becomes the newest
             e.last_frame = frame_;
             if (!e.glyph.empty()) {
@@ -185,8 +214,39 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
     return store(entry).glyph;
 }
 
+GlyphCache::Entry** GlyphCache::table_slot(const Key& key, bool make) {
+    if (key.offset_units != 0 || key.glyph > max_table_glyph) return nullptr;
+    const Face face{key.font_id, key.size_steps, key.mode_and_flatness, key.halo};
+    if (last_face_ >= faces_.size() || !(faces_[last_face_].face == face)) {
+        const auto it = std::find_if(faces_.begin(), faces_.end(), [&](const FaceTable& t) { return t.face == face; });
+        if (it != faces_.end()) {
+            last_face_ = static_cast<std::size_t>(it - faces_.begin());
+        } else if (!make) {
+            return nullptr;
+        } else if (faces_.size() < max_face_tables) {
+            faces_.push_back({face, frame_, {}});
+            last_face_ = faces_.size() - 1;
+        } else {
+            const auto oldest = std::min_element(faces_.begin(), faces_.end(), [](const FaceTable& a, const FaceTable& b) {
+                return a.last_frame < b.last_frame;
+            });
+            oldest->face = face;
+            oldest->by_glyph.clear();  // its entries stay in entries_
+            last_face_ = static_cast<std::size_t>(oldest - faces_.begin());
+        }
+    }
+    FaceTable& table = faces_[last_face_];
+    if (!make) return key.glyph < table.by_glyph.size() ? &table.by_glyph[key.glyph] : nullptr;
+    table.last_frame = frame_;
+    if (key.glyph >= table.by_glyph.size()) {
+        table.by_glyph.resize(std::size_t{key.glyph} + 1, nullptr);
+    }
+    return &table.by_glyph[key.glyph];
+}
+
 GlyphCache::Entry& GlyphCache::store(Entry entry) {
     Entry& stored = entries_.emplace(entry.key, entry).first->second;
+    if (Entry** slot = table_slot(stored.key, true)) *slot = &stored;
     if (!stored.glyph.empty()) link_newest(stored);
     return stored;
 }
@@ -305,6 +365,7 @@ void GlyphCache::evict_oldest() {
     atlas_.remove(victim.atlas_id);
     ++stats_.evictions;
     const Key key = victim.key;  // not a reference into the node being erased
+    if (Entry** slot = table_slot(key, false)) *slot = nullptr;
     entries_.erase(key);
 }
 

@@ -1,5 +1,6 @@
 // The glyph cache: (font, size, glyph, raster settings (axis included), shift variant, halo) -> atlas
-// entry and placement box. A hit is one hash lookup and allocates nothing. When the
+// entry and placement box. A hit is a table lookup by glyph id (a hash lookup
+// for raster offsets other than 0) and allocates nothing. When the
 // atlas is at its maximum size, glyphs are evicted by the EvictionPolicy,
 // but never one used in the current frame (see begin_frame()). The raster
 // work of new glyphs is budgeted per frame, so that no font, however hostile,
@@ -10,6 +11,7 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
 
 #include <lucid/text/glyph_atlas.hpp>
 #include <lucid/text/glyph_halo.hpp>
@@ -149,6 +151,35 @@ private:
         Entry* older = nullptr;
     };
 
+    // The hit path indexes rather than hashes: per face (font, size, raster
+    // settings, halo), the entries at raster offset 0 by glyph id. Tables
+    // only point into entries_ (an evicted entry leaves its slot first), and
+    // a lookup a table cannot answer asks entries_; at most max_face_tables
+    // of them, the one used longest ago giving way.
+    struct Face {
+        std::uint32_t font_id = 0, size_steps = 0, mode_and_flatness = 0, halo = 0;
+        bool operator==(const Face&) const = default;
+    };
+    struct FaceTable {
+        Face face;
+        std::uint64_t last_frame = 0;
+        std::vector<Entry*> by_glyph;
+    };
+    static constexpr std::size_t max_face_tables = 16;
+    static constexpr GlyphId max_table_glyph = 65535;  // 16 tables of 64 Ki pointers at most: 8 MiB
+    // The key's slot in its face's table; nullptr when no table serves it
+    // (or, unless `make`, none has a slot for it yet).
+    Entry** table_slot(const Key& key, bool make);
+    // The inputs of the last lookup, checked, and the key fields they made.
+    struct FaceInputs {
+        std::uint32_t font_id = 0;
+        double size_px = 0;
+        RasterSettings settings{};
+        HaloShape halo_shape = HaloShape::none;
+        float halo_radius = 0;
+        bool operator==(const FaceInputs&) const = default;
+    };
+    Status prepare_face(const Font& font, double size_px, const RasterSettings& settings, const GlyphHalo& halo);
     CachedGlyph defer();  // a miss left to a later frame
     // The halo entry of `key` (a miss): made from the glyph's own entry.
     Result<CachedGlyph> insert_halo(const Key& key, const Font& font, GlyphId glyph, double size_px,
@@ -173,6 +204,12 @@ private:
     GlyphAtlas& atlas_;
     EvictionPolicy eviction_;
     std::unordered_map<Key, Entry, KeyHash> entries_;
+    std::vector<FaceTable> faces_;
+    std::size_t last_face_ = 0;  // the table the last lookup used
+    FaceInputs last_inputs_;
+    bool last_inputs_valid_ = false;
+    Face last_face_key_;
+    std::uint32_t last_halo_steps_ = 0;
     std::unordered_map<Key, Error, KeyHash> failed_;  // atlas_full in failed_epoch_; cleared when it passes
     AtlasEpoch failed_epoch_;
     Entry* newest_ = nullptr;

@@ -47,6 +47,7 @@ struct RasterSettings {
     // Horizontal for displays with side-by-side stripes, vertical for stacked
     // ones; DrawList sets it from its text target (lucid/gfx/subpixel_order.hpp).
     RasterAxis axis = RasterAxis::horizontal;
+    bool operator==(const RasterSettings&) const = default;
 };
 
 // stb_truetype's own flatness, for comparisons.
