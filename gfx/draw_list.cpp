@@ -381,9 +381,9 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
 }
 
 Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
-                            double baseline, const TextStyle& style, const GlyphPass& pass) {
+                            double baseline, const TextStyle& style, const GlyphPass& pass, PlacedGlyph* placed) {
     pen_x += pass.dx;
-    baseline += std::round(pass.dy);  // halos keep the glyphs' rows
+    if (pass.dy != 0) baseline += std::round(pass.dy);  // halos keep the glyphs' rows (round is a call)
     // The pen's whole pixel and fraction first: the fraction picks the variant,
     // whose own box then places the bitmap.
     const GlyphPlacement at = place_glyph(pen_x, 0, style.subpixel_positioning);
@@ -419,6 +419,12 @@ Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_s
     inst.kind = static_cast<std::uint8_t>(pass.kind);
     inst.flags = pass.flags;
     push(inst);
+    if (placed) {
+        const std::uint8_t pass_index = pass.kind != InstanceKind::glyph_halo ? 2 : (pass.flags & flag_halo_soft) ? 0 : 1;
+        placed->instances[placed->count++] = {static_cast<std::int32_t>(inst.x - at.pixel_x),
+                                              static_cast<std::int32_t>(inst.y - baseline), split.variant.index,
+                                              pass_index};
+    }
     return Ok{};
 }
 
@@ -459,22 +465,25 @@ Result<DrawList::TextRun> DrawList::begin_text(double size_px, const TextStyle& 
 // baselines snap to whole target pixels (but on stacked stripes), pens keep
 // their fractions.
 Status DrawList::push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
-                                   const TextGlyph& g, double origin_x, double origin_y, std::size_t pass) {
+                                   const TextGlyph& g, double origin_x, double origin_y, std::size_t pass,
+                                   PlacedGlyph* placed) {
     if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
     const bool stacked = (run.passes_[pass].flags & flag_stacked) != 0;
     const double baseline = placed_baseline((origin_y + g.y) * scale_, stacked);
     const double pen = (origin_x + g.x) * scale_;
-    return push_glyph(cache, fonts.font(g.font), run.target_size_, g.glyph, pen, baseline, run.style_, run.passes_[pass]);
+    return push_glyph(cache, fonts.font(g.font), run.target_size_, g.glyph, pen, baseline, run.style_, run.passes_[pass],
+                      placed);
 }
 
 Status DrawList::add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
-                                double origin_x, double origin_y) {
+                                double origin_x, double origin_y, PlacedGlyph* placed) {
+    if (placed) placed->count = 0;
     if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
         return make_error(ErrorCode::invalid_argument, "text origin must be finite");
     }
     Status full = Ok{};  // atlas_full: the glyph's other passes are still tried
     for (std::size_t p = 0; p < run.pass_count_; ++p) {
-        if (auto ok = push_layout_glyph(cache, fonts, run, glyph, origin_x, origin_y, p); !ok) {
+        if (auto ok = push_layout_glyph(cache, fonts, run, glyph, origin_x, origin_y, p, placed); !ok) {
             if (ok.error().code != ErrorCode::atlas_full) return ok;
             if (full) full = ok;
         }

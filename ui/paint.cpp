@@ -30,12 +30,6 @@ TextStyle text_style(const Node& n) {
     return style;
 }
 
-// GlyphSource::pass of a text instance: its shadow, its outline, the glyph.
-std::uint8_t text_pass(const Instance& in) {
-    if (in.kind != static_cast<std::uint8_t>(InstanceKind::glyph_halo)) return 2;
-    return (in.flags & flag_halo_soft) ? 0 : 1;
-}
-
 // Where a pass draws relative to the glyph's pen and baseline, as
 // DrawList::glyph_passes offsets it (target px; rows stay whole).
 std::pair<double, double> pass_offset(const TextStyle& style, std::uint8_t pass, float scale) {
@@ -76,6 +70,7 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
     n.first_glyph_instance = static_cast<std::uint32_t>(scratch_.layer_instances(Layer::content).size());
     n.glyph_sources.clear();
     n.translatable = true;
+    bool regroup = false;
     for (std::size_t p = 0; p < text_passes; ++p) {
         pass_instances_[p].clear();
         pass_sources_[p].clear();
@@ -98,47 +93,53 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         // On stacked stripes a glyph's x phase and row come from its
         // baseline and pen in ways translate_node does not redo: repainted.
         if (scratch_.stacks_text(style)) n.translatable = false;
+        // One pass (no halos): the instances come in their final order.
+        const bool one_pass = scratch_.pass_count(*run) == 1;
+        regroup = !one_pass;
+        const std::size_t passes_made = (style.shadow.enabled() ? 1u : 0u) + (style.outline.enabled() ? 1u : 0u) + 1u;
+        DrawList::PlacedGlyph placed;
         for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
             const TextGlyph& g = n.text_layout.glyphs[j];
             const std::size_t before = scratch_.layer_instances(Layer::content).size();
-            if (auto ok = scratch_.add_text_glyph(cache, *chain, *run, g, ox, oy); !ok) {
+            if (auto ok = scratch_.add_text_glyph(cache, *chain, *run, g, ox, oy, &placed); !ok) {
                 // A full atlas leaves this glyph out; the rest of the text
                 // and of the UI is still drawn (the frame is not lost).
                 if (ok.error().code != ErrorCode::atlas_full) return ok;
                 ++stats.glyphs_missing;
             }
-            // As DrawList::add_text_layout computes them.
-            const double baseline = std::floor((oy + g.y) * scale + 0.5);
-            const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
-            const auto emitted = scratch_.layer_instances(Layer::content);
-            if (emitted.size() == before) {
+            if (placed.count == 0) {
+                // As DrawList::add_text_layout places it: a glyph culled near
+                // the float grid's limit could reappear once moved.
+                const double baseline = std::floor((oy + g.y) * scale + 0.5);
+                const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
                 if (near_cull(at.pixel_x) || near_cull(baseline)) n.translatable = false;
                 continue;
             }
-            for (std::size_t e = before; e < emitted.size(); ++e) {
-                const Instance& inst = emitted[e];
-                const std::uint8_t pass = text_pass(inst);
-                const auto [dx, dy] = pass_offset(style, pass, scale);
-                const GlyphPlacement pass_at = place_glyph((ox + g.x) * scale + dx, 0, style.subpixel_positioning);
-                const SplitShift split = split_shift(pass_at.shift, style.shift_variants, style.shift_spacing);
-                pass_instances_[pass].push_back(inst);
-                pass_sources_[pass].push_back({static_cast<std::uint32_t>(j),
-                                               static_cast<std::int32_t>(inst.x - pass_at.pixel_x),
-                                               static_cast<std::int32_t>(inst.y - (baseline + dy)),
-                                               split.variant.index, pass});
+            const auto emitted = scratch_.layer_instances(Layer::content);
+            for (std::size_t e = 0; e < placed.count; ++e) {
+                const DrawList::PlacedInstance& p = placed.instances[e];
+                const GlyphSource source{static_cast<std::uint32_t>(j), p.left, p.top, p.variant, p.pass};
+                if (one_pass) {
+                    n.glyph_sources.push_back(source);
+                } else {
+                    pass_instances_[p.pass].push_back(emitted[before + e]);
+                    pass_sources_[p.pass].push_back(source);
+                }
             }
             // A halo's instance can be culled where its glyph is not.
-            if (emitted.size() - before != (style.shadow.enabled() ? 1u : 0u) + (style.outline.enabled() ? 1u : 0u) + 1u) {
-                n.translatable = false;
-            }
+            if (placed.count != passes_made) n.translatable = false;
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);
     if (emitted.size() > n.slots) counts_changed_ = true;  // outgrew its reserved range
-    n.instances.assign(emitted.begin(), emitted.begin() + n.first_glyph_instance);  // the box; keeps capacity
-    for (std::size_t p = 0; p < text_passes; ++p) {
-        n.instances.insert(n.instances.end(), pass_instances_[p].begin(), pass_instances_[p].end());
-        n.glyph_sources.insert(n.glyph_sources.end(), pass_sources_[p].begin(), pass_sources_[p].end());
+    if (!regroup) {
+        n.instances.assign(emitted.begin(), emitted.end());  // in order already; keeps capacity
+    } else {  // regrouped: all shadows, then outlines, then glyphs
+        n.instances.assign(emitted.begin(), emitted.begin() + n.first_glyph_instance);
+        for (std::size_t p = 0; p < text_passes; ++p) {
+            n.instances.insert(n.instances.end(), pass_instances_[p].begin(), pass_instances_[p].end());
+            n.glyph_sources.insert(n.glyph_sources.end(), pass_sources_[p].begin(), pass_sources_[p].end());
+        }
     }
     ++n.paint_count;
     ++stats.paint_calls;

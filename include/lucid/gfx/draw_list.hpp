@@ -206,8 +206,22 @@ public:
         std::size_t pass_count_ = 0;
     };
     Result<TextRun> begin_text(double size_px, const TextStyle& style) const;
+    // What add_text_glyph placed, per instance it added, in the order added:
+    // where the instance's corner lies from its pass's pen pixel and
+    // baseline row, and the shift variant the pen chose (what a retained UI
+    // needs to move the instance without placing the glyph again).
+    struct PlacedInstance {
+        std::int32_t left = 0, top = 0;
+        std::int32_t variant = 0;
+        std::uint8_t pass = 2;  // 0: the text's shadow, 1: its outline, 2: the glyph
+    };
+    struct PlacedGlyph {
+        std::array<PlacedInstance, 3> instances{};
+        std::size_t count = 0;
+    };
     Status add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
-                          double origin_x, double origin_y);
+                          double origin_x, double origin_y, PlacedGlyph* placed = nullptr);
+    std::size_t pass_count(const TextRun& run) const { return run.pass_count_; }
 
     // Replaces one instance of a layer in place (retained UIs re-emit a node).
     void set_instance(Layer layer, std::size_t index, const Instance& instance);
@@ -244,11 +258,12 @@ private:
     // The passes of `style`, back to front; returns how many.
     std::size_t glyph_passes(const TextStyle& style, GlyphPasses& passes) const;
     // One glyph at a pen position and baseline already in target pixels.
+    // `placed`, when given, learns what it added.
     Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
-                      double baseline, const TextStyle& style, const GlyphPass& pass);
+                      double baseline, const TextStyle& style, const GlyphPass& pass, PlacedGlyph* placed = nullptr);
     // One pass of a layout glyph of `run`, at its place from the layout origin.
     Status push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& g,
-                             double origin_x, double origin_y, std::size_t pass);
+                             double origin_x, double origin_y, std::size_t pass, PlacedGlyph* placed = nullptr);
     std::uint8_t glyph_flags(const TextStyle& style) const;  // of a style on target
     // A baseline in target px as glyphs are placed on it.
     double placed_baseline(double baseline, bool stacked) const {
