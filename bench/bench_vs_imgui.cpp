@@ -288,6 +288,12 @@ void lucid_frame(benchmark::State& state, Workload w) {
     }
     // The bytes of one such frame; idle draws nothing at all (frame() said
     // nothing changed, so an application would not call the renderer).
+    // What the last frame did: the work behind its time.
+    const ui::FrameStats& done = side.ui->ctx.ui().stats();
+    state.counters["layouts"] = static_cast<double>(done.layout_calls);
+    state.counters["text_layouts"] = static_cast<double>(done.text_layouts);
+    state.counters["paints"] = static_cast<double>(done.paint_calls);
+    state.counters["translated"] = static_cast<double>(done.translated);
     const bool drew = w != Workload::idle;
     state.counters["bytes"] = drew ? static_cast<double>(side.ui->render()) : 0.0;
     state.counters["draws"] = drew ? static_cast<double>(shared().gl->renderer.last_frame().draw_calls) : 0.0;

@@ -33,6 +33,7 @@ Status Ui::layout() {
     stats_ = {};
     auto ok = layout_.run(tree_, fonts_, width_, height_);
     stats_.layout_calls = layout_.stats.layout_calls;
+    stats_.text_layouts = layout_.stats.text_layouts;
     return ok;
 }
 
@@ -45,14 +46,16 @@ void Ui::remove_before_paint(std::uint64_t token) {
     std::erase_if(before_paint_, [&](const auto& h) { return h.first == token; });
 }
 
-Status Ui::run_layout_rounds(std::uint32_t& layout_calls) {
+Status Ui::run_layout_rounds(std::uint32_t& layout_calls, std::uint32_t& text_layouts) {
     if (auto ok = layout(); !ok) return ok;
     layout_calls += stats_.layout_calls;
+    text_layouts += stats_.text_layouts;
     for (int round = 0; after_layout_ && stats_.layout_calls > 0 && round < max_after_layout_rounds; ++round) {
         after_layout_();
         if (!tree_.needs_layout()) break;
         if (auto ok = layout(); !ok) return ok;
         layout_calls += stats_.layout_calls;
+        text_layouts += stats_.text_layouts;
     }
     return Ok{};
 }
@@ -67,22 +70,23 @@ Status Ui::run_before_paint() {
 
 Result<bool> Ui::frame(DrawList& list, GlyphCache& cache) {
     const bool last_frame_deferred = glyphs_pending();
-    std::uint32_t layout_calls = 0;
-    if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+    std::uint32_t layout_calls = 0, text_layouts = 0;
+    if (auto ok = run_layout_rounds(layout_calls, text_layouts); !ok) return ok.error();
     if (!before_paint_.empty()) {
         if (auto ok = run_before_paint(); !ok) return ok.error();
         // A hook that showed a widget or rescaled it: lay that out, then let
         // the hooks place it from its new size.
         if (tree_.needs_layout()) {
-            if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+            if (auto ok = run_layout_rounds(layout_calls, text_layouts); !ok) return ok.error();
             if (auto ok = run_before_paint(); !ok) return ok.error();
             if (tree_.needs_layout()) {
-                if (auto ok = run_layout_rounds(layout_calls); !ok) return ok.error();
+                if (auto ok = run_layout_rounds(layout_calls, text_layouts); !ok) return ok.error();
             }
         }
     }
     stats_ = {};
     stats_.layout_calls = layout_calls;
+    stats_.text_layouts = text_layouts;
     // Clean nodes keep instances that point into the glyph atlas. Once the
     // cache has evicted glyphs (between frames, or while this paint made
     // room), their rects may hold other glyphs: everything repaints and looks

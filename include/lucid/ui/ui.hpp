@@ -18,6 +18,7 @@ namespace lucid::ui {
 
 struct FrameStats {
     std::uint32_t layout_calls = 0;
+    std::uint32_t text_layouts = 0;       // texts laid out anew (LayoutStats::text_layouts)
     std::uint32_t paint_calls = 0;
     std::uint32_t translated = 0;         // nodes moved without repaint (NodeTree::set_translation, or layout)
     std::uint32_t recoloured = 0;         // nodes whose opacity alone changed
@@ -86,7 +87,7 @@ private:
     std::function<void()> after_layout_;
     std::vector<std::pair<std::uint64_t, BeforePaint>> before_paint_;
     std::uint64_t next_hook_ = 1;
-    Status run_layout_rounds(std::uint32_t& layout_calls);
+    Status run_layout_rounds(std::uint32_t& layout_calls, std::uint32_t& text_layouts);
     Status run_before_paint();
     std::uint64_t evictions_seen_ = 0;  // GlyphCache::stats().evictions after the last frame
     float width_ = 0, height_ = 0;
