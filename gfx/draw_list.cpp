@@ -192,11 +192,13 @@ void DrawList::set_instance(Layer layer, std::size_t i, const Instance& instance
     mark_dirty(l, i, 1);
 }
 
-std::span<Instance> DrawList::append_slots(std::size_t count) {
+std::span<Instance> DrawList::append_slots(std::span<const Instance> painted, std::size_t count) {
     LayerData& l = layers_[index(layer_)];
     const std::size_t first = l.instances.size();
+    count = std::max(count, painted.size());
     Instance empty{};
     empty.clip = clip_stack_.empty() ? 0 : clip_stack_.back();
+    l.instances.insert(l.instances.end(), painted.begin(), painted.end());
     l.instances.resize(first + count, empty);
     if (count > 0) mark_dirty(l, first, count);
     return std::span<Instance>(l.instances).subspan(first);
@@ -380,8 +382,12 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     return n;
 }
 
-Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
-                            double baseline, const TextStyle& style, const GlyphPass& pass, PlacedGlyph* placed) {
+// Inlined into each text call, so that a text's loop keeps its invariants in
+// registers and no Status passes through a call per glyph.
+[[gnu::always_inline]] inline Status DrawList::push_glyph(GlyphCache& cache, const Font& font, double target_size,
+                                                          GlyphId glyph, double pen_x, double baseline,
+                                                          const TextStyle& style, const GlyphPass& pass,
+                                                          PlacedGlyph* placed) {
     pen_x += pass.dx;
     if (pass.dy != 0) baseline += std::round(pass.dy);  // halos keep the glyphs' rows (round is a call)
     // The pen's whole pixel and fraction first: the fraction picks the variant,
@@ -464,9 +470,10 @@ Result<DrawList::TextRun> DrawList::begin_text(double size_px, const TextStyle& 
 // Glyph positions (alignment included) are relative to the layout origin;
 // baselines snap to whole target pixels (but on stacked stripes), pens keep
 // their fractions.
-Status DrawList::push_layout_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
-                                   const TextGlyph& g, double origin_x, double origin_y, std::size_t pass,
-                                   PlacedGlyph* placed) {
+[[gnu::always_inline]] inline Status DrawList::push_layout_glyph(GlyphCache& cache, const FontFallback& fonts,
+                                                                 const TextRun& run, const TextGlyph& g,
+                                                                 double origin_x, double origin_y, std::size_t pass,
+                                                                 PlacedGlyph* placed) {
     if (g.font >= fonts.size()) return make_error(ErrorCode::invalid_argument, "layout uses a font the chain lacks");
     const bool stacked = (run.passes_[pass].flags & flag_stacked) != 0;
     const double baseline = placed_baseline((origin_y + g.y) * scale_, stacked);
@@ -487,6 +494,31 @@ Status DrawList::add_text_glyph(GlyphCache& cache, const FontFallback& fonts, co
             if (ok.error().code != ErrorCode::atlas_full) return ok;
             if (full) full = ok;
         }
+    }
+    return full;
+}
+
+Status DrawList::add_text_glyphs(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
+                                 std::span<const TextGlyph> glyphs, double origin_x, double origin_y,
+                                 std::vector<PlacedRunInstance>& placed, std::size_t& left_out) {
+    left_out = 0;
+    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+        return make_error(ErrorCode::invalid_argument, "text origin must be finite");
+    }
+    Status full = Ok{};  // the first atlas_full: the glyphs that fit are still drawn
+    PlacedGlyph one;
+    for (std::size_t j = 0; j < glyphs.size(); ++j) {
+        one.count = 0;
+        bool missing = false;
+        for (std::size_t p = 0; p < run.pass_count_; ++p) {
+            if (auto ok = push_layout_glyph(cache, fonts, run, glyphs[j], origin_x, origin_y, p, &one); !ok) {
+                if (ok.error().code != ErrorCode::atlas_full) return ok;
+                if (full) full = ok;
+                missing = true;
+            }
+        }
+        left_out += missing ? 1 : 0;
+        for (std::size_t e = 0; e < one.count; ++e) placed.push_back({static_cast<std::uint32_t>(j), one.instances[e]});
     }
     return full;
 }

@@ -95,7 +95,7 @@ TEST(DrawList, SlotsAppendEmptyUnderTheClipAndRewriteInPlace) {
     ASSERT_TRUE(list.add_rect(1, 2, 3, 4, Rgba8{10, 20, 30, 255}));
     list.mark_uploaded();
     ASSERT_TRUE(list.push_clip(0, 0, 100, 100));
-    const std::span<Instance> slots = list.append_slots(3);
+    const std::span<Instance> slots = list.append_slots({}, 3);
     ASSERT_EQ(slots.size(), 3u);
     for (const Instance& s : slots) {
         EXPECT_EQ(s.width, 0.0f);  // draws nothing until written
@@ -123,8 +123,22 @@ TEST(DrawList, SlotsAppendEmptyUnderTheClipAndRewriteInPlace) {
     list.mark_uploaded();
     EXPECT_EQ(list.rewrite_slots(Layer::content, 3, 10).size(), 1u);  // clamped to the layer
     EXPECT_TRUE(list.rewrite_slots(Layer::content, 9, 1).empty());
-    EXPECT_TRUE(list.append_slots(0).empty());
+    EXPECT_TRUE(list.append_slots({}, 0).empty());
     ASSERT_EQ(list.dirty_ranges(Layer::content).size(), 1u);
     EXPECT_EQ(list.dirty_ranges(Layer::content)[0].first, 3u);
     EXPECT_EQ(list.dirty_ranges(Layer::content)[0].count, 1u);
+
+    // Painted instances first, as they are, then empties up to the count.
+    Instance painted[2]{};
+    painted[0].x = 11;
+    painted[1].x = 12;
+    painted[1].clip = 7;
+    const std::span<Instance> copied = list.append_slots(painted, 4);
+    ASSERT_EQ(copied.size(), 4u);
+    EXPECT_EQ(copied[0].x, 11.0f);
+    EXPECT_EQ(copied[1].x, 12.0f);
+    EXPECT_EQ(copied[1].clip, 7u);
+    EXPECT_EQ(copied[2].width, 0.0f);
+    EXPECT_EQ(copied[3].clip, 1u);
+    EXPECT_EQ(list.append_slots(painted, 1).size(), 2u);  // never fewer than painted
 }

@@ -19,7 +19,6 @@ lucid_library(lucid_text text
   glyph_atlas.cpp
   glyph_cache.cpp
   glyph_halo.cpp
-  glyph_placement.cpp
   line_layout.cpp
   font_fallback.cpp
   text_layout.cpp

@@ -34,6 +34,7 @@ bool is_variation_selector(char32_t c) {
 }
 
 bool is_extending(char32_t c) {
+    if (c < 0x0300) return false;  // all of ASCII and Latin-1, most text: one test
     return (c >= 0x0300 && c <= 0x036F) || (c >= 0x1AB0 && c <= 0x1AFF) ||
            (c >= 0x1DC0 && c <= 0x1DFF) || (c >= 0x20D0 && c <= 0x20FF) ||
            (c >= 0xFE20 && c <= 0xFE2F) || c == zero_width_joiner || is_variation_selector(c);
@@ -431,7 +432,13 @@ private:
                     drop_after(content, first);
                     return {Stop::wrapped, cluster, cluster, content.x, content};
                 }
-                content = {pos, sink_.size(), right, last_advance};
+                // Field by field: as one aggregate, GCC stored two doubles and
+                // reloaded them as one vector, a store-forwarding stall that was
+                // 58 % of run_line's own time (perf annotate, full_build).
+                content.byte = pos;
+                content.glyphs = sink_.size();
+                content.x = right;
+                content.last_advance = last_advance;
             }
             after_hyphen = !space && !after_space && cluster_glyphs > first && is_hyphen(base);
             after_space = space;

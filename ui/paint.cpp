@@ -83,11 +83,11 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         const Edges pad = n.layout.padding;
         const double ox = x + pad.left, oy = y + pad.top;
         const float scale = scratch_.scale();
-        // One glyph at a time through the DrawList's own placement, so that
-        // each instance is known to come from its layout glyph (blank glyphs
-        // make none). A glyph with halos makes up to three instances; they
-        // are regrouped by pass below, all shadows, then outlines, then
-        // glyphs, as DrawList orders a whole text. The style is checked once.
+        // Through the DrawList's own placement, which says which layout
+        // glyph each instance comes from (blank glyphs make none). A glyph
+        // with halos makes up to three instances; they are regrouped by pass
+        // below, all shadows, then outlines, then glyphs, as DrawList orders
+        // a whole text. The style is checked once.
         auto run = scratch_.begin_text(n.layout.font_size, style);
         if (!run) return run.error();
         // On stacked stripes a glyph's x phase and row come from its
@@ -97,37 +97,41 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         const bool one_pass = scratch_.pass_count(*run) == 1;
         regroup = !one_pass;
         const std::size_t passes_made = (style.shadow.enabled() ? 1u : 0u) + (style.outline.enabled() ? 1u : 0u) + 1u;
-        DrawList::PlacedGlyph placed;
+        placed_.clear();
+        std::size_t left_out = 0;
+        if (auto ok = scratch_.add_text_glyphs(cache, *chain, *run, n.text_layout.glyphs, ox, oy, placed_, left_out);
+            !ok) {
+            // A full atlas leaves those glyphs out; the rest of the text
+            // and of the UI is still drawn (the frame is not lost).
+            if (ok.error().code != ErrorCode::atlas_full) return ok;
+        }
+        stats.glyphs_missing += static_cast<std::uint32_t>(left_out);
+        const auto emitted = scratch_.layer_instances(Layer::content).subspan(n.first_glyph_instance);
+        std::size_t k = 0;  // placed_[k] is emitted[k]
         for (std::size_t j = 0; j < n.text_layout.glyphs.size(); ++j) {
-            const TextGlyph& g = n.text_layout.glyphs[j];
-            const std::size_t before = scratch_.layer_instances(Layer::content).size();
-            if (auto ok = scratch_.add_text_glyph(cache, *chain, *run, g, ox, oy, &placed); !ok) {
-                // A full atlas leaves this glyph out; the rest of the text
-                // and of the UI is still drawn (the frame is not lost).
-                if (ok.error().code != ErrorCode::atlas_full) return ok;
-                ++stats.glyphs_missing;
-            }
-            if (placed.count == 0) {
-                // As DrawList::add_text_layout places it: a glyph culled near
-                // the float grid's limit could reappear once moved.
+            const std::size_t begin = k;
+            while (k < placed_.size() && placed_[k].glyph == j) ++k;
+            if (k == begin) {
+                // As DrawList places it: a glyph culled near the float
+                // grid's limit could reappear once moved.
+                const TextGlyph& g = n.text_layout.glyphs[j];
                 const double baseline = std::floor((oy + g.y) * scale + 0.5);
                 const GlyphPlacement at = place_glyph((ox + g.x) * scale, 0, style.subpixel_positioning);
                 if (near_cull(at.pixel_x) || near_cull(baseline)) n.translatable = false;
                 continue;
             }
-            const auto emitted = scratch_.layer_instances(Layer::content);
-            for (std::size_t e = 0; e < placed.count; ++e) {
-                const DrawList::PlacedInstance& p = placed.instances[e];
+            for (std::size_t e = begin; e < k; ++e) {
+                const DrawList::PlacedInstance& p = placed_[e].at;
                 const GlyphSource source{static_cast<std::uint32_t>(j), p.left, p.top, p.variant, p.pass};
                 if (one_pass) {
                     n.glyph_sources.push_back(source);
                 } else {
-                    pass_instances_[p.pass].push_back(emitted[before + e]);
+                    pass_instances_[p.pass].push_back(emitted[e]);
                     pass_sources_[p.pass].push_back(source);
                 }
             }
             // A halo's instance can be culled where its glyph is not.
-            if (placed.count != passes_made) n.translatable = false;
+            if (k - begin != passes_made) n.translatable = false;
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);
@@ -250,10 +254,14 @@ std::uint32_t PaintPass::reserved_slots(const Node& n) {
 }
 
 void PaintPass::fill_slots(const Node& n, std::span<Instance> slots) {
-    const float opacity = n.effective_opacity;
     const std::size_t painted = std::min<std::size_t>(n.instances.size(), slots.size());
     std::copy_n(n.instances.begin(), painted, slots.begin());
     std::fill(slots.begin() + static_cast<std::ptrdiff_t>(painted), slots.end(), Instance{});  // room to grow
+    patch_slots(n, slots);
+}
+
+void PaintPass::patch_slots(const Node& n, std::span<Instance> slots) {
+    const float opacity = n.effective_opacity;
     for (Instance& instance : slots) {
         instance.clip = n.clip_index;
         instance.occlusion = n.effective_occlusion;
@@ -277,7 +285,7 @@ Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool lay
     list.set_layer(layer);
     n.first_instance = list.layer_instances(layer).size();
     n.slots = reserved_slots(n);
-    fill_slots(n, list.append_slots(n.slots));
+    patch_slots(n, list.append_slots(n.instances, n.slots));
     if (n.box.clip_children) {
         if (auto ok = list.push_clip(n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii); !ok) return ok;
         clip_stack_.push_back(static_cast<std::uint16_t>(list.clips().size() - 1));

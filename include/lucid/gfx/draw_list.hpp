@@ -222,17 +222,31 @@ public:
     Status add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
                           double origin_x, double origin_y, PlacedGlyph* placed = nullptr);
     std::size_t pass_count(const TextRun& run) const { return run.pass_count_; }
+    // A run of layout glyphs in one call, each with all its passes, as
+    // add_text_glyph adds them one by one; `placed` gains, per instance
+    // added, its glyph's index in `glyphs` and what add_text_glyph would
+    // say. A full atlas leaves glyphs out (`left_out` counts the glyphs it
+    // left a pass of) and returns the first such error after the rest; any
+    // other error stops at once.
+    struct PlacedRunInstance {
+        std::uint32_t glyph = 0;
+        PlacedInstance at{};
+    };
+    Status add_text_glyphs(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
+                           std::span<const TextGlyph> glyphs, double origin_x, double origin_y,
+                           std::vector<PlacedRunInstance>& placed, std::size_t& left_out);
 
     // Replaces one instance of a layer in place (retained UIs re-emit a node).
     void set_instance(Layer layer, std::size_t index, const Instance& instance);
     // The bulk forms, for retained UIs that copy instances a DrawList made:
-    // append_slots adds `count` empty instances (zero-sized: they draw
-    // nothing) to the current layer under the current clip, and
+    // append_slots adds `painted` as they are (their clips included), then
+    // empty instances (zero-sized: they draw nothing) under the current
+    // clip, `count` in all (at least painted.size()), to the current layer;
     // rewrite_slots names `count` instances of a layer from `first` (clamped
     // to the layer's size). Both mark their range dirty once and return it
     // to be overwritten in place; the span is valid until the next call
     // that adds instances.
-    std::span<Instance> append_slots(std::size_t count);
+    std::span<Instance> append_slots(std::span<const Instance> painted, std::size_t count);
     std::span<Instance> rewrite_slots(Layer layer, std::size_t first, std::size_t count);
 
     std::span<const Instance> layer_instances(Layer layer) const { return layers_[index(layer)].instances; }

@@ -84,13 +84,16 @@ private:
     Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
     Status rebuild(NodeTree& tree, DrawList& list);
     static std::uint32_t reserved_slots(const Node& n);
-    // The node's instances as the list draws them: clip, occlusion, opacity applied.
+    // The node's instances as the list draws them (copied, then patched:
+    // clip, occlusion and opacity applied).
     static void fill_slots(const Node& n, std::span<Instance> slots);
+    static void patch_slots(const Node& n, std::span<Instance> slots);
 
     DrawList scratch_;                   // one node's paint, copied into its cache
     static constexpr std::size_t text_passes = 3;  // shadow, outline, glyph (GlyphSource::pass)
     std::array<std::vector<Instance>, text_passes> pass_instances_;    // one node's text, by pass
     std::array<std::vector<GlyphSource>, text_passes> pass_sources_;
+    std::vector<DrawList::PlacedRunInstance> placed_;  // one node's text, as the DrawList placed it
     std::vector<std::uint32_t> repainted_;
     std::vector<std::uint32_t> deferred_;      // layer roots met while emitting
     std::vector<std::uint16_t> clip_stack_;    // clip indices while emitting
