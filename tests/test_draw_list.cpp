@@ -4,6 +4,12 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <cstring>
+
+#include <lucid/text/font_fallback.hpp>
+#include <lucid/text/text_layout.hpp>
+
 #include "support/test_fonts.hpp"
 
 using namespace lucid;
@@ -141,4 +147,56 @@ TEST(DrawList, SlotsAppendEmptyUnderTheClipAndRewriteInPlace) {
     EXPECT_EQ(copied[2].width, 0.0f);
     EXPECT_EQ(copied[3].clip, 1u);
     EXPECT_EQ(list.append_slots(painted, 1).size(), 2u);  // never fewer than painted
+}
+
+namespace {
+bool same_instance(const Instance& a, const Instance& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+}  // namespace
+
+// add_text_glyphs (what retained paint uses) makes the instances
+// add_text_layout makes, glyph by glyph with their passes, and says for each
+// which glyph it came from and where it was put.
+TEST(DrawList, TextGlyphsMakeTheLayoutsInstancesAndSayWhereEachWent) {
+    const Font font = test::load_font(test::dejavu_sans());
+    FontFallback fonts = FontFallback::create({&font}).value();
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    TextLayoutOptions options;
+    options.max_width = 60;
+    const TextLayout layout = layout_text(fonts, "AVA to wrap, twice", 13.5, options).value();
+    for (const bool outlined : {false, true}) {
+        TextStyle style;
+        if (outlined) style.outline = TextHalo{Rgba8{0, 0, 0, 255}, 1.5f, 0.0f, 0.0f};
+        DrawList whole, by_glyph;
+        ASSERT_TRUE(whole.add_text_layout(cache, fonts, 13.5, layout, 10.3, 20.7, style));
+        auto run = by_glyph.begin_text(13.5, style);
+        ASSERT_TRUE(run);
+        std::vector<DrawList::PlacedRunInstance> placed;
+        std::size_t left_out = 99;
+        ASSERT_TRUE(by_glyph.add_text_glyphs(cache, fonts, *run, layout.glyphs, 10.3, 20.7, placed, left_out));
+        EXPECT_EQ(left_out, 0u);
+        const auto a = whole.layer_instances(Layer::content), b = by_glyph.layer_instances(Layer::content);
+        ASSERT_EQ(a.size(), b.size());
+        ASSERT_EQ(placed.size(), b.size());
+        EXPECT_EQ(by_glyph.pass_count(*run), outlined ? 2u : 1u);
+        // The whole text is ordered by pass (outlines first), the run by glyph.
+        std::size_t matched = 0;
+        for (std::size_t k = 0; k < b.size(); ++k) {
+            matched += std::any_of(a.begin(), a.end(), [&](const Instance& i) { return same_instance(i, b[k]); });
+            if (!outlined) {
+                EXPECT_TRUE(same_instance(a[k], b[k])) << k;
+            }
+            if (k > 0) {
+                EXPECT_LE(placed[k - 1].glyph, placed[k].glyph);
+            }
+            const TextGlyph& g = layout.glyphs[placed[k].glyph];
+            const DrawList::PlacedInstance& at = placed[k].at;
+            EXPECT_EQ(at.pass, b[k].kind == static_cast<std::uint8_t>(InstanceKind::glyph) ? 2 : 1) << k;
+            // Scale 1, no halo offset: the pen's pixel and the rounded baseline.
+            EXPECT_EQ(b[k].x, static_cast<float>(std::floor(10.3 + g.x) + at.left)) << k;
+            EXPECT_EQ(b[k].y, static_cast<float>(std::floor(20.7 + g.y + 0.5) + at.top)) << k;
+            EXPECT_EQ(at.variant, 0);
+        }
+        EXPECT_EQ(matched, b.size());
+    }
 }
