@@ -133,6 +133,7 @@ void DrawList::clear() {
         l.dirty.clear();
     }
     clips_.assign(1, ClipRect{});
+    clips_asked_.assign(1, ClipRect{});
     clip_stack_.clear();
     clips_dirty_ = true;
     layer_ = Layer::content;
@@ -217,13 +218,9 @@ void DrawList::mark_uploaded() {
     clips_dirty_ = false;
 }
 
-Status DrawList::push_clip(double x, double y, double w, double h, CornerRadii radii) {
-    if (auto ok = check_box(x, y, w, h, "clip"); !ok) return ok;
-    if (auto ok = check_radii(radii); !ok) return ok;
-    if (clips_.size() >= 65535) return make_error(ErrorCode::invalid_argument, "more than 65535 clips in one frame");
-    if (clip_stack_.size() >= static_cast<std::size_t>(max_clip_depth)) {
-        return make_error(ErrorCode::invalid_argument, "clips nest deeper than 16");
-    }
+Result<ClipRect> DrawList::clip_rect(double x, double y, double w, double h, const CornerRadii& radii) const {
+    if (auto ok = check_box(x, y, w, h, "clip"); !ok) return ok.error();
+    if (auto ok = check_radii(radii); !ok) return ok.error();
     ClipRect c{};
     c.x0 = static_cast<float>(x * scale_);
     c.y0 = static_cast<float>(y * scale_);
@@ -233,7 +230,13 @@ Status DrawList::push_clip(double x, double y, double w, double h, CornerRadii r
     c.radii[1] = radius_units(radii.top_right * scale_);
     c.radii[2] = radius_units(radii.bottom_right * scale_);
     c.radii[3] = radius_units(radii.bottom_left * scale_);
-    c.parent = clip_stack_.empty() ? 0 : clip_stack_.back();
+    return c;
+}
+
+void DrawList::nest_clip(std::size_t i) {
+    ClipRect& c = clips_[i];
+    const ClipRect& asked = clips_asked_[i];
+    c.x0 = asked.x0; c.y0 = asked.y0; c.x1 = asked.x1; c.y1 = asked.y1;
     if (c.parent) {
         // The box shrinks to the parent's (the vertex shader culls by it);
         // the rounded shapes of both are applied by the fragment shader.
@@ -241,8 +244,36 @@ Status DrawList::push_clip(double x, double y, double w, double h, CornerRadii r
         c.x0 = std::max(c.x0, p.x0); c.y0 = std::max(c.y0, p.y0);
         c.x1 = std::max(c.x0, std::min(c.x1, p.x1)); c.y1 = std::max(c.y0, std::min(c.y1, p.y1));
     }
-    clips_.push_back(c);
+}
+
+Status DrawList::push_clip(double x, double y, double w, double h, CornerRadii radii) {
+    auto c = clip_rect(x, y, w, h, radii);
+    if (!c) return c.error();
+    if (clips_.size() >= 65535) return make_error(ErrorCode::invalid_argument, "more than 65535 clips in one frame");
+    if (clip_stack_.size() >= static_cast<std::size_t>(max_clip_depth)) {
+        return make_error(ErrorCode::invalid_argument, "clips nest deeper than 16");
+    }
+    c->parent = clip_stack_.empty() ? 0 : clip_stack_.back();
+    clips_.push_back(*c);
+    clips_asked_.push_back(*c);
+    nest_clip(clips_.size() - 1);
     clip_stack_.push_back(static_cast<std::uint16_t>(clips_.size() - 1));
+    clips_dirty_ = true;
+    return Ok{};
+}
+
+Status DrawList::set_clip(std::size_t index, double x, double y, double w, double h, CornerRadii radii) {
+    if (index == 0 || index >= clips_.size()) {
+        return make_error(ErrorCode::invalid_argument, "no clip " + std::to_string(index) + " to move");
+    }
+    auto c = clip_rect(x, y, w, h, radii);
+    if (!c) return c.error();
+    c->parent = clips_[index].parent;
+    clips_[index] = *c;
+    clips_asked_[index] = *c;
+    // A clip's parent comes before it: one pass in order re-nests every
+    // clip inside this one (the others come out as they were).
+    for (std::size_t i = index; i < clips_.size(); ++i) nest_clip(i);
     clips_dirty_ = true;
     return Ok{};
 }

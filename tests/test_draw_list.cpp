@@ -200,3 +200,39 @@ TEST(DrawList, TextGlyphsMakeTheLayoutsInstancesAndSayWhereEachWent) {
         EXPECT_EQ(matched, b.size());
     }
 }
+
+// set_clip moves a clip as if it had been pushed there, and the clips
+// nested in it with it; the others stay.
+TEST(DrawList, AMovedClipReNestsTheClipsInsideIt) {
+    DrawList list;
+    list.set_scale(2.0f, false);
+    ASSERT_TRUE(list.push_clip(10, 10, 100, 100, CornerRadii::all(4)));  // 1
+    ASSERT_TRUE(list.push_clip(50, 50, 100, 100));                      // 2, inside 1
+    list.pop_clip();
+    list.pop_clip();
+    ASSERT_TRUE(list.push_clip(300, 0, 20, 20));                        // 3, on its own
+    list.mark_uploaded();
+    ASSERT_TRUE(list.set_clip(1, 40, 20, 100, 100, CornerRadii::all(4)));
+    EXPECT_TRUE(list.clips_dirty());
+
+    DrawList fresh;  // the same clips pushed where they now are
+    fresh.set_scale(2.0f, false);
+    ASSERT_TRUE(fresh.push_clip(40, 20, 100, 100, CornerRadii::all(4)));
+    ASSERT_TRUE(fresh.push_clip(50, 50, 100, 100));
+    fresh.pop_clip();
+    fresh.pop_clip();
+    ASSERT_TRUE(fresh.push_clip(300, 0, 20, 20));
+    ASSERT_EQ(list.clips().size(), fresh.clips().size());
+    for (std::size_t i = 0; i < fresh.clips().size(); ++i) {
+        EXPECT_EQ(std::memcmp(&list.clips()[i], &fresh.clips()[i], sizeof(ClipRect)), 0) << i;
+    }
+    EXPECT_EQ(list.clips()[2].x0, 100.0f);  // the child still starts at its own edge
+    EXPECT_EQ(list.clips()[2].x1, 280.0f);  // and ends at its new parent's
+
+    EXPECT_FALSE(list.set_clip(0, 0, 0, 1, 1));  // "no clip" is not a clip
+    EXPECT_FALSE(list.set_clip(9, 0, 0, 1, 1));
+    auto bad = list.set_clip(1, 0, 0, -1, 1);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().code, ErrorCode::invalid_argument);
+    EXPECT_EQ(list.clips()[1].x0, 80.0f);  // a refused move leaves the clip as it was
+}

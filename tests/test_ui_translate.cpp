@@ -110,7 +110,7 @@ void expect_translation_matches_fresh_paint(float scale, bool snap, bool clip) {
         EXPECT_EQ(s.layout_calls, 0u);
         EXPECT_EQ(s.paint_calls, 0u);
         EXPECT_EQ(s.translated, 4u);  // plate, name, track, fill
-        EXPECT_EQ(s.rebuilt, clip);   // a moved clip rebuilds the list (from the caches)
+        EXPECT_FALSE(s.rebuilt);      // a moved clip moves its table entry; the slots are rewritten in place
 
         Plate fresh(f, scale, snap, clip);
         ASSERT_TRUE(fresh.ui.tree().set_translation(fresh.plate, p[0], p[1]).ok());

@@ -286,9 +286,11 @@ Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool lay
     n.first_instance = list.layer_instances(layer).size();
     n.slots = reserved_slots(n);
     patch_slots(n, list.append_slots(n.instances, n.slots));
+    n.own_clip_index = 0;
     if (n.box.clip_children) {
         if (auto ok = list.push_clip(n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii); !ok) return ok;
-        clip_stack_.push_back(static_cast<std::uint16_t>(list.clips().size() - 1));
+        n.own_clip_index = static_cast<std::uint16_t>(list.clips().size() - 1);
+        clip_stack_.push_back(n.own_clip_index);
     }
     for (std::uint32_t c = n.first_child; c != none; c = tree.nodes()[c].next) {
         if (auto ok = emit(tree, c, list, false); !ok) return ok;
@@ -298,6 +300,17 @@ Status PaintPass::emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool lay
         clip_stack_.pop_back();
     }
     return Ok{};
+}
+
+bool PaintPass::move_clips(NodeTree& tree, DrawList& list) {
+    for (std::uint32_t i : repainted_) {
+        const Node& n = tree.nodes()[i];
+        if (!n.box.clip_children) continue;
+        if (n.own_clip_index == 0) return false;  // not clipping at the last emit: rebuild
+        // A box that cannot clip fails in the rebuild, as it would have there.
+        if (!list.set_clip(n.own_clip_index, n.abs_x, n.abs_y, n.rect.width, n.rect.height, n.box.radii)) return false;
+    }
+    return true;
 }
 
 Status PaintPass::rebuild(NodeTree& tree, DrawList& list) {
@@ -334,7 +347,9 @@ Result<bool> PaintPass::run(NodeTree& tree, std::span<FontFallback* const> fonts
     if (auto ok = paint_tree(tree, 0, root, fonts, cache); !ok) return ok.error();
     tree.clear_paint_flags();
 
-    if (same_list && !structure_changed && !counts_changed_ && !clip_moved_) {
+    // The same nodes in the same slots: rewrite what was repainted in place,
+    // and move the clips of clipping boxes that moved or resized.
+    if (same_list && !structure_changed && !counts_changed_ && (!clip_moved_ || move_clips(tree, list))) {
         for (std::uint32_t i : repainted_) {
             const Node& n = tree.nodes()[i];
             fill_slots(n, list.rewrite_slots(n.effective_layer, n.first_instance, n.slots));

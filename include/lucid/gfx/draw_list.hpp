@@ -170,6 +170,10 @@ public:
     // current clip. Instances added afterwards carry its index.
     Status push_clip(double x, double y, double width, double height, CornerRadii radii = {});
     void pop_clip();
+    // Moves or resizes clip `index` (of clips(), not 0) in place, as if it
+    // had been pushed so, and the clips nested in it with it: a retained UI
+    // whose clipping box moved rewrites its table entry instead of the list.
+    Status set_clip(std::size_t index, double x, double y, double width, double height, CornerRadii radii = {});
     std::span<const ClipRect> clips() const { return clips_; }
 
     Status add_rect(double x, double y, double width, double height, Rgba8 color);
@@ -287,7 +291,11 @@ private:
 
     std::uint64_t id_;
     std::array<LayerData, layer_count> layers_;
+    // The clip's box in target px before nesting, its rect and parent.
+    Result<ClipRect> clip_rect(double x, double y, double w, double h, const CornerRadii& radii) const;
+    void nest_clip(std::size_t index);  // clips_[index]: its asked box shrunk to its parent's
     std::vector<ClipRect> clips_;          // [0] is "no clip"
+    std::vector<ClipRect> clips_asked_;    // the same before nesting (set_clip re-nests from them)
     std::vector<std::uint16_t> clip_stack_;
     Layer layer_ = Layer::content;
     float scale_ = 1.0f;

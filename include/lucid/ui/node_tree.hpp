@@ -176,6 +176,7 @@ struct LUCID_API Node {                               // internal to ui/: read t
     double clip_x0 = -unbounded, clip_y0 = -unbounded, clip_x1 = unbounded, clip_y1 = unbounded;
     Layer effective_layer = Layer::content;
     std::uint16_t clip_index = 0;           // into the DrawList's clip table, at the last emit
+    std::uint16_t own_clip_index = 0;       // the clip it pushed for its children there (0: none)
     std::vector<Instance> instances;        // this node's paint, reused frame to frame
     std::size_t first_instance = 0;         // where they sit in their layer of the DrawList
     std::uint32_t slots = 0;                // instances reserved there (>= instances.size())

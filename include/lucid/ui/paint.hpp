@@ -83,6 +83,9 @@ private:
     Status translate_node(Node& n, double x, double y, std::span<FontFallback* const> fonts, GlyphCache& cache);
     Status emit(NodeTree& tree, std::uint32_t i, DrawList& list, bool layer_root);
     Status rebuild(NodeTree& tree, DrawList& list);
+    // Moves the clips of the repainted clipping nodes in the list's clip
+    // table; false when that cannot stand in for a rebuild.
+    bool move_clips(NodeTree& tree, DrawList& list);
     static std::uint32_t reserved_slots(const Node& n);
     // The node's instances as the list draws them (copied, then patched:
     // clip, occlusion and opacity applied).
