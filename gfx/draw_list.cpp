@@ -513,22 +513,6 @@ Result<DrawList::TextRun> DrawList::begin_text(double size_px, const TextStyle& 
                       placed);
 }
 
-Status DrawList::add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
-                                double origin_x, double origin_y, PlacedGlyph* placed) {
-    if (placed) placed->count = 0;
-    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
-        return make_error(ErrorCode::invalid_argument, "text origin must be finite");
-    }
-    Status full = Ok{};  // atlas_full: the glyph's other passes are still tried
-    for (std::size_t p = 0; p < run.pass_count_; ++p) {
-        if (auto ok = push_layout_glyph(cache, fonts, run, glyph, origin_x, origin_y, p, placed); !ok) {
-            if (ok.error().code != ErrorCode::atlas_full) return ok;
-            if (full) full = ok;
-        }
-    }
-    return full;
-}
-
 Status DrawList::add_text_glyphs(GlyphCache& cache, const FontFallback& fonts, const TextRun& run,
                                  std::span<const TextGlyph> glyphs, double origin_x, double origin_y,
                                  std::vector<PlacedRunInstance>& placed, std::size_t& left_out) {

@@ -104,7 +104,6 @@ Status GlyphCache::prepare_face(const Font& font, double size_px, const RasterSe
     last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px)),
                       static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8),
                       (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
-    last_halo_steps_ = halo_steps;
     last_inputs_ = {font.id(), size_px, settings, halo.shape, has_halo ? halo.radius : 0.0f};
     last_inputs_valid_ = true;
     return Ok{};
@@ -121,7 +120,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         if (auto ok = prepare_face(font, size_px, settings, halo); !ok) return ok.error();
     }
     if (!valid_variant(variant)) return no_such_variant(variant);
-    const std::uint32_t halo_steps = last_halo_steps_;
+    const std::uint32_t halo_steps = last_face_key_.halo & 0xFFFFu;
     const std::uint32_t size_steps = last_face_key_.size_steps;
     std::uint32_t offset_units = 0;
     if (variant.count > 1) {

@@ -96,7 +96,6 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
         // One pass (no halos): the instances come in their final order.
         const bool one_pass = scratch_.pass_count(*run) == 1;
         regroup = !one_pass;
-        const std::size_t passes_made = (style.shadow.enabled() ? 1u : 0u) + (style.outline.enabled() ? 1u : 0u) + 1u;
         placed_.clear();
         std::size_t left_out = 0;
         if (auto ok = scratch_.add_text_glyphs(cache, *chain, *run, n.text_layout.glyphs, ox, oy, placed_, left_out);
@@ -131,7 +130,7 @@ Status PaintPass::paint_node(Node& n, double x, double y, std::span<FontFallback
                 }
             }
             // A halo's instance can be culled where its glyph is not.
-            if (k - begin != passes_made) n.translatable = false;
+            if (k - begin != scratch_.pass_count(*run)) n.translatable = false;
         }
     }
     const auto emitted = scratch_.layer_instances(Layer::content);

@@ -197,11 +197,10 @@ public:
     Status add_text_layout(GlyphCache& cache, const FontFallback& fonts, double size_px, const TextLayout& layout,
                            double origin_x, double origin_y, const TextStyle& style);
 
-    // Text added glyph by glyph (ui/paint does, to learn which instances
-    // each glyph makes): begin_text checks the style and size once, for this
-    // list's scale; add_text_glyph adds one layout glyph with all its passes
-    // (shadow, outline, glyph), placed as add_text_layout places it, with
-    // the same errors for the glyph.
+    // Text added so that each instance is known to come from its layout
+    // glyph (ui/paint does): begin_text checks the style and size once, for
+    // this list's scale; add_text_glyphs adds the glyphs with all their
+    // passes (shadow, outline, glyph), with add_text_layout's errors.
     class TextRun {
         friend class DrawList;
         TextStyle style_;
@@ -210,26 +209,18 @@ public:
         std::size_t pass_count_ = 0;
     };
     Result<TextRun> begin_text(double size_px, const TextStyle& style) const;
-    // What add_text_glyph placed, per instance it added, in the order added:
-    // where the instance's corner lies from its pass's pen pixel and
-    // baseline row, and the shift variant the pen chose (what a retained UI
-    // needs to move the instance without placing the glyph again).
+    // Where add_text_glyphs put an instance: its corner from its pass's pen
+    // pixel and baseline row, and the shift variant the pen chose (what a
+    // retained UI needs to move the instance without placing the glyph again).
     struct PlacedInstance {
         std::int32_t left = 0, top = 0;
         std::int32_t variant = 0;
         std::uint8_t pass = 2;  // 0: the text's shadow, 1: its outline, 2: the glyph
     };
-    struct PlacedGlyph {
-        std::array<PlacedInstance, 3> instances{};
-        std::size_t count = 0;
-    };
-    Status add_text_glyph(GlyphCache& cache, const FontFallback& fonts, const TextRun& run, const TextGlyph& glyph,
-                          double origin_x, double origin_y, PlacedGlyph* placed = nullptr);
     std::size_t pass_count(const TextRun& run) const { return run.pass_count_; }
-    // A run of layout glyphs in one call, each with all its passes, as
-    // add_text_glyph adds them one by one; `placed` gains, per instance
-    // added, its glyph's index in `glyphs` and what add_text_glyph would
-    // say. A full atlas leaves glyphs out (`left_out` counts the glyphs it
+    // A run of layout glyphs, glyph by glyph with all their passes, placed
+    // as add_text_layout places them; `placed` gains, per instance added,
+    // its glyph's index in `glyphs` and where it went. A full atlas leaves glyphs out (`left_out` counts the glyphs it
     // left a pass of) and returns the first such error after the rest; any
     // other error stops at once.
     struct PlacedRunInstance {
@@ -276,6 +267,10 @@ private:
     // The passes of `style`, back to front; returns how many.
     std::size_t glyph_passes(const TextStyle& style, GlyphPasses& passes) const;
     // One glyph at a pen position and baseline already in target pixels.
+    struct PlacedGlyph {  // what one glyph's passes added
+        std::array<PlacedInstance, 3> instances{};
+        std::size_t count = 0;
+    };
     // `placed`, when given, learns what it added.
     Status push_glyph(GlyphCache& cache, const Font& font, double target_size, GlyphId glyph, double pen_x,
                       double baseline, const TextStyle& style, const GlyphPass& pass, PlacedGlyph* placed = nullptr);

@@ -209,7 +209,6 @@ private:
     FaceInputs last_inputs_;
     bool last_inputs_valid_ = false;
     Face last_face_key_;
-    std::uint32_t last_halo_steps_ = 0;
     std::unordered_map<Key, Error, KeyHash> failed_;  // atlas_full in failed_epoch_; cleared when it passes
     AtlasEpoch failed_epoch_;
     Entry* newest_ = nullptr;
