@@ -96,6 +96,12 @@ Status check_text_style(const TextStyle& style) {
     if (style.shift_spacing != ShiftSpacing::subpixel && style.shift_spacing != ShiftSpacing::pixel) {
         return make_error(ErrorCode::invalid_argument, "shift spacing must be subpixel or pixel");
     }
+    if (style.shift_kernel != ShiftKernel::cubic && style.shift_kernel != ShiftKernel::linear) {
+        return make_error(ErrorCode::invalid_argument, "shift kernel must be cubic or linear");
+    }
+    if (style.quality != TextQuality::standard && style.quality != TextQuality::exact) {
+        return make_error(ErrorCode::invalid_argument, "text quality must be standard or exact");
+    }
     if (style.curve == CoverageCurve::linear && std::fabs(k) > max_linear_coverage_adjust) {
         return make_error(ErrorCode::invalid_argument,
                           "linear coverage adjustment must be within [-10, 10]");
@@ -375,6 +381,10 @@ TextStyle DrawList::style_on_target(const TextStyle& style) const {
     } else {
         drawn.raster.axis = stacked_stripes(target_.order) ? RasterAxis::vertical : RasterAxis::horizontal;
     }
+    if (drawn.quality == TextQuality::exact) {
+        drawn.raster.curve_flatness_px = std::min(drawn.raster.curve_flatness_px, exact_flatness_px);
+        drawn.raster.exact_size = true;
+    }
     return drawn;
 }
 
@@ -390,6 +400,7 @@ std::uint8_t DrawList::glyph_flags(const TextStyle& style) const {
     if (style.render == TextRender::single_alpha) flags |= flag_single_alpha;
     if (style.curve == CoverageCurve::pow) flags |= flag_coverage_pow;
     if (style.render != TextRender::grayscale && blue_first(target_.order)) flags |= flag_blue_first;
+    if (style.shift_kernel == ShiftKernel::linear) flags |= flag_linear_shift;
     return flags;
 }
 
@@ -398,6 +409,7 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     const std::uint8_t stacked = style.raster.axis == RasterAxis::vertical && style.raster.mode != RasterMode::pixel
                                      ? std::uint8_t{flag_stacked}
                                      : std::uint8_t{0};
+    const std::uint8_t halo_kernel = style.shift_kernel == ShiftKernel::linear ? std::uint8_t{flag_linear_shift} : 0;
     // Halos first, so that no glyph's halo covers its neighbour's glyph.
     for (const auto& [halo, flags] : {std::pair{&style.shadow, std::uint8_t{flag_halo_soft}},
                                       std::pair{&style.outline, std::uint8_t{0}}}) {
@@ -405,7 +417,8 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
         // The radius in target px, capped where a content scale past 8 would take it.
         const GlyphHalo entry{flags & flag_halo_soft ? HaloShape::soft : HaloShape::outline,
                               std::min(halo->radius * scale_, max_glyph_halo_px)};
-        passes[n++] = {InstanceKind::glyph_halo, static_cast<std::uint8_t>(flags | stacked), 0.0f, halo->color,
+        passes[n++] = {InstanceKind::glyph_halo, static_cast<std::uint8_t>(flags | stacked | halo_kernel), 0.0f,
+                       halo->color,
                        static_cast<double>(halo->offset_x) * scale_, static_cast<double>(halo->offset_y) * scale_, entry};
     }
     passes[n++] = {InstanceKind::glyph, static_cast<std::uint8_t>(glyph_flags(style) | stacked), style.coverage_adjust,
@@ -427,10 +440,15 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     if (!on_float_grid(at.pixel_x)) return Ok{};  // far off any target (or infinite after scaling)
     SplitShift split{};
     double pen_pixel = at.pixel_x;
+    const bool glyph_pass = pass.kind == InstanceKind::glyph;
     if ((pass.flags & flag_stacked) == 0) [[likely]] {
-        split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
+        const PenRaster pen = pen_raster(at, style, glyph_pass);
+        split = pen.split;
+        pen_pixel = pen.pixel_x;
     } else {
-        const StackedPlacement stacked = place_stacked(at, baseline, style.stacked_x_phases);
+        const bool exact = style.quality == TextQuality::exact && glyph_pass && style.subpixel_positioning;
+        const StackedPlacement stacked =
+            place_stacked(at, baseline, exact ? exact_phases_per_px : style.stacked_x_phases);
         split = stacked.split;
         pen_pixel = stacked.pixel_x;
         baseline = stacked.row;
@@ -458,7 +476,7 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     push(inst);
     if (placed) {
         const std::uint8_t pass_index = pass.kind != InstanceKind::glyph_halo ? 2 : (pass.flags & flag_halo_soft) ? 0 : 1;
-        placed->instances[placed->count++] = {static_cast<std::int32_t>(inst.x - at.pixel_x),
+        placed->instances[placed->count++] = {static_cast<std::int32_t>(inst.x - pen_pixel),
                                               static_cast<std::int32_t>(inst.y - baseline), split.variant.index,
                                               pass_index};
     }

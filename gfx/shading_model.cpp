@@ -11,7 +11,6 @@ namespace lucid::shading {
 
 namespace {
 
-float mix(float a, float b, float t) { return a * (1.0f - t) + b * t; }
 float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 std::uint8_t to_unorm8(float v) { return static_cast<std::uint8_t>(std::lround(clamp01(v) * 255.0f)); }
 Vec4 scaled(const Vec4& v, float k) { return {v[0] * k, v[1] * k, v[2] * k, v[3] * k}; }
@@ -51,15 +50,25 @@ Vec4 premultiplied_color(std::uint32_t packed, BlendSpace space) {
     return p;
 }
 
-Vec3 shifted_coverage(const Vec3& prev, const Vec3& cur, float shift) {
-    float z = shift * 3.0f;
-    if (z <= 1.0f) return {mix(cur[0], prev[2], z), mix(cur[1], cur[0], z), mix(cur[2], cur[1], z)};
-    if (z <= 2.0f) {
-        z -= 1.0f;
-        return {mix(prev[2], prev[1], z), mix(cur[0], prev[2], z), mix(cur[1], cur[0], z)};
+Vec3 shifted_coverage(const Vec3& before, const Vec3& prev, const Vec3& cur, const Vec3& next, float shift,
+                      ShiftKernel kernel) {
+    const float z = shift * 3.0f;
+    // The windows of ui.frag: w[m + 1] shows, in each subpixel, the one m to its left.
+    const std::array<Vec3, 6> w{Vec3{cur[1], cur[2], next[0]}, cur,          Vec3{prev[2], cur[0], cur[1]},
+                                Vec3{prev[1], prev[2], cur[0]}, prev,         Vec3{before[2], prev[0], prev[1]}};
+    const int j = z <= 1.0f ? 0 : (z <= 2.0f ? 1 : 2);
+    const float u = z - static_cast<float>(j);
+    std::array<float, 4> k{0.0f, 1.0f - u, u, 0.0f};
+    if (kernel == ShiftKernel::cubic) {
+        const float u2 = u * u, u3 = u2 * u;
+        k = {0.5f * (-u3 + 2.0f * u2 - u), 0.5f * (3.0f * u3 - 5.0f * u2 + 2.0f), 0.5f * (-3.0f * u3 + 4.0f * u2 + u),
+             0.5f * (u3 - u2)};
     }
-    z -= 2.0f;
-    return {mix(prev[1], prev[0], z), mix(prev[2], prev[1], z), mix(cur[0], prev[2], z)};
+    Vec3 out{};
+    for (int i = 0; i < 3; ++i) {
+        out[i] = clamp01(w[j][i] * k[0] + w[j + 1][i] * k[1] + w[j + 2][i] * k[2] + w[j + 3][i] * k[3]);
+    }
+    return out;
 }
 
 Vec3 adjust_coverage(const Vec3& c, float adjust, bool use_pow) {
@@ -229,7 +238,10 @@ BlendSources CpuFramebuffer::shade(const Instance& in, Vec2 p, const GlyphAtlas&
             auto texel = [&](int tx, int ty) { return entry.rgb(tx, ty); };
             const int lx = static_cast<int>(std::floor(p[0] - in.x)), ly = static_cast<int>(std::floor(p[1] - in.y));
             const bool stacked = (in.flags & flag_stacked) != 0;
-            Vec3 c = shifted_coverage(texel(lx - (stacked ? 0 : 1), ly - (stacked ? 1 : 0)), texel(lx, ly), in.param0);
+            const int bx = stacked ? 0 : 1, by = stacked ? 1 : 0;  // the texel before, along the stripes
+            Vec3 c = shifted_coverage(texel(lx - 2 * bx, ly - 2 * by), texel(lx - bx, ly - by), texel(lx, ly),
+                                      texel(lx + bx, ly + by), in.param0,
+                                      (in.flags & flag_linear_shift) ? ShiftKernel::linear : ShiftKernel::cubic);
             c = adjust_coverage(c, in.param1, (in.flags & flag_coverage_pow) != 0);
             for (float& v : c) v *= clip;
             if (in.flags & flag_blue_first) std::swap(c[0], c[2]);

@@ -45,6 +45,7 @@ const uint FLAG_COVERAGE_POW = 2u;
 const uint FLAG_SINGLE_ALPHA = 4u;
 const uint FLAG_BLUE_FIRST = 16u;
 const uint FLAG_STACKED = 32u;
+const uint FLAG_LINEAR_SHIFT = 64u;
 const int MAX_CLIP_DEPTH = 16;
 const float RADIUS_UNITS_PER_PX = 16.0;
 
@@ -57,19 +58,35 @@ vec3 glyph_texel(ivec2 p) {
     return texelFetch(u_glyph_atlas, ivec2(v_atlas.xy) + p, 0).rgb;
 }
 
+// Catmull-Rom weights at u in [0, 1] for the samples at -1, 0, 1 and 2: the
+// curve through 0 and 1 whose slopes come from their neighbours.
+vec4 catmull_rom_weights(float u) {
+    float u2 = u * u, u3 = u2 * u;
+    return 0.5 * vec4(-u3 + 2.0 * u2 - u, 3.0 * u3 - 5.0 * u2 + 2.0, -3.0 * u3 + 4.0 * u2 + u, u3 - u2);
+}
+
 // Shifts the subpixel coverages right by `shift` pixels: each subpixel shows
-// the coverage found 3*shift subpixels to its left, interpolated linearly
-// (Rougier 2013, "Higher Quality 2D Text Rendering", 2.3). The six
-// subpixels previous.rgb, current.rgb read as windows of three, each one
-// subpixel further left; the result lies between two neighbouring windows.
-// Selects, not branches: llvmpipe would run every branch (see shadow_coverage).
-vec3 shifted_coverage(vec3 previous, vec3 current, float shift) {
+// the coverage found 3*shift subpixels to its left, resampled between the
+// filtered subpixels by Catmull-Rom (by default: 39 % less error than
+// linear interpolation over the accuracy corpus, docs/ACCURACY.md) or, with
+// `linear`, linearly (Rougier 2013, "Higher Quality 2D Text Rendering", 2.3).
+// The twelve subpixels of four texels read as windows of three, each one
+// subpixel further left; the result lies between two neighbouring windows,
+// with one more on either side for the cubic. Clamped to [0, 1]: the cubic
+// overshoots at sharp edges. Selects, not branches: llvmpipe would run every
+// branch (see shadow_coverage).
+vec3 shifted_coverage(vec3 before, vec3 previous, vec3 current, vec3 next, float shift, bool linear) {
     float z = shift * 3.0;
-    vec3 w0 = current, w1 = vec3(previous.b, current.rg), w2 = vec3(previous.gb, current.r), w3 = previous;
+    vec3 w_1 = vec3(current.gb, next.r), w0 = current, w1 = vec3(previous.b, current.rg);
+    vec3 w2 = vec3(previous.gb, current.r), w3 = previous, w4 = vec3(before.b, previous.rg);
     bool first = z <= 1.0, second = z <= 2.0;
-    vec3 a = first ? w0 : (second ? w1 : w2);
-    vec3 b = first ? w1 : (second ? w2 : w3);
-    return mix(a, b, z - (first ? 0.0 : (second ? 1.0 : 2.0)));
+    vec3 a = first ? w_1 : (second ? w0 : w1);
+    vec3 b = first ? w0 : (second ? w1 : w2);
+    vec3 c = first ? w1 : (second ? w2 : w3);
+    vec3 d = first ? w2 : (second ? w3 : w4);
+    float u = z - (first ? 0.0 : (second ? 1.0 : 2.0));
+    vec4 k = linear ? vec4(0.0, 1.0 - u, u, 0.0) : catmull_rom_weights(u);
+    return clamp(a * k.x + b * k.y + c * k.z + d * k.w, 0.0, 1.0);
 }
 
 // Thinner or bolder text by reshaping the edge gradient, not by gamma.
@@ -186,7 +203,8 @@ void main() {
         // The shift runs along the stripes: across a row, or down a column
         // where they are stacked (the texel above holds the subpixels before).
         ivec2 before = (flags & FLAG_STACKED) != 0u ? ivec2(0, 1) : ivec2(1, 0);
-        vec3 c = shifted_coverage(glyph_texel(p - before), glyph_texel(p), v_params.x);
+        vec3 c = shifted_coverage(glyph_texel(p - 2 * before), glyph_texel(p - before), glyph_texel(p),
+                                  glyph_texel(p + before), v_params.x, (flags & FLAG_LINEAR_SHIFT) != 0u);
         c = clamp(adjust_coverage(c, v_params.y, (flags & FLAG_COVERAGE_POW) != 0u), 0.0, 1.0) * clip;
         // The entry holds the subpixels in screen order; the first is blue on BGR displays.
         c = (flags & FLAG_BLUE_FIRST) != 0u ? c.bgr : c;

@@ -66,6 +66,8 @@ lucid_test(test_exact_reference test_exact_reference.cpp)
 target_link_libraries(test_exact_reference PRIVATE lucid_exact_reference)
 lucid_test(test_accuracy test_accuracy.cpp)
 target_link_libraries(test_accuracy PRIVATE lucid_line_error)
+lucid_test(test_exact_mode test_exact_mode.cpp)
+target_link_libraries(test_exact_mode PRIVATE lucid_line_error)
 add_dependencies(test_lucid_render_exe lucid-render)
 
 # Capability errors on a real Mesa context whose version or extensions are

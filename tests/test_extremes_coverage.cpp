@@ -115,17 +115,20 @@ TEST(ExtremesCoverage, BolderAdjustmentsNeverThinAndThinnerNeverBolden) {
 }
 
 TEST(ExtremesCoverage, ShiftThenAdjustStaysInZeroToOneForEveryShift) {
-    // The shader's whole glyph path: interpolation between neighbouring
-    // subpixels (whose float mix may exceed 1 by an ulp), then the curve.
+    // The shader's whole glyph path: resampling between neighbouring
+    // subpixels (the cubic overshoots; a float mix may exceed 1 by an ulp), then the curve.
     const std::vector<float> shifts = {0.0f, 1e-7f, 1.0f / 3, 0.5f, 2.0f / 3, std::nextafter(1.0f, 0.0f)};
     const std::vector<float> levels = {0.0f, 1.0f / 255, 0.5f, 254.0f / 255, 1.0f};
     for (const Adjustment& a : extreme_adjustments()) {
         for (float s : shifts) {
             for (float p : levels) {
                 for (float q : levels) {
-                    const Vec3 shifted = shading::shifted_coverage({p, q, p}, {q, p, q}, s);
-                    const Vec3 v = shading::adjust_coverage(shifted, a.value, a.curve == CoverageCurve::pow);
-                    for (float x : v) ASSERT_TRUE(x >= 0.0f && x <= 1.0f) << a.value << " shift " << s << ": " << x;
+                    for (ShiftKernel kernel : {ShiftKernel::cubic, ShiftKernel::linear}) {
+                        // Alternating neighbours: where the cubic overshoots most.
+                        const Vec3 shifted = shading::shifted_coverage({q, p, q}, {p, q, p}, {q, p, q}, {p, q, p}, s, kernel);
+                        const Vec3 v = shading::adjust_coverage(shifted, a.value, a.curve == CoverageCurve::pow);
+                        for (float x : v) ASSERT_TRUE(x >= 0.0f && x <= 1.0f) << a.value << " shift " << s << ": " << x;
+                    }
                 }
             }
         }

@@ -93,7 +93,7 @@ TEST_F(GlyphHalos, TexelsAreTheExactHaloAtTheirSubpixelsAndZeroPastTheMargin) {
 }
 
 // The halo's error, drawn from its entry (three samples a pixel, the shift
-// interpolated in thirds of a pixel, as ui.frag draws it) and evaluated
+// resampled between thirds of a pixel, as ui.frag draws it) and evaluated
 // per pixel as the shader did before entries (one sample at the pixel's
 // centre), against the halo averaged across the pixel (12 samples): shifts
 // 0 to 0.95 in twentieths, four glyphs at 16 px, the HUD's radii and beyond.
@@ -117,10 +117,11 @@ TEST_F(GlyphHalos, EntriesAreCloserToTheHaloAcrossEachPixelThanOneSampleAtItsCen
                 for (int y = 0; y < halo.height; ++y) {
                     const float qy = static_cast<float>(y - m) + 0.5f;
                     for (int x = 0; x < halo.width; ++x) {
-                        const shading::Vec3 previous{subpixel(halo, x - 1, y, 0), subpixel(halo, x - 1, y, 1),
-                                                     subpixel(halo, x - 1, y, 2)};
-                        const shading::Vec3 current{subpixel(halo, x, y, 0), subpixel(halo, x, y, 1), subpixel(halo, x, y, 2)};
-                        const shading::Vec3 cov = shading::shifted_coverage(previous, current, shift);
+                        const auto texel = [&](int tx) {
+                            return shading::Vec3{subpixel(halo, tx, y, 0), subpixel(halo, tx, y, 1), subpixel(halo, tx, y, 2)};
+                        };
+                        const shading::Vec3 cov =
+                            shading::shifted_coverage(texel(x - 2), texel(x - 1), texel(x), texel(x + 1), shift);
                         const float drawn = (cov[0] + cov[1] + cov[2]) / 3.0f;
                         const float left = static_cast<float>(x - m) - shift;
                         float across = 0;

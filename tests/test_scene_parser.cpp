@@ -122,7 +122,7 @@ TEST_F(SceneParser, UnknownKeysAreErrorsNotIgnoredDefaults) {
                  "border_color)");
     expect_error(with_item(R"("type": "text", "font": "sans", "size": 12, "x": 0, "y": 9, "text": "a", "weight": 7)"),
                  "items[0].weight: unknown key for a text (known: type, layer, font, size, x, y, text, color, mode, "
-                 "curve, coverage_adjust, kerning, shift_variants, shift_spacing)");
+                 "curve, coverage_adjust, kerning, shift_variants, shift_spacing, quality, shift_kernel)");
     expect_error(with_item(R"("type": "blob")"), "items[0].type: must be one of rect, shadow, image, text, clip, not 'blob'");
     expect_error(with_item(R"("x": 0)"), "items[0].type: is required");
     expect_error(with_item(R"("type": "rect", "layer": "top", "x": 0, "y": 0, "w": 1, "h": 1)"),

@@ -134,6 +134,31 @@ TEST(UiTranslate, TranslatedInstancesEqualAFreshPaintWithSnappedRectsAt1_5x) {
 }
 TEST(UiTranslate, TranslatedClippingNodeEqualsAFreshPaint) { expect_translation_matches_fresh_paint(1.25f, true, true); }
 
+// Exact text (TextQuality::exact) has a raster per pen phase: a move to
+// another phase paints the node again, one within its phase moves it; the
+// instances are a fresh paint's either way, and nothing is laid out.
+TEST(UiTranslate, ExactTextMovedEqualsAFreshPaint) {
+    Fonts f;
+    Plate moving(f, 1, false);
+    ASSERT_TRUE(moving.ui.tree().set_text_quality(moving.name, TextQuality::exact).ok());
+    moving.frame(f);
+    for (const auto& p : places) {
+        SCOPED_TRACE(testing::Message() << "translation " << p[0] << ", " << p[1]);
+        ASSERT_TRUE(moving.ui.tree().set_translation(moving.plate, p[0], p[1]).ok());
+        moving.frame(f);
+        EXPECT_EQ(moving.ui.stats().layout_calls, 0u);
+        Plate fresh(f, 1, false);
+        ASSERT_TRUE(fresh.ui.tree().set_text_quality(fresh.name, TextQuality::exact).ok());
+        ASSERT_TRUE(fresh.ui.tree().set_translation(fresh.plate, p[0], p[1]).ok());
+        fresh.frame(f);
+        const auto a = moving.list.flattened(), b = fresh.list.flattened();
+        EXPECT_TRUE(same_bytes(a, b)) << first_difference(a, b);
+    }
+    // Exact glyphs carry no shift for the shader.
+    const Node& name = *moving.ui.tree().get(moving.name);
+    for (std::size_t k = name.first_glyph_instance; k < name.instances.size(); ++k) EXPECT_EQ(name.instances[k].param0, 0.0f);
+}
+
 TEST(UiTranslate, GlyphShiftsFollowTheExactPen) {
     Fonts f;
     Plate p(f, 1, false);

@@ -28,6 +28,8 @@ constexpr unsigned pixel_variant_counts = [] {
     return mask;
 }();
 static_assert(pixel_variant_counts == (1u << 1 | 1u << 2 | 1u << 3 | 1u << 4 | 1u << 6 | 1u << 9 | 1u << 12));
+static_assert(shift_offset_units_per_px % exact_phases_per_px == 0);
+static_assert(std::uint64_t{exact_size_steps_per_px} * 1024 < (std::uint64_t{1} << 32));  // max_font_size_px
 static_assert([] {  // and every subpixel-spaced count's offsets k/(3n) px
     for (int n = 1; n <= max_shift_variants; ++n)
         if (shift_offset_units_per_px % (3 * n) != 0) return false;
@@ -38,15 +40,17 @@ static_assert([] {  // and every subpixel-spaced count's offsets k/(3n) px
 bool valid_variant(ShiftVariant v) {
     if (v.index < 0 || v.index >= v.count || v.count < 1) return false;
     if (v.spacing == ShiftSpacing::subpixel) return v.count <= max_shift_variants;
-    return v.spacing == ShiftSpacing::pixel && v.count <= max_pixel_shift_variants &&
-           ((pixel_variant_counts >> v.count) & 1u) != 0;
+    if (v.spacing != ShiftSpacing::pixel) return false;
+    if (v.count == exact_phases_per_px) return true;
+    return v.count <= max_pixel_shift_variants && ((pixel_variant_counts >> v.count) & 1u) != 0;
 }
 
 [[gnu::cold, gnu::noinline]] Error no_such_variant(ShiftVariant v) {
     return make_error(ErrorCode::invalid_argument,
                       "shift variant " + std::to_string(v.index) + " of " + std::to_string(v.count) +
                           " does not exist (1 to " + std::to_string(max_shift_variants) +
-                          " per subpixel, or 1, 2, 3, 4, 6, 9 or 12 per pixel; numbered from 0)");
+                          " per subpixel, or 1, 2, 3, 4, 6, 9, 12 or " + std::to_string(exact_phases_per_px) +
+                          " per pixel; numbered from 0)");
 }
 
 }  // namespace
@@ -101,8 +105,10 @@ Status GlyphCache::prepare_face(const Font& font, double size_px, const RasterSe
     const auto flatness = static_cast<std::uint32_t>(std::lround(
         std::fmin(std::fmax(settings.curve_flatness_px, 0.0), 10.0) * 1024.0));
     const bool vertical = settings.axis == RasterAxis::vertical && settings.mode != RasterMode::pixel;
-    last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * glyph_size_steps_per_px)),
-                      static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8),
+    const int size_steps_per_px = settings.exact_size ? exact_size_steps_per_px : glyph_size_steps_per_px;
+    last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * size_steps_per_px)),
+                      static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8) |
+                          (settings.exact_size ? 0x80000000u : 0u),
                       (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
     last_inputs_ = {font.id(), size_px, settings, halo.shape, has_halo ? halo.radius : 0.0f};
     last_inputs_valid_ = true;
@@ -170,7 +176,8 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         const GlyphHalo quantized{halo.shape, static_cast<float>(halo_steps) / glyph_halo_steps_per_px};
         return insert_halo(key, font, glyph, size_px, settings, variant, quantized);
     }
-    const double quantized_size = static_cast<double>(size_steps) / glyph_size_steps_per_px;
+    const double quantized_size =
+        static_cast<double>(size_steps) / (settings.exact_size ? exact_size_steps_per_px : glyph_size_steps_per_px);
     auto plan = plan_glyph_raster(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
     if (!plan) return plan.error();
     const std::uint64_t work = plan->work();

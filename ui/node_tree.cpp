@@ -450,6 +450,16 @@ Status NodeTree::set_coverage_adjust(NodeId id, float adjust) {
     return Ok{};
 }
 
+Status NodeTree::set_text_quality(NodeId id, TextQuality quality) {
+    Node* n = find(id);
+    if (!n) return stale("set_text_quality");
+    if (quality != TextQuality::standard && quality != TextQuality::exact) return bad("text quality must be standard or exact");
+    if (n->box.text_quality == quality) return Ok{};
+    n->box.text_quality = quality;
+    mark_paint(id.index);
+    return Ok{};
+}
+
 Status NodeTree::set_text_halo(NodeId id, const TextHalo& outline, const TextHalo& shadow) {
     Node* n = find(id);
     if (!n) return stale("set_text_halo");

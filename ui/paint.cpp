@@ -25,6 +25,7 @@ TextStyle text_style(const Node& n) {
     TextStyle style;
     style.color = n.box.text_color;
     style.coverage_adjust = n.box.coverage_adjust;
+    style.quality = n.box.text_quality;
     style.outline = n.box.text_outline;
     style.shadow = n.box.text_shadow;
     return style;
@@ -170,8 +171,9 @@ Status PaintPass::translate_node(Node& n, double x, double y, std::span<FontFall
             const auto [dx, dy] = pass_offset(style, src.pass, scale);
             const double baseline = std::floor((oy + g.y) * scale + 0.5) + dy;
             const GlyphPlacement at = place_glyph((ox + g.x) * scale + dx, 0, style.subpixel_positioning);
-            const SplitShift split = split_shift(at.shift, style.shift_variants, style.shift_spacing);
-            const double pixel_x = at.pixel_x + src.left, top = baseline + src.top;
+            const PenRaster pen = pen_raster(at, style, src.pass == 2);
+            const SplitShift& split = pen.split;
+            const double pixel_x = pen.pixel_x + src.left, top = baseline + src.top;
             // Another raster, or culled where a fresh paint would cull it: paint.
             if (split.variant.index != src.variant || !on_grid(at.pixel_x) || !on_grid(pixel_x) || !on_grid(top)) {
                 return paint_node(n, x, y, fonts, cache);

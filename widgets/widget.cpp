@@ -70,6 +70,7 @@ void Widget::set_font_role(ui::NodeId text_node, ui::FontRoleName role) {
     (void)tree().set_text_options(text_node, options);
     (void)tree().set_font_size(text_node, f.size_px);
     (void)tree().set_coverage_adjust(text_node, f.coverage_adjust);
+    (void)tree().set_text_quality(text_node, f.quality);
 }
 
 void Widget::style_control_box(ui::NodeId box, bool accent, std::optional<float> radius) {

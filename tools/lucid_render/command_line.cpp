@@ -16,6 +16,7 @@ const char* const lucid_render_usage =
     "                    [--coverage-adjust K] [--coverage-curve linear|pow]\n"
     "                    [--blend perceptual|linear|gamma22] [--no-subpixel-positioning]\n"
     "                    [--shift-variants 1..4] [--shift-spacing subpixel|pixel]\n"
+    "                    [--quality standard|exact] [--shift-kernel cubic|linear]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
     "                    [--wrap WIDTH] [--align left|center|right]\n"
     "                    [--subpixel-order rgb|bgr|vrgb|vbgr|none|system]\n"
@@ -151,6 +152,14 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
                 if (s == "subpixel") job.style.shift_spacing = ShiftSpacing::subpixel;
                 else if (s == "pixel") job.style.shift_spacing = ShiftSpacing::pixel;
                 else return bad("--shift-spacing must be 'subpixel' or 'pixel', not '" + s + "'");
+            } else if (a == "--quality") {
+                if (s == "standard") job.style.quality = TextQuality::standard;
+                else if (s == "exact") job.style.quality = TextQuality::exact;
+                else return bad("--quality must be 'standard' or 'exact', not '" + s + "'");
+            } else if (a == "--shift-kernel") {
+                if (s == "cubic") job.style.shift_kernel = ShiftKernel::cubic;
+                else if (s == "linear") job.style.shift_kernel = ShiftKernel::linear;
+                else return bad("--shift-kernel must be 'cubic' or 'linear', not '" + s + "'");
             } else if (a == "--flatness") {
                 auto n = parse_number(a, s);
                 if (!n) return n.error();

@@ -285,7 +285,7 @@ private:
 
     Result<scene_file::Text> text(const Fields& f) {
         if (auto ok = f.only({"type", "layer", "font", "size", "x", "y", "text", "color", "mode", "curve",
-                              "coverage_adjust", "kerning", "shift_variants", "shift_spacing"},
+                              "coverage_adjust", "kerning", "shift_variants", "shift_spacing", "quality", "shift_kernel"},
                              "a text");
             !ok)
             return ok.error();
@@ -322,6 +322,10 @@ private:
         t.style.shift_variants = variants;
         LUCID_TRY_ASSIGN(spacing, f.choice("shift_spacing", "subpixel", {"subpixel", "pixel"}));
         t.style.shift_spacing = spacing == 0 ? ShiftSpacing::subpixel : ShiftSpacing::pixel;
+        LUCID_TRY_ASSIGN(quality, f.choice("quality", "standard", {"standard", "exact"}));
+        t.style.quality = quality == 0 ? TextQuality::standard : TextQuality::exact;
+        LUCID_TRY_ASSIGN(kernel, f.choice("shift_kernel", "cubic", {"cubic", "linear"}));
+        t.style.shift_kernel = kernel == 0 ? ShiftKernel::cubic : ShiftKernel::linear;
         if (auto ok = check_text_style(t.style); !ok) return bad(f.where(), ok.error().message);
         return t;
     }

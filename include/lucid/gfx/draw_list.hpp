@@ -18,8 +18,10 @@
 #include <lucid/gfx/instance.hpp>
 #include <lucid/gfx/subpixel_order.hpp>
 #include <lucid/text/glyph_cache.hpp>
+#include <lucid/text/glyph_placement.hpp>
 #include <lucid/text/line_layout.hpp>
 #include <lucid/text/text_layout.hpp>
+#include <lucid/text/text_quality.hpp>
 
 namespace lucid {
 
@@ -62,6 +64,7 @@ struct TextHalo {
 
 struct TextStyle {
     Rgba8 color{0, 0, 0, 255};
+    TextQuality quality = TextQuality::standard;
     TextRender render = TextRender::subpixel;
     CoverageCurve curve = CoverageCurve::linear;
     float coverage_adjust = 0.0f;
@@ -74,6 +77,8 @@ struct TextStyle {
     // (docs/ACCURACY.md, "Subpixel positioning").
     int shift_variants = 1;
     ShiftSpacing shift_spacing = ShiftSpacing::subpixel;
+    // How the shader resamples the shift (lucid/gfx/instance.hpp).
+    ShiftKernel shift_kernel = ShiftKernel::cubic;
     // On stacked stripes (DrawList::stacks_text) the shader's shift runs
     // down the columns, so a glyph's horizontal fraction is served by the
     // nearest of this many rasters, k/n px apart: 1, 2, 3, 4, 6, 9 or 12
@@ -87,6 +92,23 @@ struct TextStyle {
 };
 
 LUCID_API Status check_text_style(const TextStyle& style);
+
+// Where a glyph's pass draws from, off stacked stripes: its pen's whole
+// pixel, and the raster and shader shift its fraction asks for under the
+// style (exact phases for the glyph itself at TextQuality::exact, whose
+// rounding can carry the pen to the next pixel; else split_shift). DrawList
+// places glyphs with it and retained UIs move them with it.
+struct PenRaster {
+    double pixel_x;
+    SplitShift split;
+};
+inline PenRaster pen_raster(const GlyphPlacement& at, const TextStyle& style, bool glyph_pass) {
+    if (style.quality == TextQuality::exact && glyph_pass && style.subpixel_positioning) {
+        const ExactPhase exact = exact_phase(at.shift);
+        return {at.pixel_x + exact.carry, {exact.variant, 0.0f}};
+    }
+    return {at.pixel_x, split_shift(at.shift, style.shift_variants, style.shift_spacing)};
+}
 
 struct CornerRadii {
     float top_left = 0, top_right = 0, bottom_right = 0, bottom_left = 0;

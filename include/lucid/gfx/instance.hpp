@@ -31,6 +31,16 @@ enum InstanceFlag : std::uint8_t {
     flag_blue_first = 1u << 4,      // glyph: the first subpixel is blue (BGR and VBGR displays)
     flag_stacked = 1u << 5,         // glyph, halo: a vertical raster (texel r, g, b top to bottom);
                                     // param0 shifts down instead of right
+    flag_linear_shift = 1u << 6,    // glyph, halo: the shift interpolates linearly, not by Catmull-Rom
+                                    // (TextStyle::shift_kernel)
+};
+
+// How the shader moves a glyph's coverage by its subpixel shift, between
+// the filtered subpixels of its entry (TextStyle::shift_kernel; measured in
+// docs/ACCURACY.md, "Subpixel positioning").
+enum class ShiftKernel : std::uint8_t {
+    cubic,   // Catmull-Rom over four neighbouring subpixels (the default)
+    linear,  // between the two nearest, the article's (the default before): 1.6x the error, the same shader time on llvmpipe
 };
 
 // Corner radii of rects and shadows, stored in the atlas fields, are in

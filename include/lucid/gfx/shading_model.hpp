@@ -29,7 +29,10 @@ using Vec4 = std::array<float, 4>;
 LUCID_API Vec4 premultiplied_color(std::uint32_t packed_rgba8, BlendSpace space);
 
 // ui.frag, glyph path.
-LUCID_API Vec3 shifted_coverage(const Vec3& previous, const Vec3& current, float shift);
+// The four texels along the stripes, `before` the furthest left (or up), `next`
+// right of (below) `current`.
+LUCID_API Vec3 shifted_coverage(const Vec3& before, const Vec3& previous, const Vec3& current, const Vec3& next,
+                                float shift, ShiftKernel kernel = ShiftKernel::cubic);
 LUCID_API Vec3 adjust_coverage(const Vec3& coverage, float adjust, bool use_pow);
 
 // ui.frag, shapes: pixel centre p, box [lo, hi], radii (tl, tr, br, bl).

@@ -24,8 +24,9 @@ namespace lucid {
 // quantized size. Flatness is quantized to 1/1024 px, clamped to [0, 10].
 inline constexpr int glyph_size_steps_per_px = 64;
 // Every variant offset, index / count or index / (3 count) px with count <= 4,
-// is a whole number of these: variants at one offset share an entry.
-inline constexpr int shift_offset_units_per_px = 36;
+// the pixel grids up to 12 and the exact phases, is a whole number of these:
+// variants at one offset share an entry.
+inline constexpr int shift_offset_units_per_px = exact_phases_per_px;
 
 struct LUCID_API CachedGlyph {
     AtlasRect rect;   // where the RGB bitmap lives; width 0 for empty glyphs
@@ -133,7 +134,8 @@ private:
         std::uint32_t font_id;
         std::uint32_t size_steps;
         GlyphId glyph;
-        std::uint32_t mode_and_flatness;  // RasterMode in the low 7 bits, 0x80 a vertical axis, flatness in 1/1024 px above
+        std::uint32_t mode_and_flatness;  // RasterMode in the low 7 bits, 0x80 a vertical axis, flatness in
+                                          // 1/1024 px above, the top bit exact_size (size_steps in 1/65536 px)
         std::uint32_t offset_units;       // the variant's raster offset in 1/shift_offset_units_per_px px
         std::uint32_t halo;               // HaloShape above bit 16, radius in 1/glyph_halo_steps_per_px px below
         bool operator==(const Key&) const = default;

@@ -47,6 +47,12 @@ struct RasterSettings {
     // Horizontal for displays with side-by-side stripes, vertical for stacked
     // ones; DrawList sets it from its text target (lucid/gfx/subpixel_order.hpp).
     RasterAxis axis = RasterAxis::horizontal;
+    // Rasterize at the size asked for, to 1/exact_size_steps_per_px px,
+    // rather than in the 1/64 px steps (glyph_size_steps_per_px,
+    // lucid/text/glyph_cache.hpp) that let close sizes share an entry: at
+    // 1/64 px a 13.37 px glyph drawn at 13.375 px is up to 0.003 px off at
+    // its far edge, more than the exact mode's phases (TextQuality::exact sets it).
+    bool exact_size = false;
     bool operator==(const RasterSettings&) const = default;
 };
 
@@ -116,9 +122,25 @@ enum class ShiftSpacing : std::uint8_t {
     pixel,     // offsets index / count px: the shift itself picks it (for comparison)
 };
 
+// The exact mode's phases (TextQuality::exact, lucid/gfx/draw_list.hpp):
+// a glyph is rasterized at its pen's fraction rounded to 1/576 px, with no
+// shift left to the shader (docs/ACCURACY.md measures the mode). Chosen by
+// measurement while the mode was made (a CPU model of the pipeline on 192
+// lines of the accuracy corpus): 1/576 px came within 0.005 level of
+// unrounded offsets, while any shader shift of the rest, linear or cubic,
+// stays first order in it (it resamples samples a subpixel apart). A
+// multiple of every other variant grid (36 units per px).
+inline constexpr int exact_phases_per_px = 576;
+// What TextQuality::exact asks of the curve flatness at most: 0.001 px,
+// the finest docs/ACCURACY.md measures (1.6x the default's raster cost);
+// the same model put it 0.03 level below 0.005 px in the exact mode's error.
+inline constexpr double exact_flatness_px = 0.001;
+inline constexpr int exact_size_steps_per_px = 65536;
+
 struct ShiftVariant {
     int index = 0;  // 0 .. count - 1
-    int count = 1;  // 1 .. max_shift_variants (pixel spacing: max_pixel_shift_variants); 1: one raster
+    int count = 1;  // 1 .. max_shift_variants (pixel spacing: max_pixel_shift_variants, or
+                    // exact_phases_per_px); 1: one raster
     ShiftSpacing spacing = ShiftSpacing::subpixel;
     bool operator==(const ShiftVariant&) const = default;
 };
@@ -152,6 +174,21 @@ inline SplitShift split_shift(float shift, int variants, ShiftSpacing spacing = 
     const int index = std::min(static_cast<int>(std::floor(divided * n)), n - 1);
     const ShiftVariant v{index, n, spacing};
     return {v, static_cast<float>(std::max(s - shift_variant_offset_px(v), 0.0))};
+}
+
+// The exact mode's raster for a pen fraction `shift` in [0, 1) px: the
+// fraction rounded to the nearest 1/exact_phases_per_px px, and `carry` 1
+// when that is the next whole pixel (its phase 0). Nothing is left to the
+// shader. A shift that is not finite counts as 0.
+struct ExactPhase {
+    ShiftVariant variant;
+    int carry = 0;
+};
+inline ExactPhase exact_phase(float shift) {
+    const double s = std::isfinite(shift) ? std::clamp(static_cast<double>(shift), 0.0, 1.0) : 0.0;
+    const int phase = static_cast<int>(std::lround(s * exact_phases_per_px));
+    if (phase >= exact_phases_per_px) return {ShiftVariant{0, exact_phases_per_px, ShiftSpacing::pixel}, 1};
+    return {ShiftVariant{phase, exact_phases_per_px, ShiftSpacing::pixel}, 0};
 }
 
 // offset_px: draws the outline that much to the right of its origin, in

@@ -104,6 +104,7 @@ struct BoxStyle {
     Rgba8 border{0, 0, 0, 0};
     Rgba8 text_color{0, 0, 0, 255};
     float coverage_adjust = 0;              // TextStyle::coverage_adjust (linear curve)
+    TextQuality text_quality = TextQuality::standard;  // TextStyle::quality
     TextHalo text_outline{};                // TextStyle::outline and ::shadow (HUD text)
     TextHalo text_shadow{};
     bool has_shadow = false;
@@ -249,6 +250,7 @@ public:
     Status set_border(NodeId node, float width, Rgba8 color);
     Status set_text_color(NodeId node, Rgba8 color);
     Status set_coverage_adjust(NodeId node, float adjust);   // within +-max_linear_coverage_adjust
+    Status set_text_quality(NodeId node, TextQuality quality);
     // An outline and a soft shadow under the node's text (TextHalo); a
     // transparent colour turns one off. Checked as TextStyle's are.
     Status set_text_halo(NodeId node, const TextHalo& outline, const TextHalo& shadow);

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include <lucid/gfx/color.hpp>
+#include <lucid/text/text_quality.hpp>
 
 namespace lucid::ui {
 
@@ -54,12 +55,14 @@ enum class FontRoleName : std::uint8_t { body, small, heading, code, count };
 inline constexpr std::size_t font_role_count = static_cast<std::size_t>(FontRoleName::count);
 
 // How one kind of text is set: which fallback chain (the index given to
-// Ui::set_font_roles), its size and its coverage adjustment (code text is a
-// little bolder, for instance).
+// Ui::set_font_roles), its size, its coverage adjustment (code text is a
+// little bolder, for instance) and its quality (exact for text that must be
+// right to the pixel, at an atlas entry per glyph it draws).
 struct FontRole {
     std::uint8_t font = 0;
     float size_px = 14;
     float coverage_adjust = 0;  // TextStyle::coverage_adjust, linear curve
+    TextQuality quality = TextQuality::standard;  // TextStyle::quality
 };
 
 struct LUCID_API Theme {
