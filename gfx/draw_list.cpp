@@ -409,7 +409,11 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
     const std::uint8_t stacked = style.raster.axis == RasterAxis::vertical && style.raster.mode != RasterMode::pixel
                                      ? std::uint8_t{flag_stacked}
                                      : std::uint8_t{0};
-    const std::uint8_t halo_kernel = style.shift_kernel == ShiftKernel::linear ? std::uint8_t{flag_linear_shift} : 0;
+    // Halo entries are smooth grey samples at subpixel centres: shifted
+    // linearly and averaged they are closer to the halo across the pixel
+    // than through the cubic (tests/test_glyph_halo.cpp: 8.3/255 at most
+    // against 9.2), so halos keep the linear shift whatever the text's kernel.
+    const std::uint8_t halo_kernel = flag_linear_shift;
     // Halos first, so that no glyph's halo covers its neighbour's glyph.
     for (const auto& [halo, flags] : {std::pair{&style.shadow, std::uint8_t{flag_halo_soft}},
                                       std::pair{&style.outline, std::uint8_t{0}}}) {

@@ -121,7 +121,8 @@ TEST_F(GlyphHalos, EntriesAreCloserToTheHaloAcrossEachPixelThanOneSampleAtItsCen
                             return shading::Vec3{subpixel(halo, tx, y, 0), subpixel(halo, tx, y, 1), subpixel(halo, tx, y, 2)};
                         };
                         const shading::Vec3 cov =
-                            shading::shifted_coverage(texel(x - 2), texel(x - 1), texel(x), texel(x + 1), shift);
+                            shading::shifted_coverage(texel(x - 2), texel(x - 1), texel(x), texel(x + 1), shift,
+                                                      ShiftKernel::linear);  // as DrawList draws halos
                         const float drawn = (cov[0] + cov[1] + cov[2]) / 3.0f;
                         const float left = static_cast<float>(x - m) - shift;
                         float across = 0;

@@ -71,8 +71,8 @@ TEST_F(TextHalos, OutlineAndShadowAreDrawnBeforeTheGlyphsTheyRing) {
         const Instance& shadow = instances[2 + i];
         const Instance& outline = instances[2 + glyphs + i];
         const Instance& glyph = instances[2 + 2 * glyphs + i];
-        EXPECT_EQ(shadow.flags, flag_halo_soft);
-        EXPECT_EQ(outline.flags, 0);
+        EXPECT_EQ(shadow.flags, flag_halo_soft | flag_linear_shift);  // halos always shift linearly
+        EXPECT_EQ(outline.flags, flag_linear_shift);
         EXPECT_EQ(outline.param1, 0.0f);  // the entry holds the halo; no coverage adjustment
         EXPECT_EQ(shadow.param1, 0.0f);
         // The outline rings the glyph exactly: its entry is the glyph's box

@@ -31,7 +31,7 @@ enum InstanceFlag : std::uint8_t {
     flag_blue_first = 1u << 4,      // glyph: the first subpixel is blue (BGR and VBGR displays)
     flag_stacked = 1u << 5,         // glyph, halo: a vertical raster (texel r, g, b top to bottom);
                                     // param0 shifts down instead of right
-    flag_linear_shift = 1u << 6,    // glyph, halo: the shift interpolates linearly, not by Catmull-Rom
+    flag_linear_shift = 1u << 6,    // glyph, halo: the shift interpolates linearly, not by Catmull-Rom (halos always)
                                     // (TextStyle::shift_kernel)
 };
 
