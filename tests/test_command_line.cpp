@@ -74,6 +74,19 @@ TEST(CommandLine, PowCurveDefaultsToTheNeutralExponent) {
     EXPECT_EQ(r->job.style.coverage_adjust, 1.0f);
 }
 
+TEST(CommandLine, QualityAndShiftKernelPickTheTrade) {
+    auto defaults = parse_render_command(base());
+    ASSERT_TRUE(defaults);
+    EXPECT_EQ(defaults->job.style.quality, TextQuality::standard);
+    EXPECT_EQ(defaults->job.style.shift_kernel, ShiftKernel::cubic);
+    auto r = parse_render_command(with({"--quality", "exact", "--shift-kernel", "linear"}));
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r->job.style.quality, TextQuality::exact);
+    EXPECT_EQ(r->job.style.shift_kernel, ShiftKernel::linear);
+    EXPECT_NE(error_of(with({"--quality", "best"})).find("--quality"), std::string::npos);
+    EXPECT_NE(error_of(with({"--shift-kernel", "lanczos"})).find("--shift-kernel"), std::string::npos);
+}
+
 TEST(CommandLine, EachBadArgumentGetsAMessageNamingIt) {
     EXPECT_NE(error_of({"--size", "16", "--text", "a", "--out", "o.png"}).find("--font"), std::string::npos);
     EXPECT_NE(error_of({"--font", "f", "--text", "a", "--out", "o.png"}).find("--size"), std::string::npos);

@@ -180,6 +180,10 @@ TEST_F(SceneParser, HugeValuesAreRefused) {
                  "items[0].size: at scale 2, font size 2000 px is outside the supported range [0.25, 1024] px");
     expect_error(with_item(R"("type": "text", "font": "sans", "size": 12, "x": 0, "y": 9, "text": "a", "shift_variants": 5)"),
                  "items[0].shift_variants: 5 is outside [1, 4]");
+    expect_error(with_item(R"("type": "text", "font": "sans", "size": 12, "x": 0, "y": 9, "text": "a", "quality": "best")"),
+                 "items[0].quality: must be one of standard, exact, not 'best'");
+    expect_error(with_item(R"("type": "text", "font": "sans", "size": 12, "x": 0, "y": 9, "text": "a", "shift_kernel": "sinc")"),
+                 "items[0].shift_kernel: must be one of cubic, linear, not 'sinc'");
     expect_error(with_item(R"("type": "text", "font": "sans", "size": 12, "x": 0, "y": 9, "text": "a", "coverage_adjust": 11)"),
                  "items[0].coverage_adjust: 11 is outside [-10, 10]");
     expect_error(with_item(R"("type": "shadow", "x": 0, "y": 0, "w": 1, "h": 1, "blur": 1e6)"),
