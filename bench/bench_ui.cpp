@@ -8,6 +8,13 @@
 //   BM_UiNothingChanged   a frame in which nothing changed;
 //   BM_UiOneLabelChanged  one label's text changed (same glyph count);
 //   BM_UiResize           the window resized (everything relaid out).
+//   BM_UiColdText/Q       the first frame with an empty glyph cache and
+//                         atlas, every text at quality Q (0 standard, 1
+//                         exact; lucid/text/text_quality.hpp): what the
+//                         exact mode costs a real UI in rasters and atlas
+//                         (counters atlas_entries, atlas_kib, rasters: at
+//                         standard quality one entry per glyph and size, in
+//                         the exact mode one per pen phase it is drawn at).
 //
 // Time is the toolkit's CPU time for Context::frame only: the timed loops
 // do not draw, and the glyph cache is warm (rasterization is measured in
@@ -114,11 +121,40 @@ void BM_UiResize(benchmark::State& state) {
     set_counters(state, *ui, bytes_of_one_frame(*ui, change));
 }
 
+ui::Theme theme_at(TextQuality quality) {
+    ui::Theme theme = ui::Theme::dark();
+    for (ui::FontRole& role : theme.fonts) role.quality = quality;
+    return theme;
+}
+
+void BM_UiColdText(benchmark::State& state) {
+    const TextQuality quality = state.range(0) == 0 ? TextQuality::standard : TextQuality::exact;
+    std::unique_ptr<UiScene> ui;
+    std::unique_ptr<GlyphAtlas> atlas;
+    std::unique_ptr<GlyphCache> cache;
+    for (auto _ : state) {
+        state.PauseTiming();
+        ui = std::make_unique<UiScene>(theme_at(quality));
+        cache.reset();
+        atlas = std::make_unique<GlyphAtlas>();
+        cache = std::make_unique<GlyphCache>(*atlas);
+        cache->set_raster_budget(no_raster_budget);  // the whole UI in this one frame
+        cache->begin_frame();
+        state.ResumeTiming();
+        must(ui->ctx.frame(ui->list, *cache));
+    }
+    set_counters(state, *ui, 0);
+    state.counters["atlas_entries"] = static_cast<double>(atlas->entry_count());
+    state.counters["atlas_kib"] = atlas->occupancy() * atlas->width() * atlas->height() * 3 / 1024.0;
+    state.counters["rasters"] = static_cast<double>(cache->stats().rasterizations);
+}
+
 }  // namespace
 
 BENCHMARK(BM_UiFullBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UiNothingChanged)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_UiOneLabelChanged)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UiResize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UiColdText)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -57,7 +57,7 @@ Shared& shared() {
     return *s;
 }
 
-UiScene::UiScene() : ctx({ui::Theme::dark(), {&*shared().ui_fonts, &*shared().code_fonts}, &platform}) {
+UiScene::UiScene(const ui::Theme& theme) : ctx({theme, {&*shared().ui_fonts, &*shared().code_fonts}, &platform}) {
     using namespace widgets;
     ctx.handle(ui::Resize{viewport_w, viewport_h});
     ui::NodeTree& t = ctx.tree();

@@ -65,7 +65,8 @@ struct UiScene {
     std::vector<widgets::Slider*> sliders;
     int widgets = 0;
 
-    UiScene();
+    // Theme::dark(), or another theme (the exact mode's measurement sets its font roles' quality).
+    explicit UiScene(const ui::Theme& theme = ui::Theme::dark());
     Result<bool> frame();       // Context::frame with the glyph cache's frame begun
     std::size_t render();       // draws the list into the shared target; the bytes uploaded
     std::size_t nodes();

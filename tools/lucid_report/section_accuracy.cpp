@@ -57,8 +57,57 @@ std::string hex(Rgba8 c) {
     return text;
 }
 
+// The settings measured beside the default on every line: the default
+// before Catmull-Rom (issue #18's "today") and the exact mode.
+struct Setting {
+    const char* name;
+    TextStyle style;
+};
+std::vector<Setting> compared_settings() {
+    TextStyle linear, exact;
+    linear.shift_kernel = ShiftKernel::linear;
+    exact.quality = TextQuality::exact;
+    return {{"default (Catmull-Rom shift)", TextStyle{}}, {"linear shift (the default before)", linear},
+            {"exact mode", exact}};
+}
+
+// Error pooled per setting, with its worst line.
+struct SettingError {
+    ref::ErrorSummary all;
+    std::map<double, ref::ErrorSummary> by_size;
+    std::map<std::string, ref::ErrorSummary> by_font;
+    double worst_line = 0;
+    std::string worst_line_name;
+};
+
 std::vector<std::string> summary_cells(const ref::ErrorSummary& s) {
     return {std::to_string(s.lines), fixed(s.mean(), 2), fixed(s.worst, 1), fixed(s.psnr(), 1) + " dB"};
+}
+
+// What the comparison table says, against issue #18's targets: the
+// default at or below 1.0 level with no size or font worse than the linear
+// shift's, the exact mode within 0.1 level of the floor.
+std::string the_trade(const LineCorpus& corpus, const std::vector<SettingError>& e, const ref::ErrorSummary& floor) {
+    const SettingError &cubic = e[0], &linear = e[1], &exact = e[2];
+    std::vector<std::string> worse;
+    for (double size : corpus.sizes)
+        if (cubic.by_size.at(size).mean() > linear.by_size.at(size).mean()) worse.push_back(size_name(size));
+    for (const CorpusFontSpec* f : corpus.fonts)
+        if (cubic.by_font.at(f->name).mean() > linear.by_font.at(f->name).mean()) worse.push_back(f->name);
+    std::string worse_text;
+    for (const std::string& w : worse) worse_text += (worse_text.empty() ? "" : ", ") + w;
+    const double above_floor = exact.all.mean() - floor.mean();
+    return std::string("\n\nThe shader's Catmull-Rom shift brings the default to ") + fixed(cubic.all.mean(), 2) +
+           " levels from the linear shift's " + fixed(linear.all.mean(), 2) + " (" +
+           fixed(100.0 * (1.0 - cubic.all.mean() / std::max(linear.all.mean(), 1e-9)), 0) + " % less; issue #18 asks "
+           "for 1.0 or less), and " +
+           (worse.empty() ? std::string("every size and every font is closer to exact than before")
+                          : "**these are further from exact than before: " + worse_text + "**") +
+           ". The exact mode is " + fixed(exact.all.mean(), 3) + " levels from exact, " + fixed(above_floor, 3) +
+           " above the 8-bit floor of " + fixed(floor.mean(), 3) + " (issue #18 asks for 0.1 at most" +
+           (above_floor <= 0.1 ? "" : ": **not met**") + "): what is left is 8-bit coverage and 8-bit blending, "
+           "and kerned glyphs blended twice where they overlap, which sets its worst pixel (" +
+           fixed(exact.all.worst, 1) + " levels; \"Where the remaining error comes from\").";
 }
 
 Result<std::vector<Section>> accuracy_section(Context& ctx) {
@@ -72,6 +121,8 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
     ref::ErrorSummary all, floor;
     double worst_line = 0;
     std::string worst_line_name;
+    const std::vector<Setting> settings = compared_settings();
+    std::vector<SettingError> compared(settings.size());
 
     const std::u32string text = decode_utf8(corpus_sample_text);
     auto measured = for_each_line(fonts, corpus, text, [&](const LineCase& line, double pen) -> Status {
@@ -91,9 +142,22 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
             by_colour[colours.name].add(m->stats);
             all.add(m->stats);
             floor.add(quantization_floor(*prepared));
+            const std::string line_name = font + ", " + size_name(size) + ", pen +" + fixed(pen, 2) + ", " + colours.name;
             if (m->stats.mean_abs > worst_line) {
                 worst_line = m->stats.mean_abs;
-                worst_line_name = font + ", " + size_name(size) + ", pen +" + fixed(pen, 2) + ", " + colours.name;
+                worst_line_name = line_name;
+            }
+            for (std::size_t k = 0; k < settings.size(); ++k) {
+                auto other = k == 0 ? m : measure_line(ctx.gl, c, *prepared, settings[k].style);
+                if (!other) return other.error();
+                SettingError& e = compared[k];
+                e.all.add(other->stats);
+                e.by_size[size].add(other->stats);
+                e.by_font[font].add(other->stats);
+                if (other->stats.mean_abs > e.worst_line) {
+                    e.worst_line = other->stats.mean_abs;
+                    e.worst_line_name = line_name;
+                }
             }
         }
         return Ok{};
@@ -160,6 +224,38 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
     overall.rows = {lucid_row, floor_row};
     s.tables.push_back(std::move(overall));
 
+    // The default against the shift before it and the exact mode, on the same lines.
+    Table vs;
+    vs.caption = "The default, the linear shift it replaced (issue #18) and the exact mode (`TextQuality::exact`), "
+                 "each line measured all three ways; mean error (levels) by size, and overall with the worst "
+                 "line:";
+    vs.header = {"setting"};
+    for (double size : corpus.sizes) vs.header.push_back(size_name(size));
+    for (const char* h : {"all", "worst pixel", "worst line", "mean PSNR"}) vs.header.push_back(h);
+    Table by_font;
+    by_font.caption = "Mean error (levels) by font, the same lines:";
+    by_font.header = {"setting"};
+    for (const CorpusFontSpec* f : corpus.fonts) by_font.header.push_back(f->name);
+    for (std::size_t k = 0; k < settings.size(); ++k) {
+        const SettingError& e = compared[k];
+        std::vector<std::string> row{k == 0 ? std::string("**") + settings[k].name + "**" : settings[k].name};
+        for (double size : corpus.sizes) row.push_back(fixed(e.by_size.at(size).mean(), 2));
+        row.push_back(fixed(e.all.mean(), 2));
+        row.push_back(fixed(e.all.worst, 1));
+        row.push_back(fixed(e.worst_line, 2) + " (" + e.worst_line_name + ")");
+        row.push_back(fixed(e.all.psnr(), 1) + " dB");
+        vs.rows.push_back(std::move(row));
+        std::vector<std::string> font_row{vs.rows.back().front()};
+        for (const CorpusFontSpec* f : corpus.fonts) font_row.push_back(fixed(e.by_font.at(f->name).mean(), 2));
+        by_font.rows.push_back(std::move(font_row));
+    }
+    std::vector<std::string> floor_sizes{"the floor (exact, rounded to 8 bits)"};
+    for (std::size_t i = 0; i < corpus.sizes.size(); ++i) floor_sizes.push_back("");
+    floor_sizes.insert(floor_sizes.end(), {fixed(floor.mean(), 2), fixed(floor.worst, 1), "", fixed(floor.psnr(), 1) + " dB"});
+    vs.rows.push_back(std::move(floor_sizes));
+    s.tables.push_back(std::move(vs));
+    s.tables.push_back(std::move(by_font));
+
     const ref::ErrorSummary &small = by_size.at(corpus.sizes.front()), &large = by_size.at(corpus.sizes.back());
     s.conclusion = "Over the whole corpus Lucid is " + fixed(all.mean(), 2) + " levels from exact on average (" +
                    fixed(all.psnr(), 1) + " dB); from the smallest size to the largest the error " +
@@ -173,7 +269,8 @@ Result<std::vector<Section>> accuracy_section(Context& ctx) {
                    (worst_line < max_line_mean_error && all.mean() < max_corpus_mean_error &&
                             all.psnr() > min_corpus_psnr_db
                         ? "keeps all three."
-                        : "**breaks at least one of them**.");
+                        : "**breaks at least one of them**.") +
+                   the_trade(corpus, compared, floor);
     return std::vector<Section>{std::move(s)};
 }
 

@@ -478,6 +478,27 @@ Result<Section> flatness_bench_section(const BenchSet& set) {
 Section generic_section(const std::string& program, const BenchFile* f, const BenchSet& set,
                         const std::string& title);
 
+// The same UI's first frame with an empty glyph cache, at standard and
+// exact text quality (TextQuality::exact: an entry per pen phase of a glyph).
+Table cold_text_table(const BenchFile& f) {
+    Figures v(f);
+    Table t;
+    t.caption = "The first frame with an empty glyph cache and atlas, every text at standard quality and in the "
+                "exact mode (`TextQuality::exact`, docs/ACCURACY.md, \"The exact mode\"; `BM_UiColdText/0` and "
+                "`/1`): each glyph is rasterized at every pen phase the UI draws it at, so the atlas holds an "
+                "entry per phase; ratios against standard quality in the same run.";
+    t.header = {"text quality", "first frame", "ratio", "atlas entries", "atlas KiB", "ratio", "rasters"};
+    const double base_ns = v("BM_UiColdText/0", "cpu_time"), base_kib = v("BM_UiColdText/0", "atlas_kib");
+    for (const auto& [name, run] : {std::pair<const char*, const char*>{"standard", "BM_UiColdText/0"},
+                                    {"exact", "BM_UiColdText/1"}}) {
+        const double ns = v(run, "cpu_time"), kib = v(run, "atlas_kib");
+        t.rows.push_back({name, duration(ns), fixed(ns / std::max(base_ns, 1.0), 2) + "x",
+                          fixed(v(run, "atlas_entries"), 0), fixed(kib, 1),
+                          fixed(kib / std::max(base_kib, 1e-9), 2) + "x", fixed(v(run, "rasters"), 0)});
+    }
+    return t;
+}
+
 // bench_ui: the retained UI's frame (widgets::Context::frame) on a
 // tool-sized UI, against issue #5's targets. The program is young: when its
 // entries are not the expected ones, the generic table says what it has.
@@ -555,6 +576,7 @@ Section ui_section(const BenchSet& set) {
                         ? "A resize moves every panel, so the whole list is uploaded again."
                         : "A resize uploads " + bytes(resize_bytes) + " against " + bytes(full_bytes) +
                               " for a full build.");
+    if (f->medians().count("BM_UiColdText/0") && f->medians().count("BM_UiColdText/1")) s.tables.push_back(cold_text_table(*f));
     return s;
 }
 

@@ -579,9 +579,11 @@ Section remaining_error_section(const Plan& plan, const RasterResults& raster, c
     const double share =
         sans.implied ? 100.0 * static_cast<double>(sans.rounded) / static_cast<double>(sans.implied) : 0.0;
     s.body =
-        "1. **The shader's shift.** Linear interpolation between neighbouring *filtered* subpixels is a "
-        "resampling, not a re-rasterization at the exact position, so its error depends on the pen's fraction "
-        "(the pen-offset table above). This is the price of one atlas entry per glyph and size.\n"
+        "1. **The shader's shift.** Resampling neighbouring *filtered* subpixels (Catmull-Rom by default, "
+        "linear before) is not a re-rasterization at the exact position: the box-sampled coverage has a kink "
+        "wherever an edge crosses a subpixel's border, which no interpolation between samples a subpixel apart "
+        "recovers, so its error depends on the pen's fraction (the pen-offset table above). This is the price "
+        "of one atlas entry per glyph and size; the exact mode (\"Subpixel positioning\") does not pay it.\n"
         "2. **stb_truetype's rasterizer**, in float, and the flattening (the flatness table above): at the "
         "default the raster alone is " +
         fixed(default_raster.mean(), 3) + " levels per subpixel from exact on average, at most " +
