@@ -484,7 +484,7 @@ Table cold_text_table(const BenchFile& f) {
     Figures v(f);
     Table t;
     t.caption = "The first frame with an empty glyph cache and atlas, every text at standard quality and in the "
-                "exact mode (`TextQuality::exact`, docs/ACCURACY.md, \"The exact mode\"; `BM_UiColdText/0` and "
+                "exact mode (`TextQuality::exact`, docs/ACCURACY.md, \"Subpixel positioning\"; `BM_UiColdText/0` and "
                 "`/1`): each glyph is rasterized at every pen phase the UI draws it at, so the atlas holds an "
                 "entry per phase; ratios against standard quality in the same run.";
     t.header = {"text quality", "first frame", "ratio", "atlas entries", "atlas KiB", "ratio", "rasters"};

@@ -298,7 +298,8 @@ Result<std::vector<Section>> orders_section(Context& ctx) {
         "**Grayscale** is " + fixed(e_gray.mean(), 2) + " levels from exact pixel coverage on average, " +
         fixed(ratio, 2) + "x RGB subpixel text's " + fixed(e_rgb.mean(), 2) +
         " against its own exact image (`tests/test_accuracy.cpp` holds both within " +
-        fixed(max_mode_error_ratio, 1) + "x), where the mean of the filtered samples was " +
+        fixed(max_mode_error_ratio, 1) + "x of RGB with the linear shift they were made for, and every mode closer "
+        "to exact with the Catmull-Rom shift, which gains RGB the most), where the mean of the filtered samples was " +
         fixed(error.at(before.label).mean(), 2) + "; it costs the RGB page's shader time (" +
         times_rgb(gray, Of::page) + ") and an entry of the same size (text drawn both ways keeps both). "
         "A one-channel entry of one sample per pixel would take a third of the bytes (" +

@@ -148,7 +148,7 @@ Result<std::vector<Section>> shift_section(Context& ctx) {
         "TextQuality::exact`, `lucid-render --quality exact`) rasterizes each glyph at its own pen's fraction "
         "rounded to 1/" + std::to_string(exact_phases_per_px) + " px, with nothing left to the shader, curve "
         "flatness " + trimmed(exact_flatness_px) + " px and the size kept to 1/" +
-        std::to_string(exact_size_steps_per_px) + " px (\"The exact mode\" below).\n\n"
+        std::to_string(exact_size_steps_per_px) + " px; the table's last rows and the conclusion measure it).\n\n"
         "Error: each line through Lucid's GL path against the exact reference (`line_error.cpp`), " +
         std::to_string(base_error.lines) + " lines = " + std::to_string(fonts.size()) + " fonts x " +
         std::to_string(corpus.sizes.size()) + " sizes x " + std::to_string(corpus.pens.size()) +

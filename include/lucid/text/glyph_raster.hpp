@@ -122,7 +122,7 @@ enum class ShiftSpacing : std::uint8_t {
     pixel,     // offsets index / count px: the shift itself picks it (for comparison)
 };
 
-// The exact mode's phases (TextQuality::exact, lucid/gfx/draw_list.hpp):
+// The exact mode's phases (TextQuality::exact, lucid/text/text_quality.hpp):
 // a glyph is rasterized at its pen's fraction rounded to 1/576 px, with no
 // shift left to the shader (docs/ACCURACY.md measures the mode). Chosen by
 // measurement while the mode was made (a CPU model of the pipeline on 192

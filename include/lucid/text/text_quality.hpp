@@ -6,7 +6,7 @@
 
 namespace lucid {
 
-// docs/ACCURACY.md, "The exact mode", measures both.
+// docs/ACCURACY.md, "Subpixel positioning", measures both.
 enum class TextQuality : std::uint8_t {
     // One raster per glyph and size (or per shift variant), moved to the
     // pen's fraction by the shader's shift.
