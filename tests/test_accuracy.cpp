@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "support/corpus_session.hpp"
 #include "support/test_fonts.hpp"
 #include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
@@ -32,30 +33,8 @@ constexpr const char* sample = "Hamburgefonstiv AVA 0.1";
 
 using Accumulator = ref::ErrorSummary;
 
-class AccuracyTest : public ::testing::Test {
+class AccuracyTest : public test::CorpusSessionTest {
 protected:
-    static void SetUpTestSuite() {
-        auto created = HeadlessSession::create();
-        ASSERT_TRUE(created) << created.error().message;
-        session_ = std::move(created).value();
-    }
-    static void TearDownTestSuite() {
-        fonts_.clear();
-        session_.reset();
-    }
-    void SetUp() override { ASSERT_NE(session_, nullptr); }
-
-    static const CorpusFont& font(const std::string& path) {
-        auto it = fonts_.find(path);
-        if (it == fonts_.end()) {
-            auto opened = CorpusFont::open(path, path);
-            EXPECT_TRUE(opened) << opened.error().message;
-            if (!opened) std::abort();
-            it = fonts_.emplace(path, std::move(opened).value()).first;
-        }
-        return it->second;
-    }
-
     // The exact reference's error statistics for one line of Lucid's GL output
     // (the measurement docs/ACCURACY.md is made of: tools/lucid_report/line_error).
     ref::ErrorStats measure(const std::string& font_path, double size, double pen, const ColourCase& colours,
@@ -101,9 +80,6 @@ protected:
         EXPECT_TRUE(m) << m.error().message;
         return m ? m->stats : ref::ErrorStats{};
     }
-
-    static inline std::unique_ptr<HeadlessSession> session_;
-    static inline std::map<std::string, CorpusFont> fonts_;  // by path, opened once
 };
 
 const std::string fonts[] = {"DejaVuSans.ttf", "DejaVuSerif.ttf", "LiberationSans-Regular.ttf"};

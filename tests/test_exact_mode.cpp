@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "support/corpus_session.hpp"
 #include "support/test_fonts.hpp"
 #include <lucid/text/utf8.hpp>
 #include "tools/lucid_report/line_error.hpp"
@@ -39,30 +40,8 @@ TextStyle linear_style() {
     return s;
 }
 
-class ExactMode : public ::testing::Test {
+class ExactMode : public test::CorpusSessionTest {
 protected:
-    static void SetUpTestSuite() {
-        auto created = HeadlessSession::create();
-        ASSERT_TRUE(created) << created.error().message;
-        session_ = std::move(created).value();
-    }
-    static void TearDownTestSuite() {
-        fonts_.clear();
-        session_.reset();
-    }
-    void SetUp() override { ASSERT_NE(session_, nullptr); }
-
-    static const CorpusFont& font(const std::string& path) {
-        auto it = fonts_.find(path);
-        if (it == fonts_.end()) {
-            auto opened = CorpusFont::open(path, path);
-            EXPECT_TRUE(opened) << opened.error().message;
-            if (!opened) std::abort();
-            it = fonts_.emplace(path, std::move(opened).value()).first;
-        }
-        return it->second;
-    }
-
     struct Line {
         ref::ErrorStats floor, standard, linear, exact;
     };
@@ -90,9 +69,6 @@ protected:
         out.exact = run(exact_style());
         return out;
     }
-
-    static inline std::unique_ptr<HeadlessSession> session_;
-    static inline std::map<std::string, CorpusFont> fonts_;
 };
 
 const std::string fonts[] = {test::dejavu_sans(), test::dejavu("DejaVuSerif.ttf"),
