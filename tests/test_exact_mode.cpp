@@ -47,13 +47,7 @@ protected:
     };
     // One line measured the three ways, and the 8-bit floor of its reference.
     Line measure(const std::string& font_path, double size, double pen, const ColourCase& colours) {
-        LineCase c;
-        c.font = &font(font_path);
-        c.size_px = size;
-        c.pen_x = pen;
-        c.text = decode_utf8(sample);
-        c.foreground = colours.foreground;
-        c.background = colours.background;
+        const LineCase c = line_case(font_path, size, pen, colours, decode_utf8(sample));
         auto prepared = prepare_line_reference(c);
         EXPECT_TRUE(prepared) << prepared.error().message;
         if (!prepared) return {};

@@ -39,6 +39,19 @@ protected:
         return it->second;
     }
 
+    // One line of `text` in the font at `font_path`, its pen at `pen` px.
+    static report::LineCase line_case(const std::string& font_path, double size, double pen,
+                                      const report::ColourCase& colours, const std::u32string& text) {
+        report::LineCase c;
+        c.font = &font(font_path);
+        c.size_px = size;
+        c.pen_x = pen;
+        c.text = text;
+        c.foreground = colours.foreground;
+        c.background = colours.background;
+        return c;
+    }
+
     static inline std::unique_ptr<HeadlessSession> session_;
     static inline std::map<std::string, report::CorpusFont> fonts_;  // by path, opened once
 };
