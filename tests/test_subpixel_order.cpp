@@ -238,7 +238,7 @@ TEST_F(TextTargetInstances, HalosOnStackedStripesShiftDownWithTheirGlyphs) {
     const auto out = glyphs({SubpixelOrder::vrgb}, 10.0, 20.5, style, "l");
     ASSERT_EQ(out.size(), 2u);
     EXPECT_EQ(out[0].kind, static_cast<std::uint8_t>(InstanceKind::glyph_halo));
-    EXPECT_EQ(out[0].flags, flag_stacked);
+    EXPECT_EQ(out[0].flags, flag_stacked | flag_linear_shift);  // halos always shift linearly
     EXPECT_FLOAT_EQ(out[0].param0, 0.5f);
     EXPECT_EQ(out[1].flags, flag_stacked);
     EXPECT_FLOAT_EQ(out[1].param0, 0.5f);
