@@ -23,9 +23,15 @@ std::string info_log(GLuint object, bool is_program) {
     return log;
 }
 
-Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name) {
+// `define` goes right after the source's first line (its #version).
+Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name, const std::string& define) {
+    const std::string text = source;
+    const std::size_t version_end = std::min(text.find('\n'), text.size());
+    // #line: the driver's log keeps the source's own line numbers.
+    const std::string head = text.substr(0, version_end) + "\n" + define + "\n#line 2\n";
+    const char* parts[2] = {head.c_str(), source + std::min(version_end + 1, text.size())};
     const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
+    glShaderSource(shader, 2, parts, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -39,10 +45,11 @@ Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name
 
 }  // namespace
 
-Result<std::uint32_t> build_ui_program() {
-    auto vs = compile_shader(GL_VERTEX_SHADER, vert_override ? vert_override : shaders::ui_vert, "ui.vert");
+Result<std::uint32_t> build_ui_program(int decode) {
+    const std::string define = "#define LUCID_DECODE " + std::to_string(decode);
+    auto vs = compile_shader(GL_VERTEX_SHADER, vert_override ? vert_override : shaders::ui_vert, "ui.vert", define);
     if (!vs) return vs.error();
-    auto fs = compile_shader(GL_FRAGMENT_SHADER, frag_override ? frag_override : shaders::ui_frag, "ui.frag");
+    auto fs = compile_shader(GL_FRAGMENT_SHADER, frag_override ? frag_override : shaders::ui_frag, "ui.frag", define);
     if (!fs) {
         glDeleteShader(*vs);
         return fs.error();

@@ -40,6 +40,16 @@ void describe_instance_layout(GLuint vao, GLuint buffer) {
     }
 }
 
+// ui.vert's and ui.frag's LUCID_DECODE: which program draws a blend space.
+int decode_uniform(BlendSpace space) {
+    switch (space) {
+        case BlendSpace::linear_light: return 1;
+        case BlendSpace::gamma22: return 2;
+        case BlendSpace::perceptual: break;
+    }
+    return 0;
+}
+
 void GLAPIENTRY forward_debug_message(GLenum, GLenum, GLuint, GLenum severity, GLsizei length,
                                       const GLchar* message, const void* user) {
     if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
@@ -52,7 +62,8 @@ void GLAPIENTRY forward_debug_message(GLenum, GLenum, GLuint, GLenum severity, G
 struct Renderer::Impl {
     explicit Impl(const RendererDesc& d) : desc(d), instances(d.upload) {}
     ~Impl() {
-        if (program) glDeleteProgram(program);
+        for (const Program& p : programs)
+            if (p.id) glDeleteProgram(p.id);
         if (vao) glDeleteVertexArrays(1, &vao);
         if (clip_buffer) glDeleteBuffers(1, &clip_buffer);
         if (depth_sampler) glDeleteSamplers(1, &depth_sampler);
@@ -73,12 +84,31 @@ struct Renderer::Impl {
         return bytes;
     }
 
+    // One program per colour decode (decode_uniform), each built on first
+    // use (the perceptual one by create()): its decode is a constant.
+    struct Program {
+        GLuint id = 0;
+        GLint u_target_size = -1;
+        GLint u_has_scene_depth = -1, u_scene_depth_origin = -1, u_scene_depth_size = -1;
+    };
+    std::array<Program, 3> programs{};
+    Status ensure_program(int decode) {
+        Program& p = programs[static_cast<std::size_t>(decode)];
+        if (p.id) return Ok{};
+        auto built = build_ui_program(decode);
+        if (!built) return built.error();
+        p.id = *built;
+        p.u_target_size = glGetUniformLocation(p.id, "u_target_size");
+        p.u_has_scene_depth = glGetUniformLocation(p.id, "u_has_scene_depth");
+        p.u_scene_depth_origin = glGetUniformLocation(p.id, "u_scene_depth_origin");
+        p.u_scene_depth_size = glGetUniformLocation(p.id, "u_scene_depth_size");
+        return Ok{};
+    }
+
     RendererDesc desc;
-    GLuint program = 0, vao = 0, clip_buffer = 0;
+    GLuint vao = 0, clip_buffer = 0;
     GLuint depth_sampler = 0;  // texelFetch of the scene depth, whatever the texture's own compare mode
     std::size_t clip_capacity = 0;
-    GLint u_target_size = -1, u_decode = -1;
-    GLint u_has_scene_depth = -1, u_scene_depth_origin = -1, u_scene_depth_size = -1;
     InstanceBuffer instances;
     AtlasTexture glyph_texture{3, false};
     AtlasTexture image_texture{4, true};
@@ -99,16 +129,9 @@ Renderer::~Renderer() = default;
 Result<Renderer> Renderer::create(RendererDesc desc) {
     GlCapabilities caps = query_gl_capabilities();
     if (auto ok = require_gl_capabilities(caps); !ok) return ok.error();
-    auto program = build_ui_program();
-    if (!program) return program.error();
     auto impl = std::make_unique<Impl>(desc);
     Impl& r = *impl;
-    r.program = *program;
-    r.u_target_size = glGetUniformLocation(r.program, "u_target_size");
-    r.u_decode = glGetUniformLocation(r.program, "u_decode");
-    r.u_has_scene_depth = glGetUniformLocation(r.program, "u_has_scene_depth");
-    r.u_scene_depth_origin = glGetUniformLocation(r.program, "u_scene_depth_origin");
-    r.u_scene_depth_size = glGetUniformLocation(r.program, "u_scene_depth_size");
+    if (auto ok = r.ensure_program(decode_uniform(BlendSpace::perceptual)); !ok) return ok.error();
     glCreateSamplers(1, &r.depth_sampler);
     glSamplerParameteri(r.depth_sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     glSamplerParameteri(r.depth_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -241,15 +264,6 @@ Result<DepthBinding> resolve_scene_depth(const FrameDesc& frame) {
     return DepthBinding{d.texture, d.x, static_cast<GLint>(origin_y), width, height};
 }
 
-// ui.vert's and ui.frag's u_decode.
-GLint decode_uniform(BlendSpace space) {
-    switch (space) {
-        case BlendSpace::linear_light: return 1;
-        case BlendSpace::gamma22: return 2;
-        case BlendSpace::perceptual: break;
-    }
-    return 0;
-}
 
 }  // namespace
 
@@ -294,9 +308,10 @@ public:
         if (count == 0) return;
         guard_.draw_state(frame.width, frame.height, blends_in_linear_light(frame.blend));
 
-        glUseProgram(r_.program);
-        glProgramUniform2f(r_.program, r_.u_target_size, static_cast<float>(frame.width), static_cast<float>(frame.height));
-        glProgramUniform1i(r_.program, r_.u_decode, decode_uniform(frame.blend));
+        const Renderer::Impl::Program& program = r_.programs[static_cast<std::size_t>(decode_uniform(frame.blend))];
+        glUseProgram(program.id);
+        glProgramUniform2f(program.id, program.u_target_size, static_cast<float>(frame.width),
+                           static_cast<float>(frame.height));
         glBindTextureUnit(0, r_.glyph_texture.id());
         glBindTextureUnit(1, image_texture_);
         // Without a depth texture unit 2 keeps the application's (never
@@ -306,9 +321,9 @@ public:
         glBindSampler(0, 0);
         glBindSampler(1, 0);
         glBindSampler(2, r_.depth_sampler);
-        glProgramUniform1i(r_.program, r_.u_has_scene_depth, depth.texture != 0 ? 1 : 0);
-        glProgramUniform2i(r_.program, r_.u_scene_depth_origin, depth.origin_x, depth.origin_y);
-        glProgramUniform2i(r_.program, r_.u_scene_depth_size, depth.width, depth.height);
+        glProgramUniform1i(program.id, program.u_has_scene_depth, depth.texture != 0 ? 1 : 0);
+        glProgramUniform2i(program.id, program.u_scene_depth_origin, depth.origin_x, depth.origin_y);
+        glProgramUniform2i(program.id, program.u_scene_depth_size, depth.width, depth.height);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, r_.clip_buffer);
         glVertexArrayVertexBuffer(r_.vao, 0, r_.instances.id(), 0, sizeof(Instance));
         glBindVertexArray(r_.vao);
@@ -339,6 +354,7 @@ Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs,
     if (!depth) return depth.error();
     Impl& r = *impl_;
     if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
+    if (auto ok = r.ensure_program(decode_uniform(frame.blend)); !ok) return ok;
     FrameScope scope(r, stats_);
     if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     r.instances.reserve(instances.size_bytes());
@@ -356,6 +372,7 @@ Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& fra
     if (!depth) return depth.error();
     Impl& r = *impl_;
     if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
+    if (auto ok = r.ensure_program(decode_uniform(frame.blend)); !ok) return ok;
     FrameScope scope(r, stats_);
     if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     // Another list than last time: nothing on the GPU belongs to it yet.

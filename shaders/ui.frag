@@ -30,7 +30,11 @@ layout(binding = 2) uniform sampler2D u_scene_depth;  // FrameDesc::scene_depth,
 uniform int u_has_scene_depth;
 uniform ivec2 u_scene_depth_origin;  // the depth texture's texel (0, 0) on the framebuffer (y up)
 uniform ivec2 u_scene_depth_size;
-uniform int u_decode;  // as ui.vert: 0 none, 1 exact sRGB, 2 pow 2.2
+// As ui.vert: 0 none, 1 exact sRGB, 2 pow 2.2; a constant of each program.
+#ifndef LUCID_DECODE
+#define LUCID_DECODE 0
+#endif
+const int u_decode = LUCID_DECODE;
 
 layout(location = 0, index = 0) out vec4 o_color;   // src0
 layout(location = 0, index = 1) out vec4 o_weight;  // src1
@@ -226,8 +230,10 @@ void main() {
         t = clamp(t, vec2(0.5), vec2(v_atlas.zw) - 0.5) + vec2(v_atlas.xy);
         vec4 texel = texture(u_image_atlas, t / size);
         vec3 rgb = texel.rgb;
-        // One pow for both decodes (llvmpipe runs this for every fragment,
-        // uniform or not): exact sRGB's upper segment, or pow 2.2.
+        // One pow for both decodes: exact sRGB's upper segment, or pow 2.2.
+        // The decode is a constant of the program, so a perceptual one has
+        // no pow at all (llvmpipe would run it for every fragment, uniform
+        // branch or not: 10 % of bench_vs_imgui's GPU frame).
         bool exact = u_decode == 1;
         vec3 decoded = pow(exact ? (rgb + 0.055) / 1.055 : rgb, vec3(exact ? 2.4 : 2.2));
         if (exact) {

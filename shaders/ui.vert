@@ -20,8 +20,13 @@ struct Clip {
 layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 
 uniform vec2 u_target_size;  // framebuffer size in pixels
-uniform int u_decode;        // colour decode before blending: 0 none (perceptual),
-                             // 1 exact sRGB, 2 pow 2.2 (both: GL_FRAMEBUFFER_SRGB is on)
+// Colour decode before blending: 0 none (perceptual), 1 exact sRGB, 2 pow
+// 2.2 (both: GL_FRAMEBUFFER_SRGB is on). A constant: the renderer builds a
+// program per blend space (gfx/gl_program.hpp).
+#ifndef LUCID_DECODE
+#define LUCID_DECODE 0
+#endif
+const int u_decode = LUCID_DECODE;
 
 noperspective out vec2 v_pixel;     // target pixel coordinate (y down)
 flat out vec4 v_color;              // premultiplied, in the blend space

@@ -85,6 +85,41 @@ TEST_F(Gamma22Gl, TextRectsAndImagesMatchTheShadingModel) {
     EXPECT_GE(test::max_channel_difference(gpu, exact.rgba()), 3);
 }
 
+// Each blend space has its own program, its decode a constant of it: one
+// renderer switching between them frame by frame draws each as the shading
+// model does, and the first space again as it did the first time.
+TEST_F(Gamma22Gl, OneRendererDrawsEverySpaceInTurn) {
+    const Font font = test::load_font(test::dejavu_sans());
+    GlyphAtlas atlas;
+    GlyphCache cache(atlas);
+    ImageAtlas images;
+    std::vector<std::uint8_t> icon(4 * 4 * 4, 0);
+    for (std::size_t i = 0; i < icon.size(); i += 4) {
+        icon[i] = static_cast<std::uint8_t>(30 + i * 7);
+        icon[i + 3] = 255;
+    }
+    auto entry = images.insert(4, 4, icon);
+    ASSERT_TRUE(entry) << entry.error().message;
+    auto line = layout_line(font, 13, U"Wavy 0.1");
+    ASSERT_TRUE(line);
+    DrawList list;
+    ASSERT_TRUE(list.add_rect(1, 2, 30, 9, Rgba8{30, 140, 255, 160}));
+    ASSERT_TRUE(list.add_image(34, 3, 4, 4, *entry));  // its own size: the CPU model samples nearest
+    ASSERT_TRUE(list.add_text(cache, font, 13, *line, 2.6, 22, TextStyle{}));
+    constexpr int w = 70, h = 28;
+    constexpr Rgba8 bg{235, 230, 220, 255};
+    std::vector<std::uint8_t> first;
+    for (BlendSpace space : {BlendSpace::perceptual, BlendSpace::gamma22, BlendSpace::linear_light, BlendSpace::perceptual}) {
+        SCOPED_TRACE(static_cast<int>(space));
+        const auto gpu = render(list, atlas, w, h, bg, space, &images);
+        shading::CpuFramebuffer cpu(w, h, bg, space);
+        cpu.draw(list.flattened(), atlas, list.clips(), &images);
+        EXPECT_LE(test::max_channel_difference(gpu, cpu.rgba()), 1);
+        if (first.empty()) first = gpu;
+        else if (space == BlendSpace::perceptual) EXPECT_EQ(gpu, first);
+    }
+}
+
 TEST_F(Gamma22Gl, TextIsCloseToTheExactReferenceOfTheSameBlend) {
     auto font = report::open_corpus_font(report::corpus_fonts[0], LUCID_DEJAVU_DIR, LUCID_LIBERATION_DIR);
     ASSERT_TRUE(font) << font.error().message;
