@@ -27,7 +27,8 @@ std::string info_log(GLuint object, bool is_program) {
 Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name, const std::string& define) {
     const std::string text = source;
     const std::size_t version_end = std::min(text.find('\n'), text.size());
-    // #line: the driver's log keeps the source's own line numbers.
+    // #line 2 numbers the source's second line 2 again: the driver's log
+    // keeps the source's own line numbers.
     const std::string head = text.substr(0, version_end) + "\n" + define + "\n#line 2\n";
     const char* parts[2] = {head.c_str(), source + std::min(version_end + 1, text.size())};
     const GLuint shader = glCreateShader(stage);
@@ -45,8 +46,9 @@ Result<GLuint> compile_shader(GLenum stage, const char* source, const char* name
 
 }  // namespace
 
-Result<std::uint32_t> build_ui_program(int decode) {
-    const std::string define = "#define LUCID_DECODE " + std::to_string(decode);
+Result<std::uint32_t> build_ui_program(UiProgramVariant variant) {
+    const std::string define = "#define LUCID_DECODE " + std::to_string(variant.decode) +
+                               "\n#define LUCID_SCENE_DEPTH " + (variant.scene_depth ? "1" : "0");
     auto vs = compile_shader(GL_VERTEX_SHADER, vert_override ? vert_override : shaders::ui_vert, "ui.vert", define);
     if (!vs) return vs.error();
     auto fs = compile_shader(GL_FRAGMENT_SHADER, frag_override ? frag_override : shaders::ui_frag, "ui.frag", define);

@@ -7,12 +7,18 @@
 
 namespace lucid {
 
-// Compiles and links the program for one colour decode (the shaders'
-// LUCID_DECODE: 0 none, 1 exact sRGB, 2 pow 2.2; a constant, so that a
-// program never runs the others' code); gl_shader with the driver's log
-// on failure. Nothing is left behind on failure (no shader or program
-// objects) and no binding changes.
-Result<std::uint32_t> build_ui_program(int decode = 0);
+// What a program is built for, as constants of its shaders, so that it
+// never runs code only another one needs (a software rasterizer runs every
+// branch, uniform or not).
+struct UiProgramVariant {
+    int decode = 0;            // LUCID_DECODE: 0 none, 1 exact sRGB, 2 pow 2.2
+    bool scene_depth = false;  // LUCID_SCENE_DEPTH: occlusion by a bound scene depth
+};
+
+// Compiles and links; gl_shader with the driver's log on failure. Nothing
+// is left behind on failure (no shader or program objects) and no binding
+// changes.
+Result<std::uint32_t> build_ui_program(UiProgramVariant variant = {});
 
 // For tests of a shader that does not build: while one lives,
 // build_ui_program on this thread uses these sources instead of the

@@ -84,22 +84,23 @@ struct Renderer::Impl {
         return bytes;
     }
 
-    // One program per colour decode (decode_uniform), each built on first
-    // use (the perceptual one by create()): its decode is a constant.
+    // One program per colour decode (decode_uniform) and per scene depth
+    // bound or not, each built on the first frame that needs it (the
+    // perceptual one without depth by create()): both are constants of it.
     struct Program {
         GLuint id = 0;
         GLint u_target_size = -1;
-        GLint u_has_scene_depth = -1, u_scene_depth_origin = -1, u_scene_depth_size = -1;
+        GLint u_scene_depth_origin = -1, u_scene_depth_size = -1;  // -1 without scene depth
     };
-    std::array<Program, 3> programs{};
-    Status ensure_program(int decode) {
-        Program& p = programs[static_cast<std::size_t>(decode)];
+    std::array<Program, 6> programs{};
+    static std::size_t program_index(UiProgramVariant v) { return static_cast<std::size_t>(v.decode * 2 + v.scene_depth); }
+    Status ensure_program(UiProgramVariant variant) {
+        Program& p = programs[program_index(variant)];
         if (p.id) return Ok{};
-        auto built = build_ui_program(decode);
+        auto built = build_ui_program(variant);
         if (!built) return built.error();
         p.id = *built;
         p.u_target_size = glGetUniformLocation(p.id, "u_target_size");
-        p.u_has_scene_depth = glGetUniformLocation(p.id, "u_has_scene_depth");
         p.u_scene_depth_origin = glGetUniformLocation(p.id, "u_scene_depth_origin");
         p.u_scene_depth_size = glGetUniformLocation(p.id, "u_scene_depth_size");
         return Ok{};
@@ -131,7 +132,7 @@ Result<Renderer> Renderer::create(RendererDesc desc) {
     if (auto ok = require_gl_capabilities(caps); !ok) return ok.error();
     auto impl = std::make_unique<Impl>(desc);
     Impl& r = *impl;
-    if (auto ok = r.ensure_program(decode_uniform(BlendSpace::perceptual)); !ok) return ok.error();
+    if (auto ok = r.ensure_program({decode_uniform(BlendSpace::perceptual), false}); !ok) return ok.error();
     glCreateSamplers(1, &r.depth_sampler);
     glSamplerParameteri(r.depth_sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     glSamplerParameteri(r.depth_sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -308,20 +309,20 @@ public:
         if (count == 0) return;
         guard_.draw_state(frame.width, frame.height, blends_in_linear_light(frame.blend));
 
-        const Renderer::Impl::Program& program = r_.programs[static_cast<std::size_t>(decode_uniform(frame.blend))];
+        const Renderer::Impl::Program& program =
+            r_.programs[Renderer::Impl::program_index({decode_uniform(frame.blend), depth.texture != 0})];
         glUseProgram(program.id);
         glProgramUniform2f(program.id, program.u_target_size, static_cast<float>(frame.width),
                            static_cast<float>(frame.height));
         glBindTextureUnit(0, r_.glyph_texture.id());
         glBindTextureUnit(1, image_texture_);
         // Without a depth texture unit 2 keeps the application's (never
-        // read: u_has_scene_depth is 0); glBindTextureUnit(2, 0) would
+        // read: that program has no occlusion test); glBindTextureUnit(2, 0) would
         // unbind every target of the unit.
         if (depth.texture) glBindTextureUnit(2, depth.texture);
         glBindSampler(0, 0);
         glBindSampler(1, 0);
         glBindSampler(2, r_.depth_sampler);
-        glProgramUniform1i(program.id, program.u_has_scene_depth, depth.texture != 0 ? 1 : 0);
         glProgramUniform2i(program.id, program.u_scene_depth_origin, depth.origin_x, depth.origin_y);
         glProgramUniform2i(program.id, program.u_scene_depth_size, depth.width, depth.height);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, r_.clip_buffer);
@@ -354,7 +355,7 @@ Status Renderer::render(std::span<const Instance> instances, GlyphAtlas& glyphs,
     if (!depth) return depth.error();
     Impl& r = *impl_;
     if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
-    if (auto ok = r.ensure_program(decode_uniform(frame.blend)); !ok) return ok;
+    if (auto ok = r.ensure_program({decode_uniform(frame.blend), depth->texture != 0}); !ok) return ok;
     FrameScope scope(r, stats_);
     if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     r.instances.reserve(instances.size_bytes());
@@ -372,7 +373,7 @@ Status Renderer::render(DrawList& list, GlyphAtlas& glyphs, const FrameDesc& fra
     if (!depth) return depth.error();
     Impl& r = *impl_;
     if (auto ok = check_atlases(glyphs, images, caps_.max_texture_size); !ok) return ok;
-    if (auto ok = r.ensure_program(decode_uniform(frame.blend)); !ok) return ok;
+    if (auto ok = r.ensure_program({decode_uniform(frame.blend), depth->texture != 0}); !ok) return ok;
     FrameScope scope(r, stats_);
     if (auto ok = scope.upload_atlases(glyphs, images); !ok) return ok;
     // Another list than last time: nothing on the GPU belongs to it yet.

@@ -27,9 +27,14 @@ layout(std430, binding = 0) readonly buffer ClipTable { Clip clips[]; };
 layout(binding = 0) uniform sampler2D u_glyph_atlas;
 layout(binding = 1) uniform sampler2D u_image_atlas;
 layout(binding = 2) uniform sampler2D u_scene_depth;  // FrameDesc::scene_depth, if any
-uniform int u_has_scene_depth;
 uniform ivec2 u_scene_depth_origin;  // the depth texture's texel (0, 0) on the framebuffer (y up)
 uniform ivec2 u_scene_depth_size;
+// Whether a scene depth is bound: a constant of each program, so that a UI
+// without one runs no occlusion test (12 % of bench_vs_imgui's GPU frame
+// on llvmpipe, which runs every branch).
+#ifndef LUCID_SCENE_DEPTH
+#define LUCID_SCENE_DEPTH 1
+#endif
 // As ui.vert: 0 none, 1 exact sRGB, 2 pow 2.2; a constant of each program.
 #ifndef LUCID_DECODE
 #define LUCID_DECODE 0
@@ -143,12 +148,16 @@ float clip_coverage(vec2 p) {
 // nearer than the instance's own depth, else 1. Pixels outside the depth
 // texture are never occluded.
 float occlusion_factor() {
+#if LUCID_SCENE_DEPTH == 0
+    return 1.0;
+#else
     uint depth = v_occlusion & 0xFFFFFFu;
-    if (u_has_scene_depth == 0 || depth == 0u) return 1.0;
+    if (depth == 0u) return 1.0;
     ivec2 t = ivec2(gl_FragCoord.xy) - u_scene_depth_origin;
     if (any(lessThan(t, ivec2(0))) || any(greaterThanEqual(t, u_scene_depth_size))) return 1.0;
     float scene = texelFetch(u_scene_depth, t, 0).r;
     return scene < float(depth) / 16777215.0 ? float(v_occlusion >> 24) / 255.0 : 1.0;
+#endif
 }
 
 // ---- shadows --------------------------------------------------------------
