@@ -13,6 +13,7 @@
 #include <limits>
 #include <sstream>
 
+#include "examples/scene_host/image_decode.hpp"
 #include "examples/scene_host/node_walk.hpp"
 #include "examples/scene_host/orbit_camera.hpp"
 #include "tools/make_harbour/gltf_builder.hpp"
@@ -203,6 +204,40 @@ TEST(SceneLoader, AnImageWhoseBufferViewPassesItsBufferIsRefused) {
     ASSERT_FALSE(scene);
     EXPECT_NE(scene.error().message.find("image[0]'s bufferView reaches past the end of its buffer"), std::string::npos)
         << scene.error().message;
+}
+
+// Found by fuzz_scene_loader under UBSan: an embedded PNG with an empty
+// IDAT chunk (legal) made stb_image pass memcpy a null pointer. PNGs now go
+// through Lucid's own reader, which drops empty IDAT chunks and refuses one
+// that claims more bytes than follow it.
+TEST(SceneLoader, EmbeddedPngsWithEmptyOrOverlongIdatChunksDecodeSafely) {
+    SceneImage image;
+    image.width = 3;
+    image.height = 2;
+    for (int i = 0; i < 6; ++i) image.rgba.insert(image.rgba.end(), {std::uint8_t(40 * i), 200, 7, 255});
+    const std::vector<std::uint8_t> png = encode_png_rgba8(image);
+    // The first IDAT: after the signature, the IHDR chunk and any other.
+    std::size_t idat = 8;
+    while (idat + 8 <= png.size() && std::memcmp(png.data() + idat + 4, "IDAT", 4) != 0) {
+        const std::uint32_t length = (png[idat] << 24) | (png[idat + 1] << 16) | (png[idat + 2] << 8) | png[idat + 3];
+        idat += 12 + length;
+    }
+    ASSERT_LT(idat + 8, png.size());
+    std::vector<std::uint8_t> with_empty(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(idat));
+    const std::uint8_t empty_idat[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xAF, 0x06, 0x1E};  // CRC of "IDAT"
+    with_empty.insert(with_empty.end(), std::begin(empty_idat), std::end(empty_idat));
+    with_empty.insert(with_empty.end(), png.begin() + static_cast<std::ptrdiff_t>(idat), png.end());
+    auto decoded = decode_image_rgba8(with_empty, "images[0]");
+    ASSERT_TRUE(decoded) << decoded.error().message;
+    EXPECT_EQ(decoded->width, 3);
+    EXPECT_EQ(decoded->height, 2);
+    EXPECT_EQ(decoded->rgba, image.rgba);
+
+    std::vector<std::uint8_t> overlong = png;
+    overlong[idat] = 0x7f;  // the IDAT now claims about 2 GB
+    auto refused = decode_image_rgba8(overlong, "images[1]");
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("images[1]"), std::string::npos) << refused.error().message;
 }
 
 TEST(SceneLoader, SceneWithoutNodesLoadsEmpty) {

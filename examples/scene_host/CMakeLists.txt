@@ -15,6 +15,7 @@ add_library(lucid_scene_host STATIC
 target_include_directories(lucid_scene_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(lucid_scene_host SYSTEM PUBLIC ${LUCID_TINYGLTF_INCLUDE_DIR}
   PRIVATE ${LUCID_STB_INCLUDE_DIR} ${LUCID_NLOHMANN_JSON_INCLUDE_DIR})
-target_link_libraries(lucid_scene_host PUBLIC Lucid::text glm::glm PRIVATE PkgConfig::EPOXY)
+# Lucid::gfx for its checked PNG reader (image_decode.hpp).
+target_link_libraries(lucid_scene_host PUBLIC Lucid::text glm::glm PRIVATE Lucid::gfx PkgConfig::EPOXY)
 target_compile_features(lucid_scene_host PUBLIC cxx_std_20)
 lucid_apply_build_flags()

@@ -1,5 +1,6 @@
 // Encoded image bytes (PNG, JPEG) to straight RGBA8, with size limits checked
-// before decoding.
+// before decoding: PNGs by Lucid's own reader (lucid/gfx/png_io.hpp: its
+// limits, every chunk checked first), other formats by stb_image.
 #pragma once
 
 #include <cstdint>

@@ -31,11 +31,29 @@
 
 #include "examples/scene_host/image_decode.hpp"
 
+#include <algorithm>
+
+#include <lucid/gfx/png_io.hpp>
+
 namespace lucid::scene {
 
 Result<SceneImage> decode_image_rgba8(const std::vector<std::uint8_t>& encoded, const std::string& label) {
     if (encoded.empty() || encoded.size() > static_cast<std::size_t>(INT32_MAX))
         return make_error(ErrorCode::invalid_argument, label + ": no image data");
+    // PNGs go through Lucid's reader, which checks every chunk before stb
+    // sees it: stb alone passes memcpy a null pointer for an empty IDAT
+    // chunk (found by fuzz_scene_loader under UBSan) and allocates what an
+    // IDAT claims before finding the bytes are not there.
+    constexpr std::uint8_t png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (encoded.size() >= 8 && std::equal(std::begin(png_signature), std::end(png_signature), encoded.begin())) {
+        auto png = decode_png(encoded, label);
+        if (!png) return make_error(ErrorCode::invalid_argument, png.error().message);
+        SceneImage out;
+        out.width = png->width;
+        out.height = png->height;
+        out.rgba = std::move(png->pixels);
+        return out;
+    }
     const int size = static_cast<int>(encoded.size());
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(encoded.data(), size, &w, &h, &channels))
