@@ -7,7 +7,7 @@
 //   auto& ok = ctx.make<widgets::Button>(ctx.root(), "OK");
 //   ok.on_click = [] { ... };
 //   for (;;) { glfwWaitEvents(); /* adapter calls ctx.handle(e): true = the UI's */
-//              if (*ctx.frame(list, cache)) renderer.draw(...); }
+//              if (*ctx.frame(list, cache)) (void)renderer.render(list, atlas, {width, height}); }
 #pragma once
 
 #include <lucid/export.hpp>
