@@ -30,6 +30,18 @@ TEST(Gamma22, DecodeForBlendUsesEachSpacesCurve) {
 
 class Gamma22Gl : public test::GlTest {};
 
+// A w x h RGBA icon: a red ramp over constant green and blue, alpha rising.
+std::vector<std::uint8_t> icon_pixels(int w, int h) {
+    std::vector<std::uint8_t> icon(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < icon.size(); i += 4) {
+        icon[i] = static_cast<std::uint8_t>(i * 5);
+        icon[i + 1] = 90;
+        icon[i + 2] = 200;
+        icon[i + 3] = static_cast<std::uint8_t>(60 + i);
+    }
+    return icon;
+}
+
 TEST_F(Gamma22Gl, OpaqueGreysComeOutAsTheExactEncodeOfPow22) {
     DrawList list;
     for (int v = 0; v < 256; ++v) {
@@ -56,14 +68,7 @@ TEST_F(Gamma22Gl, TextRectsAndImagesMatchTheShadingModel) {
     GlyphAtlas atlas;
     GlyphCache cache(atlas);
     ImageAtlas images;
-    std::vector<std::uint8_t> icon(8 * 6 * 4);
-    for (std::size_t i = 0; i < icon.size(); i += 4) {
-        icon[i] = static_cast<std::uint8_t>(i * 5);
-        icon[i + 1] = 90;
-        icon[i + 2] = 200;
-        icon[i + 3] = static_cast<std::uint8_t>(60 + i);
-    }
-    auto entry = images.insert(8, 6, icon);
+    auto entry = images.insert(8, 6, icon_pixels(8, 6));
     ASSERT_TRUE(entry) << entry.error().message;
     auto line = layout_line(font, 15, U"Hamburgefonstiv");
     ASSERT_TRUE(line);
@@ -93,12 +98,7 @@ TEST_F(Gamma22Gl, OneRendererDrawsEverySpaceInTurn) {
     GlyphAtlas atlas;
     GlyphCache cache(atlas);
     ImageAtlas images;
-    std::vector<std::uint8_t> icon(4 * 4 * 4, 0);
-    for (std::size_t i = 0; i < icon.size(); i += 4) {
-        icon[i] = static_cast<std::uint8_t>(30 + i * 7);
-        icon[i + 3] = 255;
-    }
-    auto entry = images.insert(4, 4, icon);
+    auto entry = images.insert(4, 4, icon_pixels(4, 4));
     ASSERT_TRUE(entry) << entry.error().message;
     auto line = layout_line(font, 13, U"Wavy 0.1");
     ASSERT_TRUE(line);
@@ -115,8 +115,11 @@ TEST_F(Gamma22Gl, OneRendererDrawsEverySpaceInTurn) {
         shading::CpuFramebuffer cpu(w, h, bg, space);
         cpu.draw(list.flattened(), atlas, list.clips(), &images);
         EXPECT_LE(test::max_channel_difference(gpu, cpu.rgba()), 1);
-        if (first.empty()) first = gpu;
-        else if (space == BlendSpace::perceptual) EXPECT_EQ(gpu, first);
+        if (first.empty()) {
+            first = gpu;
+        } else if (space == BlendSpace::perceptual) {
+            EXPECT_EQ(gpu, first);
+        }
     }
 }
 
