@@ -81,9 +81,16 @@ std::string number(double v) {
     return buf;
 }
 
+// 1234567 -> "1,234,567". Built forwards: inserting commas into the digits
+// made GCC 12 warn of an overlapping memcpy (-Wrestrict) that cannot happen.
 std::string count(std::size_t n) {
-    std::string s = std::to_string(n);
-    for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+    const std::string digits = std::to_string(n);
+    std::string s;
+    s.reserve(digits.size() + digits.size() / 3);
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) s += ',';
+        s += digits[i];
+    }
     return s;
 }
 
