@@ -450,9 +450,8 @@ std::size_t DrawList::glyph_passes(const TextStyle& style, GlyphPasses& passes) 
         split = pen.split;
         pen_pixel = pen.pixel_x;
     } else {
-        const bool exact = style.quality == TextQuality::exact && glyph_pass && style.subpixel_positioning;
-        const StackedPlacement stacked =
-            place_stacked(at, baseline, exact ? exact_phases_per_px : style.stacked_x_phases);
+        const StackedPlacement stacked = place_stacked(
+            at, baseline, uses_exact_phases(style, glyph_pass) ? exact_phases_per_px : style.stacked_x_phases);
         split = stacked.split;
         pen_pixel = stacked.pixel_x;
         baseline = stacked.row;

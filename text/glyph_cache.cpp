@@ -36,6 +36,11 @@ static_assert([] {  // and every subpixel-spaced count's offsets k/(3n) px
     return true;
 }());
 
+// The size key's steps per px: exact sizes (the exact mode) or the shared 1/64 px.
+int size_steps_per_px(const RasterSettings& settings) {
+    return settings.exact_size ? exact_size_steps_per_px : glyph_size_steps_per_px;
+}
+
 // On every lookup, so a mask rather than a division, and the message out of line.
 bool valid_variant(ShiftVariant v) {
     if (v.index < 0 || v.index >= v.count || v.count < 1) return false;
@@ -105,8 +110,7 @@ Status GlyphCache::prepare_face(const Font& font, double size_px, const RasterSe
     const auto flatness = static_cast<std::uint32_t>(std::lround(
         std::fmin(std::fmax(settings.curve_flatness_px, 0.0), 10.0) * 1024.0));
     const bool vertical = settings.axis == RasterAxis::vertical && settings.mode != RasterMode::pixel;
-    const int size_steps_per_px = settings.exact_size ? exact_size_steps_per_px : glyph_size_steps_per_px;
-    last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * size_steps_per_px)),
+    last_face_key_ = {font.id(), static_cast<std::uint32_t>(std::lround(size_px * size_steps_per_px(settings))),
                       static_cast<std::uint32_t>(settings.mode) | (vertical ? 0x80u : 0u) | (flatness << 8) |
                           (settings.exact_size ? 0x80000000u : 0u),
                       (static_cast<std::uint32_t>(halo.shape) << 16) | halo_steps};
@@ -176,8 +180,7 @@ Result<CachedGlyph> GlyphCache::get_or_insert(const Font& font, GlyphId glyph, d
         const GlyphHalo quantized{halo.shape, static_cast<float>(halo_steps) / glyph_halo_steps_per_px};
         return insert_halo(key, font, glyph, size_px, settings, variant, quantized);
     }
-    const double quantized_size =
-        static_cast<double>(size_steps) / (settings.exact_size ? exact_size_steps_per_px : glyph_size_steps_per_px);
+    const double quantized_size = static_cast<double>(size_steps) / size_steps_per_px(settings);
     auto plan = plan_glyph_raster(font, glyph, quantized_size, settings, shift_variant_offset_px(variant));
     if (!plan) return plan.error();
     const std::uint64_t work = plan->work();

@@ -453,7 +453,9 @@ Status NodeTree::set_coverage_adjust(NodeId id, float adjust) {
 Status NodeTree::set_text_quality(NodeId id, TextQuality quality) {
     Node* n = find(id);
     if (!n) return stale("set_text_quality");
-    if (quality != TextQuality::standard && quality != TextQuality::exact) return bad("text quality must be standard or exact");
+    TextStyle check;
+    check.quality = quality;
+    if (auto ok = check_text_style(check); !ok) return ok;
     if (n->box.text_quality == quality) return Ok{};
     n->box.text_quality = quality;
     mark_paint(id.index);

@@ -102,8 +102,13 @@ struct PenRaster {
     double pixel_x;
     SplitShift split;
 };
+// Whether a pass takes exact phases: the glyph itself (not its halos) of
+// exact text at a fractional pen.
+inline bool uses_exact_phases(const TextStyle& style, bool glyph_pass) {
+    return style.quality == TextQuality::exact && glyph_pass && style.subpixel_positioning;
+}
 inline PenRaster pen_raster(const GlyphPlacement& at, const TextStyle& style, bool glyph_pass) {
-    if (style.quality == TextQuality::exact && glyph_pass && style.subpixel_positioning) {
+    if (uses_exact_phases(style, glyph_pass)) {
         const ExactPhase exact = exact_phase(at.shift);
         return {at.pixel_x + exact.carry, {exact.variant, 0.0f}};
     }
