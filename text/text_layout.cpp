@@ -478,6 +478,18 @@ private:
     bool truncated_ = false;
 };
 
+// The part of a line's free room that goes before it.
+double align_share(TextAlign align, bool rtl) {
+    switch (align) {
+        case TextAlign::left: return 0;
+        case TextAlign::center: return 0.5;
+        case TextAlign::right: return 1;
+        case TextAlign::start: return rtl ? 1 : 0;
+        case TextAlign::end: return rtl ? 0 : 1;
+    }
+    return 0;
+}
+
 Status check_inputs(std::string_view text, double size_px, const TextLayoutOptions& options) {
     if (auto ok = check_font_size(size_px); !ok) return ok;
     if (text.size() > max_layout_text_bytes) {
@@ -527,11 +539,10 @@ Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, 
     out.text_size = text.size();
     out.truncated = engine.truncated();
 
-    if (options.align != TextAlign::left) {
+    {
         const double box = options.max_width ? *options.max_width : out.width;
-        const double share = options.align == TextAlign::center ? 0.5 : 1.0;
         for (TextLine& line : out.lines) {
-            const double offset = std::max(0.0, (box - line.width) * share);
+            const double offset = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
             if (offset == 0) continue;
             line.x = offset;
             for (std::uint32_t i = 0; i < line.glyph_count; ++i) out.glyphs[line.first_glyph + i].x += offset;
@@ -581,12 +592,11 @@ Status layout_text_lines(std::vector<TextLine>& lines, double& line_height, Font
     Engine<LineSink> engine(fonts, text, size_px, options, sink);
     engine.run();
     line_height = engine.line_height();
-    if (options.align != TextAlign::left) {  // as layout_text() moves them
+    {  // as layout_text() moves them
         double box = 0;
         if (options.max_width) box = *options.max_width;
         else for (const TextLine& line : lines) box = std::max(box, line.width);
-        const double share = options.align == TextAlign::center ? 0.5 : 1.0;
-        for (TextLine& line : lines) line.x = std::max(0.0, (box - line.width) * share);
+        for (TextLine& line : lines) line.x = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
     }
     return Ok{};
 }

@@ -70,7 +70,20 @@
 
 namespace lucid {
 
-enum class TextAlign : std::uint8_t { left, center, right };
+// start and end follow each paragraph's direction (Unicode Bidirectional
+// Algorithm): start is left for a left-to-right paragraph, right for a
+// right-to-left one, as CSS's text-align: start.
+enum class TextAlign : std::uint8_t { left, center, right, start, end };
+
+// How runs are shaped (docs/TEXT.md, "Shaping"):
+//  - automatic: HarfBuzz shapes every paragraph whose output the simple path
+//    could get wrong (a script that joins, reorders or stacks marks, a
+//    right-to-left run, a glyph that the font's substitutions could change);
+//    the rest take the simple path, whose output is then identical.
+//  - full: HarfBuzz shapes everything.
+//  - simple: one glyph per code point, pair kerning, text order: the old path,
+//    for comparisons only (wrong for Arabic, Devanagari, ligatures...).
+enum class Shaping : std::uint8_t { automatic, full, simple };
 
 enum class TabUnit : std::uint8_t {
     spaces,  // multiples of the space advance (U+0020 through the fallback chain)
@@ -86,13 +99,14 @@ struct TabWidth {
 struct TextLayoutOptions {
     std::optional<double> max_width;   // px >= 0: wrap width, alignment box, ellipsis width
     bool wrap = true;                  // wrap at max_width; false: lines break only at newlines
-    TextAlign align = TextAlign::left;
+    TextAlign align = TextAlign::start;
     double line_height = 0;            // px; 0: (ascent + descent + line gap) of the primary font (when that
                                        // is not positive, its positive parts; when none is, the size)
     TabWidth tab{};
     std::uint32_t max_lines = 0;       // 0: no limit
     bool ellipsis = false;             // end truncated lines with "…" (see the rules above)
     bool kerning = true;
+    Shaping shaping = Shaping::automatic;
     bool operator==(const TextLayoutOptions&) const = default;
 };
 
@@ -104,6 +118,7 @@ struct TextGlyph {                // 40 bytes
     std::uint32_t cluster = 0;    // byte offset of the cluster it belongs to (ellipsis: TextLine::end)
     GlyphId glyph = 0;            // in the chain's font `font`
     std::uint8_t font = 0;        // index into the FontFallback
+    std::uint8_t level = 0;       // bidi embedding level: odd for a right-to-left run
 };
 
 struct TextLine {
@@ -113,6 +128,8 @@ struct TextLine {
     std::uint32_t glyph_count = 0;  // the ellipsis included
     bool ellipsis = false;          // its last glyph is the ellipsis, not text
     bool wrapped = false;           // a soft wrap ends it: the next line begins at `end`
+    bool rtl = false;               // its paragraph's base direction is right-to-left
+    bool bidi = false;              // some glyph has level > 0: x does not follow text order
     double x = 0;                   // left edge, after alignment
     double top = 0;                 // top of the line box (TextLayout::line_height tall)
     double baseline = 0;
