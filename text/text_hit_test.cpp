@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <span>
 
 #include <lucid/text/utf8.hpp>
@@ -16,11 +18,35 @@ std::span<const TextGlyph> text_glyphs(const TextLayout& layout, const TextLine&
     return {layout.glyphs.data() + line.first_glyph, line.glyph_count - (line.ellipsis ? 1u : 0u)};
 }
 
+// The ellipsis of a line that has one (TextLine::ellipsis): its last glyph.
+const TextGlyph& ellipsis_glyph(const TextLayout& layout, const TextLine& line) {
+    return layout.glyphs[line.first_glyph + line.glyph_count - 1];
+}
+
+// The right edge of a left-to-right paragraph's line, hanging spaces included.
+double right_end(const TextLine& line) { return line.x + line.width + line.hang; }
+
+// Whether a line's carets follow the bidi rules (the header's): some of it
+// runs right to left, or its paragraph does (an empty line of one too).
+bool is_visual(const TextLine& line) { return line.bidi || line.rtl; }
+
+// The visual left edge of a right-to-left paragraph's line, where its
+// hanging spaces (at the paragraph level, so on the left) and the ellipsis
+// go: the leftmost glyph, wherever the layout put them.
+double left_end(const TextLayout& layout, const TextLine& line) {
+    if (line.glyph_count == 0) return line.x;
+    const auto glyphs = std::span(layout.glyphs).subspan(line.first_glyph, line.glyph_count);
+    return std::ranges::min(glyphs, {}, &TextGlyph::x).x;
+}
+
 // Where the caret at TextLine::end is drawn: after the hanging spaces, or
-// before the ellipsis.
+// before the ellipsis; on the left for a right-to-left paragraph.
 double end_x(const TextLayout& layout, const TextLine& line) {
-    if (line.ellipsis) return layout.glyphs[line.first_glyph + line.glyph_count - 1].x;
-    return line.x + line.width + line.hang;
+    if (line.ellipsis) {
+        const TextGlyph& dots = ellipsis_glyph(layout, line);
+        return line.rtl ? dots.x + dots.advance : dots.x;
+    }
+    return line.rtl ? left_end(layout, line) : right_end(line);
 }
 
 Caret at_end(const TextLine& line) {
@@ -57,13 +83,41 @@ Located locate(const TextLayout& layout, Caret caret) {
     return {n, snap_in_line(layout, layout.lines[n], index)};
 }
 
+// A cluster of a visual line: its caret stops and what it covers.
+struct ClusterSpan {
+    std::size_t index = 0;        // its first byte: the stop before it
+    std::size_t next = 0;         // the stop after it: the next cluster's, or the line's end
+    double left = 0, right = 0;   // its glyphs' visual extent
+    bool rtl = false;             // an odd level: the caret before it is at its right
+    double caret_x() const { return rtl ? right : left; }
+};
+
+// The cluster whose first glyph is glyphs[k]; k moves on to the next one's.
+ClusterSpan next_cluster(const TextLine& line, std::span<const TextGlyph> glyphs, std::size_t& k) {
+    const TextGlyph& first = glyphs[k];
+    ClusterSpan c{first.cluster, line.end, first.x, first.x + first.advance, (first.level & 1) != 0};
+    for (++k; k < glyphs.size() && glyphs[k].cluster == first.cluster; ++k) {
+        c.left = std::min(c.left, glyphs[k].x);
+        c.right = std::max(c.right, glyphs[k].x + glyphs[k].advance);
+    }
+    if (k < glyphs.size()) c.next = glyphs[k].cluster;
+    return c;
+}
+
+// The first of a line's text glyphs whose cluster is at or after `index`.
+std::size_t first_glyph_at(std::span<const TextGlyph> glyphs, std::size_t index) {
+    const auto at = std::lower_bound(glyphs.begin(), glyphs.end(), index,
+                                     [](const TextGlyph& g, std::size_t i) { return g.cluster < i; });
+    return static_cast<std::size_t>(at - glyphs.begin());
+}
+
 // x of a caret stop on its line.
 double stop_x(const TextLayout& layout, const TextLine& line, std::size_t index) {
     if (index >= line.end) return end_x(layout, line);
     const auto glyphs = text_glyphs(layout, line);
-    const auto at = std::lower_bound(glyphs.begin(), glyphs.end(), index,
-                                     [](const TextGlyph& g, std::size_t i) { return g.cluster < i; });
-    return at == glyphs.end() ? end_x(layout, line) : at->x;
+    std::size_t k = first_glyph_at(glyphs, index);
+    if (k == glyphs.size()) return end_x(layout, line);
+    return is_visual(line) ? next_cluster(line, glyphs, k).caret_x() : glyphs[k].x;
 }
 
 // The first stop after `index` within `line`.
@@ -99,9 +153,50 @@ std::size_t previous_stop(const TextLayout& layout, std::size_t index) {
     return above.wrapped ? previous_in_line(layout, above, index) : above.end;
 }
 
+// The caret for `x` on cluster `c`, by the half it is in: the left half of
+// a left-to-right cluster, or the right half of a right-to-left one, is
+// before it.
+Caret hit_cluster(const TextLine& line, const ClusterSpan& c, double x) {
+    if ((x < (c.left + c.right) / 2) != c.rtl) return {c.index};
+    return c.next >= line.end ? at_end(line) : Caret{c.next};
+}
+
+// hit_line() on a visual line: a scan, as x does not follow the clusters.
+Caret hit_visual_line(const TextLayout& layout, const TextLine& line, double x) {
+    double leftmost = std::numeric_limits<double>::infinity();
+    double rightmost = -leftmost;
+    if (line.ellipsis) {
+        const TextGlyph& dots = ellipsis_glyph(layout, line);
+        if (x >= dots.x && x < dots.x + dots.advance) return at_end(line);
+        leftmost = dots.x;
+        rightmost = dots.x + dots.advance;
+    }
+    const auto glyphs = text_glyphs(layout, line);
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    ClusterSpan nearest;
+    for (std::size_t k = 0; k < glyphs.size();) {
+        const ClusterSpan c = next_cluster(line, glyphs, k);
+        if (x >= c.left && x < c.right) return hit_cluster(line, c, x);
+        leftmost = std::min(leftmost, c.left);
+        rightmost = std::max(rightmost, c.right);
+        const double distance = x < c.left ? c.left - x : x - c.right;
+        if (distance < nearest_distance) {
+            nearest_distance = distance;
+            nearest = c;
+        }
+    }
+    // Past either end: the paragraph's start on its start side, its end on
+    // the other; in a gap between clusters (none in a layout's own lines),
+    // the nearer cluster.
+    if (x < leftmost) return line.rtl ? at_end(line) : Caret{line.begin};
+    if (x >= rightmost) return line.rtl ? Caret{line.begin} : at_end(line);
+    return hit_cluster(line, nearest, x);
+}
+
 // The caret nearest `x` on line `n`.
 Caret hit_line(const TextLayout& layout, std::size_t n, double x) {
     const TextLine& line = layout.lines[n];
+    if (is_visual(line)) return hit_visual_line(layout, line, x);
     const double line_end = end_x(layout, line);
     if (x >= line_end) return at_end(line);
     const auto glyphs = text_glyphs(layout, line);
@@ -118,6 +213,94 @@ Caret hit_line(const TextLayout& layout, std::size_t n, double x) {
     if (x < (first->x + right) / 2) return {cluster};
     if (next == glyphs.end()) return at_end(line);
     return {next->cluster};
+}
+
+// Gaps this small between two selected pieces are rounding (positions summed
+// in a different order), not unselected text: the pieces are one rectangle.
+constexpr double touching_px = 1e-6;
+
+// selection_rects() for visual line `n`: the selected clusters [from, to)
+// (caret stops), plus what the selection covers past the line's end; one
+// rectangle per maximal visual run, left to right.
+void visual_selection(const TextLayout& layout, std::size_t n, std::size_t from, std::size_t to, bool past_end,
+                      std::vector<TextRect>& out) {
+    const TextLine& line = layout.lines[n];
+    const std::size_t first_rect = out.size();
+    const auto add = [&](double left, double right) {
+        if (right > left) out.push_back({left, line.top, right - left, layout.line_height});
+    };
+    const auto glyphs = text_glyphs(layout, line);
+    for (std::size_t k = first_glyph_at(glyphs, from); k < glyphs.size();) {
+        const ClusterSpan c = next_cluster(line, glyphs, k);
+        if (c.index >= to) break;
+        add(c.left, c.right);
+    }
+    if (past_end) {
+        if (line.ellipsis) {
+            const TextGlyph& dots = ellipsis_glyph(layout, line);
+            add(dots.x, dots.x + dots.advance);
+        }
+        if (n + 1 < layout.lines.size() && !line.wrapped) {  // the hard break, on the paragraph's end side
+            if (line.rtl) {
+                const double left = left_end(layout, line);
+                add(left - layout.break_width, left);
+            } else {
+                add(right_end(line), right_end(line) + layout.break_width);
+            }
+        }
+    }
+    if (out.size() - first_rect < 2) return;
+    const auto pieces = out.begin() + static_cast<std::ptrdiff_t>(first_rect);
+    std::sort(pieces, out.end(), [](const TextRect& p, const TextRect& q) { return p.x < q.x; });
+    auto merged = pieces;
+    for (auto p = pieces + 1; p != out.end(); ++p) {
+        if (p->x <= merged->x + merged->width + touching_px) {
+            merged->width = std::max(merged->width, p->x + p->width - merged->x);
+        } else {
+            *++merged = *p;
+        }
+    }
+    out.erase(merged + 1, out.end());
+}
+
+// The stop of visual `line` nearest to the caret at stop `from` strictly on
+// its left (or right), if any; of stops drawn at the same x, the one
+// nearest `from` in the text.
+std::optional<Caret> visual_neighbour(const TextLayout& layout, const TextLine& line, std::size_t from, bool left) {
+    const double x = stop_x(layout, line, from);
+    std::optional<std::size_t> best;
+    double best_x = 0;
+    const auto distance = [from](std::size_t stop) { return stop > from ? stop - from : from - stop; };
+    const auto consider = [&](std::size_t stop, double stop_at) {
+        if (left ? stop_at >= x : stop_at <= x) return;
+        if (!best || (left ? stop_at > best_x : stop_at < best_x) ||
+            (stop_at == best_x && distance(stop) < distance(*best))) {
+            best = stop;
+            best_x = stop_at;
+        }
+    };
+    const auto glyphs = text_glyphs(layout, line);
+    for (std::size_t k = 0; k < glyphs.size();) {
+        const ClusterSpan c = next_cluster(line, glyphs, k);
+        consider(c.index, c.caret_x());
+    }
+    consider(line.end, end_x(layout, line));
+    if (!best) return std::nullopt;
+    return *best >= line.end ? at_end(line) : Caret{*best};
+}
+
+// caret_visual_left/right: to the adjacent stop on a visual line; past the
+// line's visual end, by its paragraph's direction, on to the next line's
+// start or back to the previous line's end; elsewhere as caret_left/right.
+Caret visual_step(const TextLayout& layout, Caret caret, bool left) {
+    const Located at = locate(layout, caret);
+    const TextLine& line = layout.lines[at.line];
+    if (!is_visual(line)) return {left ? previous_stop(layout, at.index) : next_stop(layout, at.index)};
+    if (const auto to = visual_neighbour(layout, line, at.index, left)) return *to;
+    const bool forward = left == line.rtl;
+    if (forward && at.line + 1 < layout.lines.size()) return {layout.lines[at.line + 1].begin};
+    if (!forward && at.line > 0) return at_end(layout.lines[at.line - 1]);
+    return at.index >= line.end ? at_end(line) : Caret{at.index};  // at an end of the text: it stays
 }
 
 bool is_separator(char32_t c) {
@@ -177,11 +360,16 @@ void selection_rects(const TextLayout& layout, std::size_t a, std::size_t b, std
          n < lines.size() && lines[n].begin < hi; ++n) {
         const TextLine& line = lines[n];
         const std::size_t start = std::max(lo, line.begin);
+        if (is_visual(line)) {
+            const std::size_t to = hi > line.end ? line.end : snap_in_line(layout, line, hi);
+            visual_selection(layout, n, snap_in_line(layout, line, start), to, hi > line.end, out);
+            continue;
+        }
         const double x0 = start >= line.end ? end_x(layout, line) : stop_x(layout, line, snap_in_line(layout, line, start));
         double x1 = 0;
         if (hi > line.end) {
             const bool hard_break = n + 1 < lines.size() && !line.wrapped;
-            x1 = line.x + line.width + line.hang + (hard_break ? layout.break_width : 0.0);
+            x1 = right_end(line) + (hard_break ? layout.break_width : 0.0);
         } else {
             x1 = stop_x(layout, line, snap_in_line(layout, line, hi));
         }
@@ -197,6 +385,16 @@ Caret caret_left(const TextLayout& layout, Caret caret) {
 Caret caret_right(const TextLayout& layout, Caret caret) {
     if (layout.lines.empty()) return {};
     return {next_stop(layout, locate(layout, caret).index)};
+}
+
+Caret caret_visual_left(const TextLayout& layout, Caret caret) {
+    if (layout.lines.empty()) return {};
+    return visual_step(layout, caret, true);
+}
+
+Caret caret_visual_right(const TextLayout& layout, Caret caret) {
+    if (layout.lines.empty()) return {};
+    return visual_step(layout, caret, false);
 }
 
 Caret caret_word_left(const TextLayout& layout, std::string_view text, Caret caret) {
