@@ -353,6 +353,24 @@ void EditableText::move_vertically(std::ptrdiff_t lines, bool extend) {
     refresh(true);  // the goal column stays for the next vertical move
 }
 
+std::optional<Caret> EditableText::visual_step(bool left, bool extend) const {
+    if (lines_.empty()) return std::nullopt;
+    const std::size_t line = lines_.line_of(Caret{edit_.caret(), affinity_});
+    const LineWindow& w = window_around(line, line);
+    if (!w.valid) return std::nullopt;
+    const Caret caret{edit_.caret() > w.begin ? edit_.caret() - w.begin : 0, affinity_};
+    const TextLine& on = w.layout.lines[caret_line(w.layout, caret)];
+    if (!on.bidi && !on.rtl) return std::nullopt;
+    if (edit_.has_selection() && !extend) {
+        // Collapses to the side moved towards, as the paragraph runs.
+        return Caret{left != on.rtl ? edit_.selection_start() : edit_.selection_end()};
+    }
+    // The window holds the lines on each side, where a move past the line's
+    // end goes (or the text ends there).
+    const Caret to = left ? caret_visual_left(w.layout, caret) : caret_visual_right(w.layout, caret);
+    return Caret{to.index + w.begin, to.affinity};
+}
+
 bool EditableText::on_key(const ui::KeyEvent& e) {
     if (!e.pressed || !enabled()) return false;
     using K = ui::Key;
@@ -363,12 +381,21 @@ bool EditableText::on_key(const ui::KeyEvent& e) {
     ui::Platform& platform = context().platform();
     switch (e.key) {
         case K::left:
-        case K::right:
-            if (e.key == K::left) edit_.move_left(ctrl, shift);
-            else edit_.move_right(ctrl, shift);
-            affinity_ = CaretAffinity::downstream;
+        case K::right: {
+            const bool left = e.key == K::left;
+            std::optional<Caret> to;
+            if (!ctrl) to = visual_step(left, shift);  // words stay in text order
+            if (to) {
+                edit_.move_to(to->index, shift);
+                affinity_ = to->affinity;
+            } else {
+                if (left) edit_.move_left(ctrl, shift);
+                else edit_.move_right(ctrl, shift);
+                affinity_ = CaretAffinity::downstream;
+            }
             finish_move();
             return true;
+        }
         case K::home:
         case K::end: {
             Caret to;

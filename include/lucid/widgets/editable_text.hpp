@@ -122,7 +122,8 @@ public:
 
     void apply_style() override;
     void after_layout() override;
-    // Keys (with Ctrl, or Cmd as Super): Left/Right by cluster (Ctrl: word),
+    // Keys (with Ctrl, or Cmd as Super): Left/Right by cluster (Ctrl: word;
+    // on a bidi line by what is on screen, words still in text order),
     // Home/End (the line; Ctrl in a TextArea: the text), Up/Down and
     // PageUp/PageDown in a TextArea, Shift extends the selection with any of
     // them; Backspace/Delete (Ctrl: a word), Enter (on_enter), Ctrl+A, C, X,
@@ -182,6 +183,11 @@ private:
     // the last frame, and the scroll as it is now.
     std::pair<double, double> local(float x, float y) const;
     void move_vertically(std::ptrdiff_t lines, bool extend);
+    // Left/Right on a line that is not all left to right (TextLine::bidi or
+    // rtl): caret_visual_left/right, a selection collapsing to the side
+    // moved towards in the paragraph's direction. nullopt on other lines
+    // (and without a layout): TextEdit's steps in text order apply.
+    std::optional<Caret> visual_step(bool left, bool extend) const;
     void finish_move();
     bool on_shortcut(ui::Key key, bool shift);
 

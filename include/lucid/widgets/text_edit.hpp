@@ -77,8 +77,10 @@ public:
     // cluster before it). `index` snaps to the boundary at or before it.
     void select_word_at(std::size_t index);
 
-    // Caret movement. `extend` keeps the anchor (Shift); without it a
-    // selection collapses to the side moved towards, before anything moves.
+    // Caret movement in text order ("left" is back): the model has no
+    // layout; EditableText moves visually on bidi lines with move_to.
+    // `extend` keeps the anchor (Shift); without it a selection collapses to
+    // the side moved towards, before anything moves.
     void move_left(bool by_word, bool extend);
     void move_right(bool by_word, bool extend);
     // To `index`, snapped to the cluster boundary at or before it.
