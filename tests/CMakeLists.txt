@@ -83,6 +83,7 @@ add_test(NAME gl_capabilities.rejects_missing_dual_source COMMAND test_gl_capabi
 set_tests_properties(gl_capabilities.rejects_missing_dual_source PROPERTIES
   ENVIRONMENT "MESA_EXTENSION_OVERRIDE=-GL_ARB_blend_func_extended")
 lucid_test(test_font_fallback test_font_fallback.cpp)
+lucid_test(test_font_collection test_font_collection.cpp broken_fonts.cpp)
 lucid_test(test_text_layout test_text_layout.cpp)
 lucid_test(test_text_line_index test_text_line_index.cpp)
 lucid_test(test_text_hit_test test_text_hit_test.cpp)

@@ -17,7 +17,7 @@ packages=(
   cmake g++ ninja-build pkg-config ccache
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libglm-dev
   libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev libimgui-dev
-  fonts-dejavu-core fonts-liberation fonts-urw-base35
+  fonts-dejavu-core fonts-liberation fonts-urw-base35 fonts-noto-core
   libfontconfig-dev libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
   xvfb xauth
 )

@@ -8,6 +8,7 @@
 #include <lucid/text/atlas_allocator.hpp>
 #include <lucid/text/error.hpp>
 #include <lucid/text/font.hpp>
+#include <lucid/text/font_collection.hpp>
 #include <lucid/text/font_fallback.hpp>
 #include <lucid/text/font_validation.hpp>
 #include <lucid/text/glyph_atlas.hpp>

@@ -2,6 +2,11 @@
 // to the first font whose cmap has it; when none has it, to the primary
 // font's .notdef (glyph 0).
 //
+// A chain may also have a FallbackSource (e.g. a FontCollection's): asked
+// for a font when none of the chain has a code point, its answer is
+// appended to the chain, so the chain grows while text is resolved (up to
+// max_fallback_fonts; indices already given out never change).
+//
 // resolve() caches its answers (code point -> font, glyph, advance) in pages
 // of 256 code points made on first use, because a cmap walk costs ~25 ns and
 // layout asks for every character. That makes it non-const: a FontFallback
@@ -23,6 +28,15 @@ namespace lucid {
 // More fonts than this in one chain are rejected (font indices are 8 bits).
 inline constexpr std::size_t max_fallback_fonts = 32;
 
+// Fonts a chain may grow with: an installed font for a code point no font
+// of the chain has. The fonts it gives must outlive the chains it serves.
+class LUCID_API FallbackSource {
+public:
+    virtual ~FallbackSource() = default;
+    // A font whose cmap has `code_point`, or nullptr when it knows none.
+    virtual const Font* font_for(char32_t code_point) = 0;
+};
+
 struct FallbackGlyph {
     std::uint8_t font = 0;         // index into the chain; 0 for .notdef
     GlyphId glyph = 0;             // 0: no font of the chain has the code point
@@ -32,16 +46,25 @@ struct FallbackGlyph {
 class LUCID_API FontFallback {
 public:
     // `fonts`: 1 to max_fallback_fonts non-null fonts, primary first.
-    static Result<FontFallback> create(std::vector<const Font*> fonts);
+    // `source` (optional, must outlive the chain): see set_source().
+    static Result<FontFallback> create(std::vector<const Font*> fonts, FallbackSource* source = nullptr);
+
+    // The source resolve() asks for code points no font of the chain has;
+    // nullptr for none. Setting it forgets the cached answers (a .notdef
+    // may now have a font); the fonts it added stay in the chain.
+    void set_source(FallbackSource* source);
+    FallbackSource* source() const { return source_; }
 
     std::size_t size() const { return fonts_.size(); }
     const Font& font(std::size_t index) const { return *fonts_[index]; }
     const Font& primary() const { return *fonts_[0]; }
 
-    // The fallback rule itself, uncached (const, thread safe).
+    // The fallback rule over the chain as it is, uncached (const, thread
+    // safe); it never asks the source.
     FallbackGlyph find(char32_t code_point) const;
 
-    // The same answer as find(), from the cache after the first call.
+    // find()'s answer, or when it is .notdef the source's font, appended to
+    // the chain; from the cache after the first call.
     FallbackGlyph resolve(char32_t code_point) {
         const std::size_t page = code_point >> 8;
         if (page < pages_.size() && pages_[page]) {
@@ -60,10 +83,12 @@ private:
     };
     using Page = std::array<Slot, 256>;
 
-    explicit FontFallback(std::vector<const Font*> fonts);
+    FontFallback(std::vector<const Font*> fonts, FallbackSource* source);
     FallbackGlyph resolve_slow(char32_t code_point);
+    FallbackGlyph from_source(char32_t code_point, FallbackGlyph missing);
 
     std::vector<const Font*> fonts_;
+    FallbackSource* source_ = nullptr;
     std::vector<std::unique_ptr<Page>> pages_;  // code point >> 8 -> its page, made on first use
 };
 
