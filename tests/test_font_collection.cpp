@@ -1,7 +1,8 @@
 // FontCollection against the real fontconfig and the fonts tools/dev.sh
 // installs (DejaVu, Liberation, Noto core); FontFallback growing from a
-// FallbackSource. The skipped-font tests point fontconfig at a folder of
-// their own (FONTCONFIG_FILE).
+// FallbackSource; lucid-render's family names, its one user here. The
+// skipped-font tests point fontconfig at a folder of their own
+// (FONTCONFIG_FILE).
 #include <lucid/text/font_collection.hpp>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@
 
 #include "broken_fonts.hpp"
 #include "support/test_fonts.hpp"
+#include "tools/lucid_render/text_render_job.hpp"
 
 using namespace lucid;
 namespace fs = std::filesystem;
@@ -338,4 +340,45 @@ TEST(FontCollection, AFamilyNoFontOfWhichLoadsIsAnErrorSayingWhy) {
     EXPECT_NE(font.error().message.find("'DejaVu Sans'"), std::string::npos) << font.error().message;
     EXPECT_NE(font.error().message.find("hhea"), std::string::npos) << font.error().message;
     EXPECT_EQ(fonts.font_for(0x0416), nullptr);
+}
+
+namespace {
+
+// lucid-render's --font takes a family name where it is no file.
+TextRenderJob thai_job(std::string font) {
+    TextRenderJob job;
+    job.font_paths = {std::move(font)};
+    job.size_px = 20;
+    job.text = "Thai \u0E01";
+    return job;
+}
+
+}  // namespace
+
+TEST(LucidRenderFamilies, AFamilyDrawsAsItsFile) {
+    TextRenderJob by_name = thai_job("DejaVu Sans"), by_file = thai_job(test::dejavu_sans());
+    by_name.text = by_file.text = "Hello, subpixel world";
+    auto a = render_text_job(by_name), b = render_text_job(by_file);
+    ASSERT_TRUE(a && b) << (a ? b.error().message : a.error().message);
+    EXPECT_EQ(a->image.pixels, b->image.pixels);
+}
+
+TEST(LucidRenderFamilies, AFamilyBringsInstalledFontsForWhatItLacks) {
+    const Font liberation = test::load_font(test::liberation("LiberationSans-Regular.ttf"));
+    expect_coverage(liberation, thai_ko_kai, false);
+    auto by_name = render_text_job(thai_job("Liberation Sans"));
+    auto by_file = render_text_job(thai_job(test::liberation("LiberationSans-Regular.ttf")));
+    ASSERT_TRUE(by_name && by_file) << (by_name ? by_file.error().message : by_name.error().message);
+    // The file alone draws .notdef's box: exactly its own font.
+    EXPECT_NE(by_name->image.pixels, by_file->image.pixels);
+}
+
+TEST(LucidRenderFamilies, AnUnknownFamilyIsAnErrorNamingIt) {
+    auto out = render_text_job(thai_job("No Such Family 123"));
+    ASSERT_FALSE(out);
+    EXPECT_NE(out.error().message.find("'No Such Family 123'"), std::string::npos) << out.error().message;
+    auto missing_file = render_text_job(thai_job("no-such-font.ttf"));  // a font file's name is a file
+    ASSERT_FALSE(missing_file);
+    EXPECT_EQ(missing_file.error().code, ErrorCode::file_not_found);
+    EXPECT_NE(missing_file.error().message.find("does not exist"), std::string::npos);
 }

@@ -8,7 +8,7 @@
 namespace lucid {
 
 const char* const lucid_render_usage =
-    "usage: lucid-render --font FILE --size PX --text UTF8 --out FILE.png\n"
+    "usage: lucid-render --font FILE|FAMILY --size PX --text UTF8 --out FILE.png\n"
     "       lucid-render --scene FILE.json --out FILE.png [--stats]\n"
     "                    [--x X] [--y Y] [--width W] [--height H]\n"
     "                    [--fg RRGGBB[AA]] [--bg RRGGBB[AA]]\n"
@@ -22,6 +22,8 @@ const char* const lucid_render_usage =
     "                    [--subpixel-order rgb|bgr|vrgb|vbgr|none|system]\n"
     "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
     "OpenGL 4.5 path, headless, into an RGBA PNG.\n"
+    "--font is a font file, or else a family name found through fontconfig (\"Noto Sans\",\n"
+    "monospace), which also brings installed fonts for characters no --font has.\n"
     "--font may repeat: the first is the primary font, the others fallbacks for\n"
     "characters it lacks. Newlines in --text break lines; --wrap wraps at a width.\n"
     "--x is the pen position of the first glyph origin (fractional: subpixel positioned);\n"
@@ -79,7 +81,7 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
             if (!v) return v.error();
             const std::string& s = *v;
             if (a == "--font") {
-                if (s.empty()) return bad("--font needs a file name");
+                if (s.empty()) return bad("--font needs a file or family name");
                 job.font_paths.push_back(s);
                 have_font = true;
             } else if (a == "--size") {

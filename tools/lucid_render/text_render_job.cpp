@@ -1,9 +1,15 @@
 #include "tools/lucid_render/text_render_job.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <deque>
+#include <filesystem>
+#include <optional>
 
 #include <lucid/gfx/gl_context.hpp>
 #include <lucid/gfx/offscreen_render.hpp>
+#include <lucid/text/font_collection.hpp>
 #include <lucid/text/utf8.hpp>
 
 namespace lucid {
@@ -16,6 +22,35 @@ Status check_side(const char* what, int value) {
                                                            " px is outside 1.." + std::to_string(max_render_side_px));
     }
     return Ok{};
+}
+
+// A --font is a file when it has a folder or a font file's extension, or
+// exists; anything else is a family name (families have neither).
+bool names_a_file(const std::string& name) {
+    if (name.find('/') != std::string::npos) return true;
+    std::string extension = std::filesystem::path(name).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension == ".ttf" || extension == ".otf" || extension == ".ttc" || extension == ".otc") return true;
+    std::error_code ec;
+    return std::filesystem::exists(name, ec);
+}
+
+// One --font: a file loaded into `files`, or a family found in `installed`
+// (made for the first family named).
+Result<const Font*> open_font(const std::string& name, int face_index, std::deque<Font>& files,
+                              std::optional<FontCollection>& installed) {
+    if (names_a_file(name)) {
+        auto font = Font::load_file(name, face_index);
+        if (!font) return font.error();
+        return &files.emplace_back(std::move(font).value());
+    }
+    if (!installed) {
+        auto collection = FontCollection::create();
+        if (!collection) return collection.error();
+        installed.emplace(std::move(collection).value());
+    }
+    return installed->find({name});
 }
 
 }  // namespace
@@ -42,16 +77,22 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     if (auto ok = check_text_style(style); !ok) return ok.error();
 
     if (job.font_paths.empty()) return make_error(ErrorCode::invalid_argument, "no font given");
-    std::vector<Font> fonts;
-    for (const std::string& path : job.font_paths) {
-        auto font = Font::load_file(path, job.face_index);
-        if (!font) return font.error();
-        fonts.push_back(std::move(font).value());
-    }
+    std::deque<Font> files;                   // a deque: the chain points into it
+    std::optional<FontCollection> installed;  // only when a family is named
     std::vector<const Font*> chain;
-    for (const Font& f : fonts) chain.push_back(&f);
-    auto fallback = FontFallback::create(chain);
+    for (const std::string& name : job.font_paths) {
+        auto font = open_font(name, job.face_index, files, installed);
+        if (!font) return font.error();
+        chain.push_back(*font);
+    }
+    // Files alone draw exactly those fonts (the golden images rely on it);
+    // a family brings the installed fonts for characters none of them has.
+    auto fallback = FontFallback::create(chain, installed ? &installed->fallback_source() : nullptr);
     if (!fallback) return fallback.error();
+    // The layout reads the chain's fonts as it starts, so the fonts this
+    // text needs join the chain first.
+    if (installed)
+        for (const char32_t cp : decode_utf8(job.text)) (void)fallback->resolve(cp);
     TextLayoutOptions options;
     options.max_width = job.wrap;
     options.align = job.align;
@@ -88,8 +129,8 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     out.atlas_width = atlas.width();
     out.atlas_height = atlas.height();
     out.glyphs_cached = atlas.entry_count();
-    for (const Font& f : fonts)
-        for (std::string& w : f.warnings()) out.warnings.push_back(std::move(w));
+    for (std::size_t i = 0; i < fallback->size(); ++i)
+        for (std::string& w : fallback->font(i).warnings()) out.warnings.push_back(std::move(w));
     return out;
 }
 

@@ -17,8 +17,11 @@ inline constexpr int render_margin_px = 8;
 inline constexpr int max_render_side_px = 16384;
 
 struct TextRenderJob {
-    std::vector<std::string> font_paths;  // primary first; the rest are fallbacks
-    int face_index = 0;
+    // Primary first; the rest are fallbacks. Each a font file or, when it is
+    // none (no folder, no font file extension, no such file), a family name
+    // found through fontconfig (FontCollection).
+    std::vector<std::string> font_paths;
+    int face_index = 0;             // of each font file
     double size_px = 16;
     std::string text;               // UTF-8, must be valid; newlines break lines
     std::optional<double> wrap;     // wrap width in px (also the alignment box)
