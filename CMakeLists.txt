@@ -57,9 +57,6 @@ if(LUCID_BUILD_TESTS)
 endif()
 
 add_subdirectory(text)
-# FontCollection finds installed fonts through fontconfig.
-target_sources(lucid_text PRIVATE text/font_collection.cpp)
-target_link_libraries(lucid_text PRIVATE PkgConfig::FONTCONFIG)
 add_subdirectory(gfx)
 add_subdirectory(ui)
 add_subdirectory(widgets)

@@ -8,10 +8,16 @@
 //
 // Also: the same paragraph measured only (measure_text), and laid out on a
 // single line (no wrapping), to show what wrapping costs.
+//
+// Shaping (issue #14): the paragraph through each Shaping mode (automatic,
+// the default, keeps it on the simple path: HarfBuzz would give the same),
+// and a paragraph of each script HarfBuzz shapes, in Debian's Noto fonts,
+// wrapped the same way: BM_ShapedScript/<script>.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 
 #include <lucid/text/text_layout.hpp>
@@ -50,13 +56,13 @@ std::string paragraph() {
     return text;
 }
 
-void run(benchmark::State& state, const TextLayoutOptions& options, bool measure_only) {
-    auto fonts = FontFallback::create({&sans()});
+void run(benchmark::State& state, const TextLayoutOptions& options, bool measure_only, const Font& font = sans(),
+         const std::string& text = paragraph()) {
+    auto fonts = FontFallback::create({&font});
     if (!fonts) {
         state.SkipWithError(fonts.error().message.c_str());
         return;
     }
-    const std::string text = paragraph();
     TextLayout layout;
     if (!layout_text(layout, *fonts, text, size_px, options)) {  // warms the cache, sizes the vectors
         state.SkipWithError("layout failed");
@@ -96,8 +102,49 @@ void BM_LayoutParagraphOneLine(benchmark::State& state) {
     run(state, TextLayoutOptions{}, false);
 }
 
+void BM_LayoutParagraphWrappedShaping(benchmark::State& state) {
+    TextLayoutOptions options;
+    options.max_width = wrap_width;
+    options.shaping = static_cast<Shaping>(state.range(0));
+    state.SetLabel(options.shaping == Shaping::automatic ? "automatic"
+                   : options.shaping == Shaping::full    ? "full (HarfBuzz)"
+                                                         : "simple");
+    run(state, options, false);
+}
+
+struct ScriptSample {
+    const char* name;
+    const char* font;   // in Debian's Noto folder
+    const char* words;  // repeated to 1000 bytes or more, cut at a space
+};
+constexpr ScriptSample script_samples[] = {
+    {"Arabic", "NotoSansArabic-Regular.ttf", "السلام عليكم ورحمة الله وبركاته كتب الطالب الدرس في المكتبة "},
+    {"Hebrew", "NotoSansHebrew-Regular.ttf", "שלום עולם זהו משפט לדוגמה בעברית עם כמה מילים "},
+    {"Devanagari", "NotoSansDevanagari-Regular.ttf", "नमस्ते दुनिया क्षत्रिय हिन्दी श्री किताब पढ़ो "},
+    {"Bengali", "NotoSansBengali-Regular.ttf", "আমার সোনার বাংলা ক্ষমা বিজ্ঞান "},
+    {"Thai", "NotoSansThai-Regular.ttf", "สวัสดีชาวโลก ภาษาไทยเป็นภาษาที่ไม่มีช่องว่างระหว่างคำ "},
+    {"Latin (ligatures)", "NotoSans-Regular.ttf", "office affine fluffy stiff flow fifty "},
+};
+
+void BM_ShapedScript(benchmark::State& state) {
+    const ScriptSample& sample = script_samples[state.range(0)];
+    auto font = Font::load_file(std::string(LUCID_NOTO_DIR) + "/" + sample.font);
+    if (!font) {
+        state.SkipWithError(font.error().message.c_str());
+        return;
+    }
+    std::string text;
+    while (text.size() < 1000) text += sample.words;
+    state.SetLabel(sample.name);
+    TextLayoutOptions options;
+    options.max_width = wrap_width;
+    run(state, options, false, *font, text);
+}
+
 }  // namespace
 
 BENCHMARK(BM_LayoutParagraphWrapped);
+BENCHMARK(BM_LayoutParagraphWrappedShaping)->DenseRange(0, 2);
+BENCHMARK(BM_ShapedScript)->DenseRange(0, static_cast<int>(std::size(script_samples)) - 1);
 BENCHMARK(BM_MeasureParagraphWrapped);
 BENCHMARK(BM_LayoutParagraphOneLine);

@@ -25,6 +25,17 @@ if(NOT FONTCONFIG_FOUND)
   lucid_missing("fontconfig" "libfontconfig-dev")
 endif()
 
+# Shaping (text/shaped_layout.cpp): HarfBuzz; bidi levels and UAX #14 line
+# breaks: ICU's common library.
+pkg_check_modules(HARFBUZZ IMPORTED_TARGET harfbuzz)
+if(NOT HARFBUZZ_FOUND)
+  lucid_missing("HarfBuzz" "libharfbuzz-dev")
+endif()
+pkg_check_modules(ICU_UC IMPORTED_TARGET icu-uc)
+if(NOT ICU_UC_FOUND)
+  lucid_missing("ICU (bidi and line breaking)" "libicu-dev")
+endif()
+
 find_package(glfw3 3.3 CONFIG QUIET)
 if(NOT glfw3_FOUND)
   lucid_missing("GLFW 3.3 or newer" "libglfw3-dev")
@@ -62,11 +73,6 @@ if(LUCID_BUILD_TESTS)
   if(NOT GTest_FOUND)
     lucid_missing("GoogleTest" "libgtest-dev")
   endif()
-  # Test-only: the kerning tests compare with HarfBuzz's shaping.
-  pkg_check_modules(HARFBUZZ IMPORTED_TARGET harfbuzz)
-  if(NOT HARFBUZZ_FOUND)
-    lucid_missing("HarfBuzz (the kerning tests' reference)" "libharfbuzz-dev")
-  endif()
 endif()
 
 if(LUCID_BUILD_BENCHMARKS)
@@ -96,4 +102,19 @@ if(LUCID_BUILD_TESTS OR LUCID_BUILD_EXAMPLES OR LUCID_BUILD_TOOLS OR LUCID_BUILD
     lucid_missing("the Liberation fonts" "fonts-liberation")
   endif()
   get_filename_component(LUCID_LIBERATION_DIR ${LUCID_FONT_LIBERATION_SANS} DIRECTORY)
+  # International text: Debian's Noto fonts (Arabic, Hebrew, Indic, Thai...).
+  find_file(LUCID_FONT_NOTO_ARABIC NotoSansArabic-Regular.ttf
+    PATHS /usr/share/fonts/truetype/noto NO_DEFAULT_PATH)
+  if(NOT LUCID_FONT_NOTO_ARABIC)
+    lucid_missing("the Noto fonts" "fonts-noto-core")
+  endif()
+  get_filename_component(LUCID_NOTO_DIR ${LUCID_FONT_NOTO_ARABIC} DIRECTORY)
+endif()
+
+if(LUCID_BUILD_TESTS)
+  # The Unicode Bidi Character Test, for the bidi conformance test.
+  find_file(LUCID_BIDI_CHARACTER_TEST BidiCharacterTest.txt PATHS /usr/share/unicode NO_DEFAULT_PATH)
+  if(NOT LUCID_BIDI_CHARACTER_TEST)
+    lucid_missing("the Unicode Character Database files" "unicode-data")
+  endif()
 endif()

@@ -25,12 +25,12 @@ install(FILES ${PROJECT_BINARY_DIR}/LucidConfig.cmake ${PROJECT_BINARY_DIR}/Luci
 
 # pkg-config: lucid (text, gfx, ui, widgets) and lucid-glfw (the adapter).
 # Static libraries need their dependencies' libraries on the link line, so
-# epoxy and fontconfig are public requirements unless Lucid is shared.
+# epoxy, fontconfig, HarfBuzz and ICU are public requirements unless Lucid is shared.
 if(BUILD_SHARED_LIBS)
   set(LUCID_PC_REQUIRES "")
-  set(LUCID_PC_REQUIRES_PRIVATE "epoxy fontconfig")
+  set(LUCID_PC_REQUIRES_PRIVATE "epoxy fontconfig harfbuzz icu-uc")
 else()
-  set(LUCID_PC_REQUIRES "epoxy fontconfig")
+  set(LUCID_PC_REQUIRES "epoxy fontconfig harfbuzz icu-uc")
   set(LUCID_PC_REQUIRES_PRIVATE "")
 endif()
 foreach(pc lucid lucid-glfw)

@@ -8,6 +8,8 @@ include(GoogleTest)
 set(LUCID_TEST_DEFINITIONS
   LUCID_DEJAVU_DIR="${LUCID_DEJAVU_DIR}"
   LUCID_LIBERATION_DIR="${LUCID_LIBERATION_DIR}"
+  LUCID_NOTO_DIR="${LUCID_NOTO_DIR}"
+  LUCID_BIDI_CHARACTER_TEST="${LUCID_BIDI_CHARACTER_TEST}"
   LUCID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LUCID_RENDER_EXE="$<TARGET_FILE:lucid-render>")
 
@@ -85,6 +87,11 @@ set_tests_properties(gl_capabilities.rejects_missing_dual_source PROPERTIES
 lucid_test(test_font_fallback test_font_fallback.cpp)
 lucid_test(test_font_collection test_font_collection.cpp broken_fonts.cpp)
 lucid_test(test_text_layout test_text_layout.cpp)
+# HarfBuzz is the shaping tests' oracle too: they shape with it directly.
+lucid_test(test_shaping test_shaping.cpp)
+target_link_libraries(test_shaping PRIVATE PkgConfig::HARFBUZZ)
+lucid_test(test_shaping_identity test_shaping_identity.cpp)
+lucid_test(test_bidi_conformance test_bidi_conformance.cpp)
 lucid_test(test_text_line_index test_text_line_index.cpp)
 lucid_test(test_text_hit_test test_text_hit_test.cpp)
 lucid_test(test_extremes_position test_extremes_position.cpp)

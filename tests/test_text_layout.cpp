@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -207,8 +209,14 @@ TEST(TextLayout, InvalidBytesBecomeReplacementCharacters) {
 
 TEST(TextLayout, CombiningMarksBelongToTheirBaseCluster) {
     // e + U+0301 + U+0327, then x; U+20D7 and U+FE20 ranges too.
-    const TextLayout layout = lay("e\xCC\x81\xCC\xA7x\xE2\x83\x97y\xEF\xB8\xA0");
-    EXPECT_EQ(clusters(layout), (std::vector<std::uint32_t>{0, 0, 0, 5, 5, 9, 9}));
+    const std::string_view text = "e\xCC\x81\xCC\xA7x\xE2\x83\x97y\xEF\xB8\xA0";
+    TextLayoutOptions simple;
+    simple.shaping = Shaping::simple;
+    EXPECT_EQ(clusters(lay(text, simple)), (std::vector<std::uint32_t>{0, 0, 0, 5, 5, 9, 9}));
+    // Shaped, HarfBuzz composes e + U+0327 into U+0229; the clusters stay.
+    std::vector<std::uint32_t> shaped = clusters(lay(text));
+    shaped.erase(std::unique(shaped.begin(), shaped.end()), shaped.end());
+    EXPECT_EQ(shaped, (std::vector<std::uint32_t>{0, 5, 9}));
 }
 
 TEST(TextLayout, ZwjJoinsTheNextCharacterAndUncoveredJoinersDrawNothing) {
@@ -218,11 +226,19 @@ TEST(TextLayout, ZwjJoinsTheNextCharacterAndUncoveredJoinersDrawNothing) {
     ASSERT_EQ(liberation().glyph_for(0x200D), 0u);
     ASSERT_EQ(liberation().glyph_for(0xFE0F), 0u);
     const std::string_view text = "a\xE2\x80\x8D" "b\xEF\xB8\x8F" "c";  // a ZWJ b VS16 c
-    auto shown = layout_text(with_joiner, text, size, {});
-    auto hidden = layout_text(without_joiner, text, size, {});
+    TextLayoutOptions simple;
+    simple.shaping = Shaping::simple;
+    auto shown = layout_text(with_joiner, text, size, simple);
+    auto hidden = layout_text(without_joiner, text, size, simple);
     ASSERT_TRUE(shown && hidden);
     EXPECT_EQ(clusters(*shown), (std::vector<std::uint32_t>{0, 0, 0, 0, 8}));
     EXPECT_EQ(clusters(*hidden), (std::vector<std::uint32_t>{0, 0, 8}));
+    // Shaped, HarfBuzz hides default ignorables whatever the font has.
+    for (FontFallback* fonts : {&with_joiner, &without_joiner}) {
+        auto shaped = layout_text(*fonts, text, size, {});
+        ASSERT_TRUE(shaped);
+        EXPECT_EQ(clusters(*shaped), (std::vector<std::uint32_t>{0, 0, 8}));
+    }
 }
 
 // [SECTION] Kerning and fallback
@@ -265,7 +281,9 @@ TEST(TextLayout, KerningNeverPairsGlyphsOfDifferentFonts) {
 
 TEST(TextLayout, FallbackGlyphsComeFromTheFirstFontThatHasThem) {
     FontFallback fonts = chain({&liberation(), &sans()});
-    auto layout = layout_text(fonts, "a\xCC\x81z\nz", size, unkerned());  // a + U+0301 (not in Liberation), z
+    TextLayoutOptions simple = unkerned();
+    simple.shaping = Shaping::simple;  // shaped, Liberation composes á itself (below)
+    auto layout = layout_text(fonts, "a\xCC\x81z\nz", size, simple);  // a + U+0301 (not in Liberation), z
     ASSERT_TRUE(layout);
     ASSERT_EQ(layout->glyphs.size(), 4u);
     EXPECT_EQ(layout->glyphs[0].font, 0);
@@ -278,6 +296,11 @@ TEST(TextLayout, FallbackGlyphsComeFromTheFirstFontThatHasThem) {
     EXPECT_EQ(layout->lines[0].descent, 483 * scale);
     EXPECT_EQ(layout->lines[1].ascent, 1854 * scale);
     EXPECT_EQ(layout->lines[1].descent, 434 * scale);
+    auto shaped = layout_text(fonts, "a\xCC\x81z", size, unkerned());
+    ASSERT_TRUE(shaped);
+    ASSERT_EQ(shaped->glyphs.size(), 2u);
+    EXPECT_EQ(shaped->glyphs[0].glyph, liberation().glyph_for(0xE1)) << "á, composed in the base's font";
+    EXPECT_EQ(shaped->glyphs[0].font, 0);
     EXPECT_EQ(layout->lines[1].top, (1854 + 434 + 67) * scale);
 }
 
@@ -388,7 +411,7 @@ TEST(TextLayout, ALongWordNeverBreaksInsideACluster) {
     // e + U+0301 four times: one cluster per line at 1.5 e.
     const TextLayout marks = lay("e\xCC\x81" "e\xCC\x81" "e\xCC\x81" "e\xCC\x81", wrapped_at(1.5 * 1260 * scale));
     EXPECT_EQ(line_spans(marks), (std::vector<Span>{{0, 3}, {3, 6}, {6, 9}, {9, 12}}));
-    EXPECT_EQ(marks.lines[1].glyph_count, 2u);
+    EXPECT_EQ(marks.lines[1].glyph_count, 1u) << "shaped: e + U+0301 composes into é";
     // é (2 bytes) three times.
     const TextLayout bytes = lay("\xC3\xA9\xC3\xA9\xC3\xA9", wrapped_at(1.5 * 1260 * scale));
     EXPECT_EQ(line_spans(bytes), (std::vector<Span>{{0, 2}, {2, 4}, {4, 6}}));
@@ -821,7 +844,14 @@ TEST(ClusterBoundaries, AreTheLayoutsClustersOnHostileTexts) {
         }
         TextLayoutOptions options;
         options.wrap = false;
+        options.shaping = Shaping::simple;  // a glyph per code point: every boundary has one (shaped: below)
         const TextLayout layout = layout_text(fonts, text, size, options).value();
+        TextLayoutOptions shaped_options;
+        shaped_options.wrap = false;
+        shaped_options.shaping = Shaping::full;
+        for (const TextGlyph& g : layout_text(fonts, text, size, shaped_options).value().glyphs) {
+            ASSERT_TRUE(is_cluster_boundary(text, g.cluster)) << "seed " << s << " shaped cluster " << g.cluster;
+        }
         std::vector<bool> boundary(text.size() + 1, false);
         boundary[0] = boundary[text.size()] = true;
         for (const TextGlyph& g : layout.glyphs) boundary[g.cluster] = true;

@@ -98,7 +98,7 @@ TEST(TextLineIndex, EveryEditLeavesTheLinesOfAFreshLayout) {
                 const std::string inserted = pieces[next() % std::size(pieces)];
                 edited.replace(at, removed, inserted);
                 ASSERT_TRUE(index.update(fonts().chain, edited, at, removed, inserted.size()));
-                const auto expected = expected_lines(edited, options);
+                const auto expected = expected_lines(edited, index.options());
                 ASSERT_EQ(index.lines(), expected)
                     << "seed " << s << " width " << width.value_or(-1) << " edit " << e << ": " << removed
                     << " bytes at " << at << " for \"" << inserted << "\"\n  " << describe(index.lines()) << "\n  "
@@ -119,7 +119,9 @@ TEST(TextLineIndex, ParagraphsLongerThanASliceAreCutAtClustersAndStillExact) {
         if (i % 997 == 0) flat.insert(i, "Te\xCC\x81 AV-");
     }
     ASSERT_EQ(flat.find('\n'), std::string::npos);
-    const TextLayoutOptions options = wrapped_at(90.0);
+    // The simple path's cuts: a shaped paragraph is laid out whole (below).
+    TextLayoutOptions options = wrapped_at(90.0);
+    options.shaping = Shaping::simple;
     TextLineIndex index;
     ASSERT_TRUE(index.reset(fonts().chain, flat, size, options));
     ASSERT_EQ(index.lines(), expected_lines(flat, options));
@@ -129,6 +131,40 @@ TEST(TextLineIndex, ParagraphsLongerThanASliceAreCutAtClustersAndStillExact) {
         EXPECT_LT(index.laid_out_bytes(), 8u * 1024) << "at " << at;  // a few slices, not the paragraph
         ASSERT_EQ(index.lines(), expected_lines(flat, options)) << "at " << at;
     }
+}
+
+// Shaped lines depend on their whole paragraph (bidi levels, line break
+// context): an edit lays the paragraph out again from its start, never
+// from a cut inside it, and the lines stay exactly a fresh layout's.
+TEST(TextLineIndex, AShapedParagraphIsLaidOutWholeAndStaysExact) {
+    std::string flat = test::prose(20 * 1024);
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+        if (flat[i] == '\n') flat[i] = ' ';
+        if (i % 997 == 0) flat.insert(i, "Te\xCC\x81 AV-");  // the mark needs shaping
+    }
+    const TextLayoutOptions options = wrapped_at(90.0);
+    TextLineIndex index;
+    ASSERT_TRUE(index.reset(fonts().chain, flat, size, options));
+    EXPECT_EQ(index.options().shaping, Shaping::full);
+    ASSERT_EQ(index.lines(), expected_lines(flat, options));
+    for (std::size_t at : {std::size_t{0}, flat.size() / 3, flat.size()}) {
+        flat.insert(at, "xyzzy ");
+        ASSERT_TRUE(index.update(fonts().chain, flat, at, 0, 6));
+        EXPECT_GE(index.laid_out_bytes(), flat.size()) << "at " << at;
+        ASSERT_EQ(index.lines(), expected_lines(flat, options)) << "at " << at;
+    }
+}
+
+TEST(TextLineIndex, AnEditThatBringsShapingLaysEverythingOutShaped) {
+    std::string text = "plain words\nand more plain words\n";
+    const TextLayoutOptions options = wrapped_at(60.0);
+    TextLineIndex index;
+    ASSERT_TRUE(index.reset(fonts().chain, text, size, options));
+    EXPECT_EQ(index.options().shaping, Shaping::simple);
+    text.insert(3, "\xCC\x81");
+    ASSERT_TRUE(index.update(fonts().chain, text, 3, 0, 2));
+    EXPECT_EQ(index.options().shaping, Shaping::full);
+    EXPECT_EQ(index.lines(), expected_lines(text, options));
 }
 
 // What an edit costs: the lines it touches, not the text.

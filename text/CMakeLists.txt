@@ -1,4 +1,4 @@
-# lucid_text: fonts, UTF-8, rasterization, LCD filter, atlas, cache, layout. No GL.
+# lucid_text: fonts, UTF-8, rasterization, LCD filter, atlas, cache, shaping and layout. No GL.
 lucid_library(lucid_text text
   version.cpp
   error.cpp
@@ -21,10 +21,19 @@ lucid_library(lucid_text text
   glyph_halo.cpp
   line_layout.cpp
   font_fallback.cpp
+  font_collection.cpp
+  shaping_face.cpp
+  bidi_levels.cpp
+  line_breaks.cpp
+  layout_metrics.cpp
+  shaped_layout.cpp
   text_layout.cpp
   text_hit_test.cpp
   text_line_index.cpp)
 target_include_directories(lucid_text SYSTEM PRIVATE ${LUCID_STB_INCLUDE_DIR})
+# HarfBuzz shapes, ICU gives bidi levels and line breaks, fontconfig finds
+# installed fonts (FontCollection).
+target_link_libraries(lucid_text PRIVATE PkgConfig::HARFBUZZ PkgConfig::ICU_UC PkgConfig::FONTCONFIG)
 lucid_apply_build_flags()
 if(LUCID_FUZZ)
   # The LCD filter is a branch-free pass over every subpixel of a bitmap;

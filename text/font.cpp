@@ -9,6 +9,7 @@
 #include <system_error>
 #include <filesystem>
 
+#include "text/shaping_face.hpp"
 #include "text/stb_truetype.hpp"
 
 #include <lucid/text/font_validation.hpp>
@@ -28,6 +29,10 @@ struct Font::Impl {
     std::mutex warnings_lock;
     std::vector<std::string> warnings;
     std::vector<FontWarning> warned;  // the kinds already given
+    int face_index = 0;
+    // Made on first use: most fonts of a program never need shaping.
+    std::once_flag shaping_once;
+    std::unique_ptr<ShapingFace> shaping;
 };
 
 namespace {
@@ -81,6 +86,7 @@ Result<Font> Font::load_memory(std::vector<std::uint8_t> bytes, int face_index, 
     impl->bytes = std::move(bytes);
     impl->name = std::move(name);
     impl->id = next_font_id.fetch_add(1);
+    impl->face_index = face_index;
     impl->bad_glyphs = std::move(validation->bad_glyphs);
     const int offset = static_cast<int>(validation->face_offset);
     if (!stbtt_InitFont(&impl->info, impl->bytes.data(), offset)) {
@@ -156,5 +162,12 @@ bool Font::warn_once(FontWarning kind, std::string message) const {
 
 const stbtt_fontinfo& Font::stb_info() const { return impl_->info; }
 std::span<const std::uint8_t> Font::bytes() const { return impl_->bytes; }
+
+const ShapingFace& Font::shaping_face() const {
+    std::call_once(impl_->shaping_once, [this] {
+        impl_->shaping = std::make_unique<ShapingFace>(impl_->bytes, impl_->face_index, glyph_count());
+    });
+    return *impl_->shaping;
+}
 
 }  // namespace lucid

@@ -17,6 +17,11 @@
 
 #include <lucid/text/utf8.hpp>
 
+#include "text/layout_chars.hpp"
+#include "text/layout_metrics.hpp"
+#include "text/shaped_layout.hpp"
+#include "text/shaping_face.hpp"
+
 namespace lucid {
 
 static_assert(sizeof(TextGlyph) == 40, "the header promises 40 bytes a glyph");
@@ -25,62 +30,7 @@ namespace {
 
 // [SECTION] Characters: clusters, spaces, hyphens, line breaks
 
-constexpr char32_t zero_width_joiner = 0x200D;
-constexpr char32_t horizontal_ellipsis = 0x2026;
-constexpr double unbounded = std::numeric_limits<double>::infinity();
-
-bool is_variation_selector(char32_t c) {
-    return (c >= 0xFE00 && c <= 0xFE0F) || (c >= 0xE0100 && c <= 0xE01EF);
-}
-
-bool is_extending(char32_t c) {
-    if (c < 0x0300) return false;  // all of ASCII and Latin-1, most text: one test
-    return (c >= 0x0300 && c <= 0x036F) || (c >= 0x1AB0 && c <= 0x1AFF) ||
-           (c >= 0x1DC0 && c <= 0x1DFF) || (c >= 0x20D0 && c <= 0x20FF) ||
-           (c >= 0xFE20 && c <= 0xFE2F) || c == zero_width_joiner || is_variation_selector(c);
-}
-
-bool is_space(char32_t c) { return c == U' ' || c == U'\t'; }
-bool is_hyphen(char32_t c) { return c == U'-' || c == 0x2010; }
-
-// Most text is ASCII: skip the call for it.
-Utf8Step step_at(std::string_view text, std::size_t pos) {
-    const auto byte = static_cast<unsigned char>(text[pos]);
-    if (byte < 0x80) return {byte, 1, true};
-    return decode_utf8_step(text, pos);
-}
-
-// Bytes of the line break starting with `step` at `pos`, 0 for none.
-std::size_t line_break_length(std::string_view text, std::size_t pos, const Utf8Step& step) {
-    switch (step.code_point) {
-        case U'\n': case 0x2028: case 0x2029: return step.length;
-        case U'\r': return pos + 1 < text.size() && text[pos + 1] == '\n' ? 2 : 1;
-        default: return 0;
-    }
-}
-
-// Whether the code point `step` at `pos` belongs to the cluster before it
-// (`after_zwj`: the previous code point was a ZWJ). Layout and the public
-// cluster-boundary functions share this one rule.
-bool joins_cluster(std::string_view text, std::size_t pos, const Utf8Step& step, bool after_zwj) {
-    return is_extending(step.code_point) ||
-           (after_zwj && !is_space(step.code_point) && line_break_length(text, pos, step) == 0);
-}
-
-// End of the cluster (or line break) starting at `pos` < text.size().
-std::size_t cluster_end(std::string_view text, std::size_t pos) {
-    Utf8Step step = step_at(text, pos);
-    if (const std::size_t length = line_break_length(text, pos, step); length != 0) return pos + length;
-    bool joined = step.code_point == zero_width_joiner;
-    pos += step.length;
-    while (pos < text.size()) {
-        step = step_at(text, pos);
-        if (!joins_cluster(text, pos, step, joined)) break;
-        joined = step.code_point == zero_width_joiner;
-        pos += step.length;
-    }
-    return pos;
-}
+using namespace layout_chars;
 
 // Whether a code point starts at text[i], as decode_utf8_step reads the
 // text (an invalid sequence is one U+FFFD, a stray byte one on its own).
@@ -188,34 +138,29 @@ public:
         const Font& primary = fonts.primary();
         primary_upem_ = primary.metrics().units_per_em;
         primary_scale_ = primary.scale_for_size(size_px);
-        for (std::size_t i = 0; i < fonts.size(); ++i) {
-            const Font& f = fonts.font(i);
-            const double scale = f.scale_for_size(size_px);
-            faces_[i] = {&f, scale, f.metrics().units_per_em == primary_upem_, f.metrics().ascent * scale,
-                         -f.metrics().descent * scale};
-        }
-        const FontMetrics& m = primary.metrics();
-        const double natural = (m.ascent - m.descent) * primary_scale_;
-        // A hostile hhea (found by fuzz_font: lineGap -32768) made the sum
-        // negative, and lines went up; negative parts count as 0, and a font
-        // with nothing left gets its em.
-        double font_line = natural + m.line_gap * primary_scale_;
-        if (!(font_line > 0)) font_line = std::max(natural, 0.0) + std::max(m.line_gap * primary_scale_, 0.0);
-        if (!(font_line > 0)) font_line = size_px;
-        line_height_ = options.line_height > 0 ? options.line_height : font_line;
-        baseline_offset_ = (line_height_ - natural) / 2 + m.ascent * primary_scale_;
-
-        space_ = fonts.resolve(U' ');
-        space_advance_ = space_.advance_units * faces_[space_.font].scale;
-        tab_width_ = options.tab.unit == TabUnit::px ? options.tab.value : options.tab.value * space_advance_;
-
-        ellipsis_ = fonts.resolve(horizontal_ellipsis);
-        ellipsis_width_ = ellipsis_.advance_units * faces_[ellipsis_.font].scale;
+        size_px_ = size_px;
+        const LayoutMetrics m = layout_metrics(fonts, size_px, options);
+        line_height_ = m.line_height;
+        baseline_offset_ = m.baseline_offset;
+        space_ = m.space;
+        space_advance_ = m.space_advance;
+        tab_width_ = m.tab_width;
+        ellipsis_ = m.ellipsis;
+        ellipsis_width_ = m.ellipsis_width;
+        check_shaping_ = options.shaping == Shaping::automatic;
+        add_faces();
     }
 
     double line_height() const { return line_height_; }
     double space_advance() const { return space_advance_; }
     bool truncated() const { return truncated_; }
+    // Shaping::automatic only: the text holds a code point or a glyph that
+    // HarfBuzz may lay out differently; the output is then incomplete and
+    // the shaped path lays the text out instead.
+    bool needs_shaping() const {
+        return needs_shaping_ || ((seen_flags_ & ShapingFace::changes_in_context) &&
+                                  (seen_flags_ & ShapingFace::context_glyph));
+    }
 
     void run() {
         const bool bounded = options_.max_width.has_value();
@@ -274,7 +219,7 @@ public:
                 line.descent = std::max(line.descent, faces_[f].descent);
             }
             sink_.add_line(line);
-            if (!more) break;
+            if (!more || needs_shaping()) break;
             if (dropping) {
                 truncated_ = true;
                 break;
@@ -297,8 +242,20 @@ private:
         overflowed,  // Fit::truncate only: the next cluster passes the limit
     };
 
+    // Faces for the chain's fonts not seen yet (it can grow during layout).
+    void add_faces() {
+        for (; face_count_ < fonts_.size(); ++face_count_) {
+            const Font& f = fonts_.font(face_count_);
+            const double scale = f.scale_for_size(size_px_);
+            faces_[face_count_] = {&f, check_shaping_ ? &f.shaping_face() : nullptr, scale,
+                                   f.metrics().units_per_em == primary_upem_, f.metrics().ascent * scale,
+                                   -f.metrics().descent * scale};
+        }
+    }
+
     struct Face {
         const Font* font;
+        const ShapingFace* shaping;  // Shaping::automatic only
         double scale;
         bool primary_units;  // same units per em as the primary: the pen stays an integer
         double ascent, descent;
@@ -332,7 +289,22 @@ private:
         GlyphId glyph = 0;
         int advance_units = 0;
         std::size_t index = 0;
+        std::uint8_t shaping_flags = 0;  // ShapingFace::flags (Shaping::automatic only)
     };
+
+    // Shaping::automatic: whether HarfBuzz could lay this glyph out
+    // differently (ShapingFace's flags say when).
+    void note_shaping(char32_t cp, const Face& face, const FallbackGlyph& g, const Previous& prev) {
+        const std::uint8_t flags = face.shaping->flags(g.glyph);
+        seen_flags_ |= flags;
+        // .notdef too: HarfBuzz may decompose what the font lacks, or draw a space it lacks as another.
+        if (layout_chars::needs_shaping(cp) || g.glyph == 0 || (flags & ShapingFace::changes_alone) ||
+            ((flags & ShapingFace::changes_in_sequence) && prev.valid && prev.font == g.font &&
+             (prev.shaping_flags & ShapingFace::changes_in_sequence) &&
+             face.shaping->sequence_may_change(prev.glyph, g.glyph))) {
+            needs_shaping_ = true;
+        }
+    }
 
     double pen_x(const Pen& pen) const { return static_cast<double>(pen.units) * primary_scale_ + pen.px; }
 
@@ -364,8 +336,10 @@ private:
             return;
         }
         const FallbackGlyph g = fonts_.resolve(cp);
-        if (g.glyph == 0 && in_cluster && (cp == zero_width_joiner || is_variation_selector(cp))) return;
+        if (g.font >= face_count_) add_faces();  // a FallbackSource appended a font
         const Face& face = faces_[g.font];
+        if (check_shaping_) note_shaping(cp, face, g, prev);
+        if (g.glyph == 0 && in_cluster && (cp == zero_width_joiner || is_variation_selector(cp))) return;
         if (options_.kerning && prev.valid && prev.font == g.font) {
             if (const int k = face.font->kerning_units(prev.glyph, g.glyph); k != 0) {
                 move_pen(pen, face, k);
@@ -375,7 +349,8 @@ private:
         last_advance = g.advance_units * face.scale;
         sink_.push({pen_x(pen), baseline, last_advance, cluster, g.glyph, g.font});
         move_pen(pen, face, g.advance_units);
-        prev = {true, g.font, g.glyph, g.advance_units, sink_.size() - 1};
+        prev = {true, g.font, g.glyph, g.advance_units, sink_.size() - 1,
+                check_shaping_ ? face.shaping->flags(g.glyph) : std::uint8_t{0}};
         fonts_used_ |= std::uint64_t{1} << g.font;
     }
 
@@ -389,6 +364,9 @@ private:
         Mark content{begin, first, 0.0, 0.0};
         Mark brk, brk_content;  // the last break opportunity, and `content` as it was there
         bool have_brk = false, after_space = false, after_hyphen = false;
+        // For breaks_may_differ: wrapping is where the two paths' rules meet.
+        const bool check_breaks = check_shaping_ && fit == Fit::wrap;
+        char32_t previous = 0, before_spaces = 0;
         std::size_t pos = begin;
         while (pos < stop_at) {
             Utf8Step step = step_at(text_, pos);
@@ -397,6 +375,10 @@ private:
             }
             const char32_t base = step.code_point;
             const bool space = is_space(base);
+            if (check_breaks &&
+                breaks_may_differ(base, previous, before_spaces, after_space, after_hyphen)) {
+                needs_shaping_ = true;
+            }
             if (!space && (after_space || after_hyphen)) {
                 brk = {pos, sink_.size(), pen_x(pen), last_advance};
                 brk_content = content;
@@ -441,6 +423,8 @@ private:
                 content.last_advance = last_advance;
             }
             after_hyphen = !space && !after_space && cluster_glyphs > first && is_hyphen(base);
+            if (!space) before_spaces = base;
+            previous = base;
             after_space = space;
         }
         return {pos == text_.size() ? Stop::text_end : Stop::stop_byte, pos, pos, pen_x(pen), content};
@@ -465,6 +449,11 @@ private:
     const TextLayoutOptions& options_;
     Sink& sink_;
     std::array<Face, max_fallback_fonts> faces_{};  // per font of the chain
+    std::size_t face_count_ = 0;
+    double size_px_ = 0;
+    bool check_shaping_ = false;
+    bool needs_shaping_ = false;
+    std::uint8_t seen_flags_ = 0;  // ShapingFace::flags of every glyph placed, or'ed
     int primary_upem_ = 0;
     double primary_scale_ = 0;
     double line_height_ = 0;
@@ -498,6 +487,56 @@ Status check_inputs(std::string_view text, double size_px, const TextLayoutOptio
     return check_text_layout_options(options);
 }
 
+void clear_layout(TextLayout& out) {
+    out.lines.clear();
+    out.glyphs.clear();
+    out.width = out.height = out.line_height = out.break_width = 0;
+    out.text_size = 0;
+    out.truncated = false;
+}
+
+// The simple path into `out`; false (and `out` cleared) when the text needs
+// the shaped path instead.
+bool run_simple(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,
+                const TextLayoutOptions& options) {
+    if (options.shaping == Shaping::full) return false;
+    LayoutSink sink{out};
+    Engine<LayoutSink> engine(fonts, text, size_px, options, sink);
+    engine.run();
+    if (engine.needs_shaping()) {
+        clear_layout(out);
+        return false;
+    }
+    out.line_height = engine.line_height();
+    out.height = static_cast<double>(out.lines.size()) * out.line_height;
+    out.break_width = engine.space_advance();
+    out.text_size = text.size();
+    out.truncated = engine.truncated();
+    return true;
+}
+
+// Moves each line (and its glyphs) into place within the alignment box.
+void align_lines(TextLayout& out, const TextLayoutOptions& options) {
+    const double box = options.max_width ? *options.max_width : out.width;
+    for (TextLine& line : out.lines) {
+        const double offset = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
+        if (offset == 0) continue;
+        line.x = offset;
+        for (std::uint32_t i = 0; i < line.glyph_count; ++i) out.glyphs[line.first_glyph + i].x += offset;
+    }
+}
+
+// A shaped layout of `text` in a scratch layout of this thread's, for the
+// calls that keep only lines or sizes.
+const TextLayout& shaped_scratch(FontFallback& fonts, std::string_view text, double size_px,
+                                 const TextLayoutOptions& options) {
+    thread_local TextLayout scratch;
+    clear_layout(scratch);
+    layout_shaped(scratch, fonts, text, size_px, options);
+    align_lines(scratch, options);
+    return scratch;
+}
+
 }  // namespace
 
 // [SECTION] Public API: validation, alignment
@@ -519,36 +558,24 @@ Status check_text_layout_options(const TextLayoutOptions& options) {
 
 Status layout_text(TextLayout& out, FontFallback& fonts, std::string_view text, double size_px,
                    const TextLayoutOptions& options) {
-    out.lines.clear();
-    out.glyphs.clear();
-    out.width = out.height = out.line_height = out.break_width = 0;
-    out.text_size = 0;
-    out.truncated = false;
+    clear_layout(out);
     if (auto ok = check_inputs(text, size_px, options); !ok) return ok;
 
     // A hint: one glyph per code point; each has one byte that is not a
     // continuation byte (invalid input can make more, and then it grows).
     out.glyphs.reserve(static_cast<std::size_t>(std::count_if(
         text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; })));
-    LayoutSink sink{out};
-    Engine<LayoutSink> engine(fonts, text, size_px, options, sink);
-    engine.run();
-    out.line_height = engine.line_height();
-    out.height = static_cast<double>(out.lines.size()) * out.line_height;
-    out.break_width = engine.space_advance();
-    out.text_size = text.size();
-    out.truncated = engine.truncated();
-
-    {
-        const double box = options.max_width ? *options.max_width : out.width;
-        for (TextLine& line : out.lines) {
-            const double offset = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
-            if (offset == 0) continue;
-            line.x = offset;
-            for (std::uint32_t i = 0; i < line.glyph_count; ++i) out.glyphs[line.first_glyph + i].x += offset;
-        }
-    }
+    if (!run_simple(out, fonts, text, size_px, options)) layout_shaped(out, fonts, text, size_px, options);
+    align_lines(out, options);
     return Ok{};
+}
+
+bool takes_simple_path(FontFallback& fonts, std::string_view text, double size_px, const TextLayoutOptions& options) {
+    if (options.shaping != Shaping::automatic) return options.shaping == Shaping::simple;
+    MeasureSink sink;
+    Engine<MeasureSink> engine(fonts, text, size_px, options, sink);
+    engine.run();
+    return !engine.needs_shaping();
 }
 
 std::size_t line_break_at(std::string_view text, std::size_t pos) {
@@ -588,26 +615,40 @@ Status layout_text_lines(std::vector<TextLine>& lines, double& line_height, Font
     lines.clear();
     line_height = 0;
     if (auto ok = check_inputs(text, size_px, options); !ok) return ok;
-    LineSink sink{lines};
-    Engine<LineSink> engine(fonts, text, size_px, options, sink);
-    engine.run();
-    line_height = engine.line_height();
-    {  // as layout_text() moves them
-        double box = 0;
-        if (options.max_width) box = *options.max_width;
-        else for (const TextLine& line : lines) box = std::max(box, line.width);
-        for (TextLine& line : lines) line.x = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
+    if (options.shaping != Shaping::full) {
+        LineSink sink{lines};
+        Engine<LineSink> engine(fonts, text, size_px, options, sink);
+        engine.run();
+        if (!engine.needs_shaping()) {
+            line_height = engine.line_height();
+            // As layout_text() moves them.
+            double box = 0;
+            if (options.max_width) box = *options.max_width;
+            else for (const TextLine& line : lines) box = std::max(box, line.width);
+            for (TextLine& line : lines) line.x = std::max(0.0, (box - line.width) * align_share(options.align, line.rtl));
+            return Ok{};
+        }
+        lines.clear();
     }
+    const TextLayout& shaped = shaped_scratch(fonts, text, size_px, options);
+    lines = shaped.lines;
+    line_height = shaped.line_height;
     return Ok{};
 }
 
 Result<TextSize> measure_text(FontFallback& fonts, std::string_view text, double size_px,
                               const TextLayoutOptions& options) {
     if (auto ok = check_inputs(text, size_px, options); !ok) return ok.error();
-    MeasureSink sink;
-    Engine<MeasureSink> engine(fonts, text, size_px, options, sink);
-    engine.run();
-    return TextSize{sink.width, static_cast<double>(sink.lines) * engine.line_height(), sink.lines};
+    if (options.shaping != Shaping::full) {
+        MeasureSink sink;
+        Engine<MeasureSink> engine(fonts, text, size_px, options, sink);
+        engine.run();
+        if (!engine.needs_shaping()) {
+            return TextSize{sink.width, static_cast<double>(sink.lines) * engine.line_height(), sink.lines};
+        }
+    }
+    const TextLayout& shaped = shaped_scratch(fonts, text, size_px, options);
+    return TextSize{shaped.width, shaped.height, shaped.lines.size()};
 }
 
 }  // namespace lucid

@@ -1,5 +1,7 @@
 #include <lucid/text/text_line_index.hpp>
 
+#include "text/shaped_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -49,8 +51,13 @@ Status TextLineIndex::reset(FontFallback& fonts, std::string_view text, double s
     if (options.max_lines != 0 || options.ellipsis) {
         return invalid("max_lines and ellipsis cut text off, and a cut text cannot be indexed");
     }
+    if (auto ok = check_font_size(size_px); !ok) return ok;
     options_ = options;
     size_px_ = size_px;
+    // One shaping decision for the whole text: slices decided alone would
+    // take other paths than a fresh layout of all of it.
+    automatic_ = options.shaping == Shaping::automatic;
+    if (automatic_) options_.shaping = takes_simple_path(fonts, text, size_px, options) ? Shaping::simple : Shaping::full;
     bool resumed = false;
     if (auto ok = append_lines(fonts, text, 0, reset_slice_bytes, lines_, nullptr, &resumed); !ok) {
         lines_.clear();
@@ -76,6 +83,11 @@ Status TextLineIndex::update(FontFallback& fonts, std::string_view text, std::si
     const std::size_t cluster = at == 0 ? 0 : previous_cluster_boundary(text, at);
     std::size_t restart = line_of(Caret{cluster});
     if (restart > 0) --restart;
+    // Shaped lines depend on their whole paragraph (bidi levels, UAX #14's
+    // context): it is laid out again from its start.
+    if (options_.shaping == Shaping::full) {
+        while (restart > 0 && lines_[restart - 1].wrapped) --restart;
+    }
 
     // Old lines that begin past the edit can resume; they move by `delta`.
     const auto delta = static_cast<std::ptrdiff_t>(inserted) - static_cast<std::ptrdiff_t>(removed);
@@ -113,6 +125,19 @@ Status TextLineIndex::update(FontFallback& fonts, std::string_view text, std::si
         lines_.insert(first + common, fresh_.begin() + common, fresh_.end());
     }
     text_size_ = text.size();
+    // Shaping brought into a simple text: all of it goes to HarfBuzz.
+    if (automatic_ && options_.shaping == Shaping::simple && !fresh_.empty()) {
+        const std::size_t b = lines_[restart].begin, e = lines_[restart + fresh_.size() - 1].end;
+        TextLayoutOptions probe = options_;
+        probe.shaping = Shaping::automatic;
+        if (!takes_simple_path(fonts, text.substr(b, e - b), size_px_, probe)) {
+            TextLayoutOptions full = options_;
+            full.shaping = Shaping::full;
+            auto ok = reset(fonts, text, size_px_, full);
+            automatic_ = true;
+            return ok;
+        }
+    }
     return Ok{};
 }
 
@@ -122,7 +147,8 @@ Status TextLineIndex::append_lines(FontFallback& fonts, std::string_view text, s
     *resumed = false;
     // Without a wrap width every line ends at a line break: a slice cannot
     // be cut inside one.
-    const bool can_cut = options_.wrap && options_.max_width.has_value();
+    // Shaped text is cut only at line breaks, for the same reason.
+    const bool can_cut = options_.wrap && options_.max_width.has_value() && options_.shaping != Shaping::full;
     std::size_t pos = begin;
     while (true) {
         const std::size_t from = std::min(text.size(), pos + slice);

@@ -17,8 +17,9 @@ packages=(
   cmake g++ ninja-build pkg-config ccache
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libglfw3-dev libglm-dev
   libstb-dev libtinygltf-dev libgtest-dev libbenchmark-dev libimgui-dev
-  fonts-dejavu-core fonts-liberation fonts-urw-base35 fonts-noto-core
-  libfontconfig-dev libharfbuzz-dev nlohmann-json3-dev assimp-testmodels
+  fonts-dejavu-core fonts-liberation fonts-urw-base35
+  libfontconfig-dev libharfbuzz-dev libicu-dev nlohmann-json3-dev assimp-testmodels
+  fonts-noto-core unicode-data libharfbuzz-bin
   xvfb xauth
 )
 # The sanitizers' settings for `sanitize` and `fuzz` (the caller's own win).

@@ -18,7 +18,8 @@ const char* const lucid_render_usage =
     "                    [--shift-variants 1..4] [--shift-spacing subpixel|pixel]\n"
     "                    [--quality standard|exact] [--shift-kernel cubic|linear]\n"
     "                    [--flatness PX] [--filter default|light|none] [--stats]\n"
-    "                    [--wrap WIDTH] [--align left|center|right]\n"
+    "                    [--wrap WIDTH] [--align start|end|left|center|right]\n"
+    "                    [--shaping auto|full|simple]\n"
     "                    [--subpixel-order rgb|bgr|vrgb|vbgr|none|system]\n"
     "Renders one line of text (or a scene file, see docs/SCENE_FORMAT.md) through the\n"
     "OpenGL 4.5 path, headless, into an RGBA PNG.\n"
@@ -26,6 +27,8 @@ const char* const lucid_render_usage =
     "monospace), which also brings installed fonts for characters no --font has.\n"
     "--font may repeat: the first is the primary font, the others fallbacks for\n"
     "characters it lacks. Newlines in --text break lines; --wrap wraps at a width.\n"
+    "--shaping: auto (default) shapes with HarfBuzz where the text needs it (Arabic,\n"
+    "Indic, ligatures, right-to-left runs...), full always, simple never (comparisons).\n"
     "--x is the pen position of the first glyph origin (fractional: subpixel positioned);\n"
     "--y is the baseline from the top edge (rounded to a whole pixel, but on the\n"
     "vertical orders vrgb and vbgr). Colours are straight-alpha sRGB hex; the default\n"
@@ -108,7 +111,14 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
                 if (s == "left") job.align = TextAlign::left;
                 else if (s == "center") job.align = TextAlign::center;
                 else if (s == "right") job.align = TextAlign::right;
-                else return bad("--align must be 'left', 'center' or 'right', not '" + s + "'");
+                else if (s == "start") job.align = TextAlign::start;
+                else if (s == "end") job.align = TextAlign::end;
+                else return bad("--align must be 'start', 'end', 'left', 'center' or 'right', not '" + s + "'");
+            } else if (a == "--shaping") {
+                if (s == "auto") job.shaping = Shaping::automatic;
+                else if (s == "full") job.shaping = Shaping::full;
+                else if (s == "simple") job.shaping = Shaping::simple;
+                else return bad("--shaping must be 'auto', 'full' or 'simple', not '" + s + "'");
             } else if (a == "--x" || a == "--y") {
                 auto n = parse_number(a, s);
                 if (!n) return n.error();

@@ -89,14 +89,11 @@ Result<TextRenderOutput> render_text_job(const TextRenderJob& job) {
     // a family brings the installed fonts for characters none of them has.
     auto fallback = FontFallback::create(chain, installed ? &installed->fallback_source() : nullptr);
     if (!fallback) return fallback.error();
-    // The layout reads the chain's fonts as it starts, so the fonts this
-    // text needs join the chain first.
-    if (installed)
-        for (const char32_t cp : decode_utf8(job.text)) (void)fallback->resolve(cp);
     TextLayoutOptions options;
     options.max_width = job.wrap;
     options.align = job.align;
     options.kerning = job.kerning;
+    options.shaping = job.shaping;
     auto layout = layout_text(*fallback, job.text, job.size_px, options);
     if (!layout) return layout.error();
 

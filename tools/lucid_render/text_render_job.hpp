@@ -25,7 +25,8 @@ struct TextRenderJob {
     double size_px = 16;
     std::string text;               // UTF-8, must be valid; newlines break lines
     std::optional<double> wrap;     // wrap width in px (also the alignment box)
-    TextAlign align = TextAlign::left;
+    TextAlign align = TextAlign::start;  // start: right for a right-to-left paragraph
+    Shaping shaping = Shaping::automatic;
     double x = render_margin_px;    // pen position of the first glyph origin
     std::optional<double> y;        // baseline from the top; default: margin + ascent
     std::optional<int> width, height;  // default: text box plus margin

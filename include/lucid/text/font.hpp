@@ -21,6 +21,7 @@ struct stbtt_fontinfo;
 namespace lucid {
 
 class KerningTable;
+class ShapingFace;
 
 using GlyphId = std::uint32_t;  // 0 is .notdef
 
@@ -85,6 +86,9 @@ public:
     // For the rasterizer: the stb_truetype view of this face.
     const stbtt_fontinfo& stb_info() const;
     std::span<const std::uint8_t> bytes() const;
+    // For layout: the font's HarfBuzz face (text/shaping_face.hpp), made on
+    // the first call; thread-safe.
+    const ShapingFace& shaping_face() const;
 
 private:
     struct Impl;

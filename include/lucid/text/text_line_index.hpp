@@ -65,6 +65,12 @@ public:
     double line_height() const { return line_height_; }
     double height() const { return static_cast<double>(lines_.size()) * line_height_; }  // as TextLayout's
     std::size_t text_size() const { return text_size_; }
+    // The options given to reset(), with Shaping::automatic resolved for the
+    // whole text: simple when no part of it needs shaping, else full. The
+    // lines are those of a fresh layout with these. An edit that brings
+    // shaping into a simple text makes it full (all lines again); one that
+    // takes the last of it away leaves it full until the next reset().
+    // Shaped paragraphs are laid out whole, on reset and on each edit.
     const TextLayoutOptions& options() const { return options_; }
     double size_px() const { return size_px_; }
 
@@ -91,6 +97,7 @@ private:
     std::vector<IndexedLine> fresh_;  // an update's new lines, before they are spliced in
     std::vector<TextLine> scratch_;   // each slice's lines, the storage reused
     TextLayoutOptions options_{};
+    bool automatic_ = false;  // options_.shaping was resolved from Shaping::automatic
     double size_px_ = 0;
     double line_height_ = 0;
     std::size_t text_size_ = 0;
