@@ -102,6 +102,31 @@ void BM_LayoutParagraphOneLine(benchmark::State& state) {
     run(state, TextLayoutOptions{}, false);
 }
 
+// The same paragraph in Liberation Sans, which has no ligatures: automatic
+// keeps it on the simple path whatever the words (DejaVu Sans ligates "fi"
+// and "fl", so its paragraph, with "fits", is shaped by HarfBuzz).
+const Font& liberation_sans() {
+    static const Font font = [] {
+        auto loaded = Font::load_file(std::string(LUCID_LIBERATION_DIR) + "/LiberationSans-Regular.ttf");
+        if (!loaded) {
+            std::fprintf(stderr, "bench_text_layout: %s\n", loaded.error().message.c_str());
+            std::exit(1);
+        }
+        return std::move(loaded).value();
+    }();
+    return font;
+}
+
+void BM_LayoutParagraphWrappedNoLigatures(benchmark::State& state) {
+    TextLayoutOptions options;
+    options.max_width = wrap_width;
+    options.shaping = static_cast<Shaping>(state.range(0));
+    state.SetLabel(options.shaping == Shaping::automatic ? "Liberation Sans, automatic"
+                   : options.shaping == Shaping::full    ? "Liberation Sans, full (HarfBuzz)"
+                                                         : "Liberation Sans, simple");
+    run(state, options, false, liberation_sans());
+}
+
 void BM_LayoutParagraphWrappedShaping(benchmark::State& state) {
     TextLayoutOptions options;
     options.max_width = wrap_width;
@@ -145,6 +170,7 @@ void BM_ShapedScript(benchmark::State& state) {
 
 BENCHMARK(BM_LayoutParagraphWrapped);
 BENCHMARK(BM_LayoutParagraphWrappedShaping)->DenseRange(0, 2);
+BENCHMARK(BM_LayoutParagraphWrappedNoLigatures)->DenseRange(0, 2);
 BENCHMARK(BM_ShapedScript)->DenseRange(0, static_cast<int>(std::size(script_samples)) - 1);
 BENCHMARK(BM_MeasureParagraphWrapped);
 BENCHMARK(BM_LayoutParagraphOneLine);

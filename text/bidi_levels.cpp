@@ -23,8 +23,39 @@ UBiDi* thread_bidi() {
 
 }  // namespace
 
+namespace {
+
+// Whether `c` may raise a bidi level: Hebrew to Arabic's supplements (R, AL
+// and Arabic digits, AN), the right-to-left presentation forms and
+// supplementary blocks, the RLM, and the explicit embeddings, overrides and
+// isolates.
+bool may_raise_level(char32_t c) {
+    if (c < 0x0590) return false;
+    return c <= 0x08FF || (c >= 0xFB1D && c <= 0xFDFF) || (c >= 0xFE70 && c <= 0xFEFF) ||
+           (c >= 0x10800 && c <= 0x10FFF) || (c >= 0x1E800 && c <= 0x1EFFF) || c == 0x200F ||
+           (c >= 0x202A && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069);
+}
+
+}  // namespace
+
 std::uint8_t bidi_levels(std::string_view paragraph, std::vector<std::uint8_t>& levels, BaseDirection base) {
     levels.assign(paragraph.size(), 0);
+    // Without any of those, a paragraph that is not forced right-to-left is
+    // all level 0 (no rule raises one): most text skips ICU.
+    if (base != BaseDirection::rtl) {
+        bool rtl = false;
+        for (std::size_t pos = 0; pos < paragraph.size() && !rtl;) {
+            const auto byte = static_cast<unsigned char>(paragraph[pos]);
+            if (byte < 0x80) {
+                ++pos;
+                continue;
+            }
+            const Utf8Step step = decode_utf8_step(paragraph, pos);
+            rtl = may_raise_level(step.code_point);
+            pos += step.length;
+        }
+        if (!rtl) return 0;
+    }
     // ICU reads UTF-16; `start` maps each UTF-16 unit back to its code point's first byte.
     std::vector<UChar> units;
     std::vector<std::uint32_t> start;

@@ -27,6 +27,9 @@ inline bool is_extending(char32_t c) {
 }
 
 inline bool is_space(char32_t c) { return c == U' ' || c == U'\t'; }
+inline bool is_ascii_alphanumeric(char32_t c) {
+    return (c >= U'a' && c <= U'z') || (c >= U'A' && c <= U'Z') || (c >= U'0' && c <= U'9');
+}
 inline bool is_hyphen(char32_t c) { return c == U'-' || c == 0x2010; }
 
 // Most text is ASCII: skip the call for it.

@@ -1,7 +1,7 @@
 // The shaped layout path: what layout_text() does for text that needs
 // HarfBuzz (Shaping::full, or Shaping::automatic on text the simple path
 // could lay out wrong). Private to text/; the rules are text_layout.hpp's,
-// and docs/TEXT.md says where this path differs:
+// and docs/TEXT.md ("Two paths, one result") says where this path differs:
 //  - Paragraphs (text between hard line breaks) get bidi levels by the
 //    Unicode Bidirectional Algorithm; the base direction is the first strong
 //    character's. TextLine::rtl and TextGlyph::level carry them.

@@ -39,6 +39,9 @@ ShapingFace::ShapingFace(std::span<const std::uint8_t> bytes, int face_index, st
     hb_face_destroy(face);
     hb_font_make_immutable(font_);  // shared by threads: const from now on
     collect_flags();
+    // .notdef: HarfBuzz may decompose a character the font lacks, or draw a
+    // space it lacks as another space.
+    if (!flags_.empty()) flags_[0] |= changes_alone;
 }
 
 ShapingFace::~ShapingFace() { hb_font_destroy(font_); }

@@ -32,8 +32,9 @@ public:
     // simple path does itself):
     enum : std::uint8_t {
         changes_alone = 1,      // a substitution applies to it without context, a positioning other
-                                // than kerning covers it, or GDEF calls it a mark (shaping zeroes
-                                // its advance): shaping may change any run holding it
+                                // than kerning covers it, GDEF calls it a mark (shaping zeroes its
+                                // advance), or it is .notdef (HarfBuzz may decompose what the font
+                                // lacks): shaping may change any run holding it
         changes_in_sequence = 2,  // the input of a substitution of several glyphs (a ligature):
                                   // shaping may change a run where sequence_may_change says so
         changes_in_context = 4,   // substituted alone only within a context: shaping may change a
@@ -43,6 +44,8 @@ public:
     std::uint8_t flags(std::uint32_t glyph) const {
         return glyph < flags_.size() ? flags_[glyph] : std::uint8_t{changes_alone};
     }
+    // The table flags() reads, for a caller that keeps it at hand.
+    std::span<const std::uint8_t> flag_table() const { return flags_; }
 
     // Two adjacent changes_in_sequence glyphs: whether a substitution of
     // several glyphs may start with them (HarfBuzz asked of every sequence

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
 
 #include <lucid/text/utf8.hpp>
 
@@ -247,7 +248,9 @@ private:
         for (; face_count_ < fonts_.size(); ++face_count_) {
             const Font& f = fonts_.font(face_count_);
             const double scale = f.scale_for_size(size_px_);
-            faces_[face_count_] = {&f, check_shaping_ ? &f.shaping_face() : nullptr, scale,
+            const ShapingFace* shaping = check_shaping_ ? &f.shaping_face() : nullptr;
+            const std::span<const std::uint8_t> flags = shaping ? shaping->flag_table() : std::span<const std::uint8_t>{};
+            faces_[face_count_] = {&f, shaping, flags.data(), static_cast<std::uint32_t>(flags.size()), scale,
                                    f.metrics().units_per_em == primary_upem_, f.metrics().ascent * scale,
                                    -f.metrics().descent * scale};
         }
@@ -256,6 +259,8 @@ private:
     struct Face {
         const Font* font;
         const ShapingFace* shaping;  // Shaping::automatic only
+        const std::uint8_t* shaping_flags;  // its flag table, at hand: read for every glyph
+        std::uint32_t shaping_flag_count;
         double scale;
         bool primary_units;  // same units per em as the primary: the pen stays an integer
         double ascent, descent;
@@ -294,16 +299,21 @@ private:
 
     // Shaping::automatic: whether HarfBuzz could lay this glyph out
     // differently (ShapingFace's flags say when).
-    void note_shaping(char32_t cp, const Face& face, const FallbackGlyph& g, const Previous& prev) {
-        const std::uint8_t flags = face.shaping->flags(g.glyph);
+    // Returns the glyph's flags, for the next glyph's test.
+    std::uint8_t note_shaping(char32_t cp, const Face& face, const FallbackGlyph& g, const Previous& prev) {
+        if ((cp >= 0x0300 || cp == 0x00AD) && layout_chars::needs_shaping(cp)) needs_shaping_ = true;
+        // As ShapingFace::flags, from the face's copy of the table (.notdef changes alone).
+        const std::uint8_t flags = g.glyph < face.shaping_flag_count ? face.shaping_flags[g.glyph]
+                                                                     : std::uint8_t{ShapingFace::changes_alone};
+        if (flags == 0) return 0;  // nearly every glyph: nothing more to ask
         seen_flags_ |= flags;
-        // .notdef too: HarfBuzz may decompose what the font lacks, or draw a space it lacks as another.
-        if (layout_chars::needs_shaping(cp) || g.glyph == 0 || (flags & ShapingFace::changes_alone) ||
+        if ((flags & ShapingFace::changes_alone) ||
             ((flags & ShapingFace::changes_in_sequence) && prev.valid && prev.font == g.font &&
              (prev.shaping_flags & ShapingFace::changes_in_sequence) &&
              face.shaping->sequence_may_change(prev.glyph, g.glyph))) {
             needs_shaping_ = true;
         }
+        return flags;
     }
 
     double pen_x(const Pen& pen) const { return static_cast<double>(pen.units) * primary_scale_ + pen.px; }
@@ -338,7 +348,7 @@ private:
         const FallbackGlyph g = fonts_.resolve(cp);
         if (g.font >= face_count_) add_faces();  // a FallbackSource appended a font
         const Face& face = faces_[g.font];
-        if (check_shaping_) note_shaping(cp, face, g, prev);
+        const std::uint8_t shaping_flags = check_shaping_ ? note_shaping(cp, face, g, prev) : std::uint8_t{0};
         if (g.glyph == 0 && in_cluster && (cp == zero_width_joiner || is_variation_selector(cp))) return;
         if (options_.kerning && prev.valid && prev.font == g.font) {
             if (const int k = face.font->kerning_units(prev.glyph, g.glyph); k != 0) {
@@ -349,8 +359,7 @@ private:
         last_advance = g.advance_units * face.scale;
         sink_.push({pen_x(pen), baseline, last_advance, cluster, g.glyph, g.font});
         move_pen(pen, face, g.advance_units);
-        prev = {true, g.font, g.glyph, g.advance_units, sink_.size() - 1,
-                check_shaping_ ? face.shaping->flags(g.glyph) : std::uint8_t{0}};
+        prev = {true, g.font, g.glyph, g.advance_units, sink_.size() - 1, shaping_flags};
         fonts_used_ |= std::uint64_t{1} << g.font;
     }
 
@@ -375,7 +384,8 @@ private:
             }
             const char32_t base = step.code_point;
             const bool space = is_space(base);
-            if (check_breaks &&
+            // Letters and digits after anything but a hyphen never differ: one test for most text.
+            if (check_breaks && (base >= 0x80 || !is_ascii_alphanumeric(base) || is_hyphen(previous)) &&
                 breaks_may_differ(base, previous, before_spaces, after_space, after_hyphen)) {
                 needs_shaping_ = true;
             }

@@ -200,6 +200,21 @@ Status HudUi::build(const scene::SceneDescription& scene) {
     set_halo(*p.objective, caption_outline, caption_shadow);
     set_halo(*p.subtitle, caption_outline, caption_shadow);
 
+    // Crew chat, bottom left, as a localized game shows it: Arabic (right to
+    // left, joined) and Hindi (conjuncts), shaped by HarfBuzz in the same draw call.
+    auto& chat = ctx_.make<Panel>(root);
+    (void)t.set_anchor(chat.node(), ui::Anchor::bottom_left, margin, margin * 2 + 96);
+    (void)t.set_cross_align(chat.node(), ui::CrossAlign::stretch);
+    ctx_.make<Label>(chat.content(), "Crew", ui::FontRoleName::small, ui::ColorRole::text_muted);
+    ctx_.make<Label>(chat.content(), "\u0644\u064A\u0644\u0649: \u0627\u0644\u0636\u0628\u0627\u0628 "
+                                     "\u064A\u0642\u062A\u0631\u0628\u060C \u0623\u0634\u0639\u0644 "
+                                     "\u0627\u0644\u0641\u0648\u0627\u0646\u064A\u0633!",
+                     ui::FontRoleName::body);  // "Layla: the fog is coming, light the lanterns!"
+    ctx_.make<Label>(chat.content(), "\u0905\u0930\u094D\u091C\u0941\u0928: \u0926\u0940\u092A\u0915 "
+                                     "\u092B\u093F\u0930 \u0938\u0947 \u092C\u0941\u091D "
+                                     "\u0917\u092F\u093E \u0939\u0948\u0964",
+                     ui::FontRoleName::body);  // "Arjun: the lamp has gone out again."
+
     // Nameplates on the scene's named nodes, placed by the anchors each frame.
     p.anchors = std::make_unique<WorldAnchors>(ctx_);
     const double reach = std::max(scene.bounds.radius(), 1.0);

@@ -52,10 +52,14 @@
 //    Cut text belongs to no line; TextLayout::truncated says it happened.
 //  - Alignment: within max_width, or within the widest line without it.
 //    A line wider than that box starts at x = 0 whatever the alignment.
-//  - Not done: shaping (ligatures, GPOS mark placement: a mark sits at the
-//    pen after its base, with its own advance, usually 0), bidirectional
-//    text, and line breaking beyond spaces and hyphens (no UAX #14: CJK
-//    text breaks only as an over-long word, between characters).
+//  - Shaping (TextLayoutOptions::shaping, docs/TEXT.md): the rules above
+//    are the simple path's, one glyph per code point. Text that needs more
+//    (Arabic, Indic scripts, ligatures, marks, right-to-left runs) is
+//    shaped by HarfBuzz, put in visual order by the Unicode Bidirectional
+//    Algorithm and wrapped at UAX #14 opportunities, with the same rules
+//    for tabs, spaces, truncation and alignment; glyphs stay in text order
+//    with visual x. Shaping::automatic keeps the simple path only where its
+//    output is HarfBuzz's.
 #pragma once
 
 #include <lucid/export.hpp>
@@ -75,7 +79,7 @@ namespace lucid {
 // right-to-left one, as CSS's text-align: start.
 enum class TextAlign : std::uint8_t { left, center, right, start, end };
 
-// How runs are shaped (docs/TEXT.md, "Shaping"):
+// How runs are shaped (docs/TEXT.md, "Two paths, one result"):
 //  - automatic: HarfBuzz shapes every paragraph whose output the simple path
 //    could get wrong (a script that joins, reorders or stacks marks, a
 //    right-to-left run, a glyph that the font's substitutions could change);
