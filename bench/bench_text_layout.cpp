@@ -29,15 +29,18 @@ namespace {
 constexpr double size_px = 16;
 constexpr double wrap_width = 400;
 
+// A font the benchmarks cannot run without: a failed load ends the program.
+Font load_or_exit(const std::string& path) {
+    auto loaded = Font::load_file(path);
+    if (!loaded) {
+        std::fprintf(stderr, "bench_text_layout: %s\n", loaded.error().message.c_str());
+        std::exit(1);
+    }
+    return std::move(loaded).value();
+}
+
 const Font& sans() {
-    static const Font font = [] {
-        auto loaded = Font::load_file(std::string(LUCID_DEJAVU_DIR) + "/DejaVuSans.ttf");
-        if (!loaded) {
-            std::fprintf(stderr, "bench_text_layout: %s\n", loaded.error().message.c_str());
-            std::exit(1);
-        }
-        return std::move(loaded).value();
-    }();
+    static const Font font = load_or_exit(std::string(LUCID_DEJAVU_DIR) + "/DejaVuSans.ttf");
     return font;
 }
 
@@ -106,36 +109,27 @@ void BM_LayoutParagraphOneLine(benchmark::State& state) {
 // keeps it on the simple path whatever the words (DejaVu Sans ligates "fi"
 // and "fl", so its paragraph, with "fits", is shaped by HarfBuzz).
 const Font& liberation_sans() {
-    static const Font font = [] {
-        auto loaded = Font::load_file(std::string(LUCID_LIBERATION_DIR) + "/LiberationSans-Regular.ttf");
-        if (!loaded) {
-            std::fprintf(stderr, "bench_text_layout: %s\n", loaded.error().message.c_str());
-            std::exit(1);
-        }
-        return std::move(loaded).value();
-    }();
+    static const Font font = load_or_exit(std::string(LUCID_LIBERATION_DIR) + "/LiberationSans-Regular.ttf");
     return font;
 }
 
-void BM_LayoutParagraphWrappedNoLigatures(benchmark::State& state) {
+// The paragraph wrapped in `font` through the Shaping mode the range names.
+void run_shaping(benchmark::State& state, const Font& font, const std::string& font_name) {
     TextLayoutOptions options;
     options.max_width = wrap_width;
     options.shaping = static_cast<Shaping>(state.range(0));
-    state.SetLabel(options.shaping == Shaping::automatic ? "Liberation Sans, automatic"
-                   : options.shaping == Shaping::full    ? "Liberation Sans, full (HarfBuzz)"
-                                                         : "Liberation Sans, simple");
-    run(state, options, false, liberation_sans());
+    state.SetLabel(font_name + ", " +
+                   (options.shaping == Shaping::automatic ? "automatic"
+                    : options.shaping == Shaping::full    ? "full (HarfBuzz)"
+                                                          : "simple"));
+    run(state, options, false, font);
 }
 
-void BM_LayoutParagraphWrappedShaping(benchmark::State& state) {
-    TextLayoutOptions options;
-    options.max_width = wrap_width;
-    options.shaping = static_cast<Shaping>(state.range(0));
-    state.SetLabel(options.shaping == Shaping::automatic ? "automatic"
-                   : options.shaping == Shaping::full    ? "full (HarfBuzz)"
-                                                         : "simple");
-    run(state, options, false);
+void BM_LayoutParagraphWrappedNoLigatures(benchmark::State& state) {
+    run_shaping(state, liberation_sans(), "Liberation Sans");
 }
+
+void BM_LayoutParagraphWrappedShaping(benchmark::State& state) { run_shaping(state, sans(), "DejaVu Sans"); }
 
 struct ScriptSample {
     const char* name;

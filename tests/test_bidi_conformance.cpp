@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <lucid/text/utf8.hpp>
+
 #include "text/bidi_levels.hpp"
 
 namespace lucid {
@@ -75,24 +77,6 @@ std::vector<BidiCase> read_cases() {
         cases.push_back(std::move(c));
     }
     return cases;
-}
-
-void append_utf8(std::string& out, char32_t c) {
-    if (c < 0x80) {
-        out += static_cast<char>(c);
-    } else if (c < 0x800) {
-        out += static_cast<char>(0xC0 | (c >> 6));
-        out += static_cast<char>(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-        out += static_cast<char>(0xE0 | (c >> 12));
-        out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (c & 0x3F));
-    } else {
-        out += static_cast<char>(0xF0 | (c >> 18));
-        out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-        out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        out += static_cast<char>(0x80 | (c & 0x3F));
-    }
 }
 
 TEST(BidiConformance, EveryCaseOfTheUnicodeBidiCharacterTest) {

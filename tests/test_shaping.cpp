@@ -308,3 +308,28 @@ TEST(Shaping, InvalidUtf8InShapedTextStaysReadable) {
 
 }  // namespace
 }  // namespace lucid
+
+namespace lucid {
+namespace {
+
+// The bidi caret rules (text_hit_test.hpp) on a real shaped layout.
+TEST(Shaping, CaretsOnARightToLeftLineMoveOnScreen) {
+    const Font font = test::load_font(noto("NotoSansHebrew-Regular.ttf"));
+    auto fonts = FontFallback::create({&font});
+    const std::string text = "שלום";  // four letters of two bytes
+    auto layout = layout_text(*fonts, text, 20);
+    ASSERT_TRUE(layout);
+    const TextLine& line = layout->lines[0];
+    // The text's start is on the right, its end on the left.
+    EXPECT_NEAR(caret_rect(*layout, Caret{0}).x, line.x + line.width, 1e-9);
+    EXPECT_NEAR(caret_rect(*layout, Caret{text.size()}).x, line.x, 1e-9);
+    // Left arrow from the start moves one letter on, in the text.
+    EXPECT_EQ(caret_visual_left(*layout, Caret{0}).index, 2u);
+    EXPECT_EQ(caret_visual_right(*layout, Caret{2}).index, 0u);
+    // A click right of the line is the start; left of it, the end.
+    EXPECT_EQ(hit_test(*layout, line.x + line.width + 5, 5)->index, 0u);
+    EXPECT_EQ(hit_test(*layout, line.x - 5, 5)->index, text.size());
+}
+
+}  // namespace
+}  // namespace lucid
