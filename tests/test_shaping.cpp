@@ -6,8 +6,6 @@
 // alignment, mirrored brackets, UAX #14 wrapping, ellipsis.
 #include <gtest/gtest.h>
 
-#include <hb.h>
-
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -16,6 +14,7 @@
 #include <lucid/text/text_hit_test.hpp>
 #include <lucid/text/text_layout.hpp>
 
+#include "support/harfbuzz_oracle.hpp"
 #include "support/test_fonts.hpp"
 #include "text/line_breaks.hpp"
 
@@ -24,49 +23,15 @@ namespace {
 
 std::string noto(const char* file) { return std::string(LUCID_NOTO_DIR) + "/" + file; }
 
-struct OracleGlyph {
-    GlyphId glyph;
-    double x, y;  // px: pen plus offset, baseline 0, y down
-};
-
-// hb_shape on the whole string with the segment properties HarfBuzz guesses.
-std::vector<OracleGlyph> oracle(const std::string& path, const std::string& text, double size) {
-    hb_blob_t* blob = hb_blob_create_from_file(path.c_str());
-    hb_face_t* face = hb_face_create(blob, 0);
-    hb_font_t* font = hb_font_create(face);
-    const unsigned upem = hb_face_get_upem(face);
-    hb_font_set_scale(font, static_cast<int>(upem), static_cast<int>(upem));
-    hb_buffer_t* buffer = hb_buffer_create();
-    hb_buffer_add_utf8(buffer, text.data(), static_cast<int>(text.size()), 0, -1);
-    hb_buffer_set_flags(buffer, static_cast<hb_buffer_flags_t>(HB_BUFFER_FLAG_BOT | HB_BUFFER_FLAG_EOT));
-    hb_buffer_guess_segment_properties(buffer);
-    hb_shape(font, buffer, nullptr, 0);
-    unsigned count = 0;
-    const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buffer, &count);
-    const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buffer, &count);
-    const double scale = size / upem;
-    std::vector<OracleGlyph> out;
-    long long pen = 0;
-    for (unsigned i = 0; i < count; ++i) {
-        out.push_back({info[i].codepoint, (pen + pos[i].x_offset) * scale, -pos[i].y_offset * scale});
-        pen += pos[i].x_advance;
-    }
-    hb_buffer_destroy(buffer);
-    hb_font_destroy(font);
-    hb_face_destroy(face);
-    hb_blob_destroy(blob);
-    return out;
-}
-
 // The layout's glyphs of line 0 in visual order, relative to its baseline
 // and its leftmost pen.
-std::vector<OracleGlyph> visual(const TextLayout& layout, GlyphId space_glyph) {
+std::vector<test::OracleGlyph> visual(const TextLayout& layout, GlyphId space_glyph) {
     const TextLine& line = layout.lines.at(0);
     std::vector<TextGlyph> glyphs(layout.glyphs.begin() + line.first_glyph,
                                   layout.glyphs.begin() + line.first_glyph + line.glyph_count);
     // Text order to visual: a single-direction line is one run, reversed when right-to-left.
     if (!glyphs.empty() && (glyphs.front().level & 1)) std::reverse(glyphs.begin(), glyphs.end());
-    std::vector<OracleGlyph> out;
+    std::vector<test::OracleGlyph> out;
     for (const TextGlyph& g : glyphs) {
         if (g.advance == 0 && g.glyph == space_glyph) continue;  // a caret stop inside a ligature, not HarfBuzz's
         out.push_back({g.glyph, g.x - line.x, g.y - line.baseline});
@@ -108,7 +73,7 @@ TEST(Shaping, GlyphsAndPositionsEqualHarfBuzzOnTheCorpus) {
             auto layout = layout_text(*fonts, c.text, size);
             ASSERT_TRUE(layout);
             ASSERT_EQ(layout->lines.size(), 1u);
-            const auto expected = oracle(noto(c.font), c.text, size);
+            const auto expected = test::oracle(noto(c.font), c.text, size);
             const auto got = visual(*layout, font.glyph_for(U' '));
             ASSERT_EQ(got.size(), expected.size());
             for (std::size_t i = 0; i < got.size(); ++i) {
@@ -197,7 +162,7 @@ TEST(Shaping, MixedRunsAreInVisualOrder) {
     EXPECT_NEAR(arabic_left, latin_right, 1e-9) << "the Arabic word follows the Latin text on the right";
     // The Arabic run is HarfBuzz's own shaping of the word.
     std::reverse(arabic_glyphs.begin(), arabic_glyphs.end());
-    const auto expected = oracle(noto("NotoSansArabic-Regular.ttf"), "مرحبا", 16);
+    const auto expected = test::oracle(noto("NotoSansArabic-Regular.ttf"), "مرحبا", 16);
     ASSERT_EQ(arabic_glyphs.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
         EXPECT_EQ(arabic_glyphs[i].glyph, expected[i].glyph);

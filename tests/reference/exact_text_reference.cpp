@@ -129,11 +129,25 @@ ReferenceImage render_reference_text(const ReferenceFont& font, std::u32string_v
         set_error(error, std::move(problem));
         return {};
     }
+    const auto placed = layout_reference_line(font, text, options.size_px, options.pen_x, options.kerning);
+    return render_reference_glyphs(font, placed, options, width, height, error);
+}
+
+ReferenceImage render_reference_glyphs(const ReferenceFont& font, std::span<const PlacedGlyph> glyphs,
+                                       const ReferenceTextOptions& options, int width, int height,
+                                       std::string* error) {
+    if (std::string problem = check_inputs(options, width, height); !problem.empty()) {
+        set_error(error, std::move(problem));
+        return {};
+    }
     const double scale = options.size_px / font.units_per_em();
     std::map<int, std::vector<OutlineContour>> outlines;
     std::vector<Contour> polygons;
-    for (const PlacedGlyph& placed :
-         layout_reference_line(font, text, options.size_px, options.pen_x, options.kerning)) {
+    for (const PlacedGlyph& placed : glyphs) {
+        if (!std::isfinite(placed.origin_x)) {
+            set_error(error, "a placed glyph's origin must be finite");
+            return {};
+        }
         auto it = outlines.find(placed.glyph);
         if (it == outlines.end()) {
             auto outline = font.outline(placed.glyph);

@@ -103,6 +103,13 @@ inline constexpr int max_reference_side = 1 << 14;
 std::vector<PlacedGlyph> layout_reference_line(const ReferenceFont& font, std::u32string_view text,
                                                double size_px, double pen_x, bool kerning);
 
+// Renders glyphs placed by someone else (a shaper: tests/test_shaping_pixels
+// places them with HarfBuzz) on options.baseline_y, each at its origin_x;
+// options.pen_x and options.kerning are not used. Errors as below.
+ReferenceImage render_reference_glyphs(const ReferenceFont& font, std::span<const PlacedGlyph> glyphs,
+                                       const ReferenceTextOptions& options, int width, int height,
+                                       std::string* error = nullptr);
+
 // Renders one line of text over options.background. Empty text (or only
 // blank glyphs) yields the plain background. Rejected inputs (a font that
 // doesn't open, a size, position or colour that is not finite or out of range,

@@ -94,7 +94,13 @@ Result<LineReference> prepare_line_reference(const LineCase& c) {
     // stripes): keep it whole, plus the case's fraction, so both renderers
     // put it in the same place.
     out.baseline = line_margin_px + std::ceil(out.layout.ascent) + c.baseline_fraction;
-    const double right = std::ceil(c.pen_x + out.layout.advance) + 2 * line_margin_px;
+    double advance = out.layout.advance;
+    const double scale = c.font->font().scale_for_size(c.size_px);
+    for (const ref::PlacedGlyph& g : c.placed) {
+        const auto glyph = static_cast<GlyphId>(std::max(g.glyph, 0));
+        advance = std::max(advance, g.origin_x + c.font->font().advance_units(glyph) * scale);
+    }
+    const double right = std::ceil(c.pen_x + advance) + 2 * line_margin_px;
     const double bottom = std::ceil(out.baseline + out.layout.descent) + line_margin_px;
     if (!(right <= ref::max_reference_side && bottom <= ref::max_reference_side))
         return make_error(ErrorCode::invalid_argument, "the line of \"" + c.font->name() +
@@ -116,7 +122,13 @@ Result<LineReference> prepare_line_reference(const LineCase& c) {
         out.options.filter = ref::ReferenceFilter::none;
     }
     std::string error;
-    out.exact = ref::render_reference_text(c.font->reference(), c.text, out.options, out.width, out.height, &error);
+    if (c.placed.empty()) {
+        out.exact = ref::render_reference_text(c.font->reference(), c.text, out.options, out.width, out.height, &error);
+    } else {
+        std::vector<ref::PlacedGlyph> placed = c.placed;
+        for (ref::PlacedGlyph& g : placed) g.origin_x += c.pen_x;
+        out.exact = ref::render_reference_glyphs(c.font->reference(), placed, out.options, out.width, out.height, &error);
+    }
     if (!error.empty()) return make_error(ErrorCode::invalid_argument, "the exact reference rejected the line: " + error);
     return out;
 }

@@ -104,6 +104,10 @@ struct LineCase {
     // the target) the order are filled in from the fields above. For
     // grayscale text set subpixel false and filter none: the exact image.
     reference::ReferenceTextOptions reference{};
+    // When not empty, the reference draws these glyphs (origin_x from the
+    // pen, on the baseline) instead of laying `text` out: shaped text,
+    // placed by HarfBuzz. `text` still sizes the frame (with these).
+    std::vector<reference::PlacedGlyph> placed;
 };
 
 // The frame of one case and its exact image: independent of TextStyle.
