@@ -849,7 +849,8 @@ TEST(ClusterBoundaries, AreTheLayoutsClustersOnHostileTexts) {
         TextLayoutOptions shaped_options;
         shaped_options.wrap = false;
         shaped_options.shaping = Shaping::full;
-        for (const TextGlyph& g : layout_text(fonts, text, size, shaped_options).value().glyphs) {
+        const TextLayout shaped = layout_text(fonts, text, size, shaped_options).value();
+        for (const TextGlyph& g : shaped.glyphs) {
             ASSERT_TRUE(is_cluster_boundary(text, g.cluster)) << "seed " << s << " shaped cluster " << g.cluster;
         }
         std::vector<bool> boundary(text.size() + 1, false);
