@@ -119,15 +119,40 @@ private:
         }
         std::size_t line_start = begin;
         do {
-            const std::size_t line_end = wrap_ ? wrap_end(line_start) : end;
+            std::size_t line_end = wrap_ ? wrap_end(line_start) : end;
             const std::size_t index = out_.lines.size();
             const bool last_allowed = options_.max_lines != 0 && index + 1 == options_.max_lines;
             const bool dropping = last_allowed && (line_end < end || more);
             const bool too_wide = cut_wide_lines_ && content_width(line_start, content_end(line_start, line_end)) > max_width_;
+            const double widest_before = out_.width;
             if (options_.ellipsis && (dropping || too_wide)) {
                 emit_truncated(line_start, line_end);
             } else {
                 emit_line(line_start, line_end, line_end < end);
+                // A run cut by the line end, shaped on its own, can be wider
+                // than the paragraph's shaping measured (an Arabic letter
+                // takes its final form): end the line earlier until it fits.
+                while (wrap_ && out_.lines.back().width > max_width_) {
+                    const std::size_t earlier = earlier_end(line_start, line_end);
+                    if (earlier == line_end) break;  // one cluster: it stays, and overflows
+                    out_.glyphs.resize(out_.lines.back().first_glyph);
+                    out_.lines.pop_back();
+                    out_.width = widest_before;
+                    line_end = earlier;
+                    emit_line(line_start, line_end, line_end < end);
+                }
+            }
+            // A last allowed line made shorter leaves text after it: dropped,
+            // after an ellipsis when there is one.
+            if (last_allowed && !dropping && line_end < end) {
+                if (options_.ellipsis) {
+                    out_.glyphs.resize(out_.lines.back().first_glyph);
+                    out_.lines.pop_back();
+                    out_.width = widest_before;
+                    emit_truncated(line_start, line_end);
+                }
+                out_.truncated = true;
+                return false;
             }
             if (dropping) {
                 out_.truncated = true;
@@ -334,6 +359,17 @@ private:
         return std::max(fitting_cluster_end(begin, *it, max_width_), cluster_end(text_, begin));
     }
 
+    // The line [begin, end) ended one step earlier: at the last break
+    // opportunity before `end`, else at the cluster boundary before it; never
+    // before the first cluster's end (then `end` itself).
+    std::size_t earlier_end(std::size_t begin, std::size_t end) const {
+        const std::size_t first = cluster_end(text_, begin);
+        if (end <= first) return end;
+        const auto it = std::lower_bound(breaks_.begin(), breaks_.end(), static_cast<std::uint32_t>(end));
+        if (it != breaks_.begin() && *(it - 1) > begin && *(it - 1) >= first) return *(it - 1);
+        return std::max(previous_cluster_boundary(text_, end), first);
+    }
+
     // The last cluster boundary in (begin, limit] whose text from `begin`
     // fits `room`; `begin` when none does.
     std::size_t fitting_cluster_end(std::size_t begin, std::size_t limit, double room) const {
@@ -350,9 +386,19 @@ private:
     // The line [begin, end) cut so that its text and the ellipsis fit.
     void emit_truncated(std::size_t begin, std::size_t end) {
         const std::size_t content = content_end(begin, end);
-        const std::size_t cut = fitting_cluster_end(begin, content, max_width_ - metrics_.ellipsis_width);
+        std::size_t cut = fitting_cluster_end(begin, content, max_width_ - metrics_.ellipsis_width);
         out_.truncated = true;
+        const double widest_before = out_.width;
         emit_line(begin, content_end(begin, cut), false, true);
+        // Shaped on its own, the cut run can be wider than measured: cut earlier until it fits.
+        while (out_.lines.back().width > max_width_ && cut > begin) {
+            cut = previous_cluster_boundary(text_, cut);
+            if (cut < begin) cut = begin;
+            out_.glyphs.resize(out_.lines.back().first_glyph);
+            out_.lines.pop_back();
+            out_.width = widest_before;
+            emit_line(begin, content_end(begin, cut), false, true);
+        }
     }
 
     // Appends the line [begin, end): its glyphs (runs cut by the line shaped

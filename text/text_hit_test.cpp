@@ -172,6 +172,15 @@ Caret hit_visual_line(const TextLayout& layout, const TextLine& line, double x) 
         rightmost = dots.x + dots.advance;
     }
     const auto glyphs = text_glyphs(layout, line);
+    // A point where a caret is drawn gives that caret: at a direction
+    // boundary the cluster under x can be the other run's, whose nearer
+    // half names a stop drawn elsewhere (found by fuzz_text_layout).
+    const double tolerance = 1e-9 * (1 + std::fabs(x));
+    if (std::fabs(end_x(layout, line) - x) <= tolerance) return at_end(line);
+    for (std::size_t k = 0; k < glyphs.size();) {
+        const ClusterSpan c = next_cluster(line, glyphs, k);
+        if (std::fabs(c.caret_x() - x) <= tolerance) return {c.index};
+    }
     double nearest_distance = std::numeric_limits<double>::infinity();
     ClusterSpan nearest;
     for (std::size_t k = 0; k < glyphs.size();) {
