@@ -21,7 +21,7 @@
 namespace lucid {
 namespace {
 
-std::string noto(const char* file) { return std::string(LUCID_NOTO_DIR) + "/" + file; }
+using test::noto;
 
 // The layout's glyphs of line 0 in visual order, relative to its baseline
 // and its leftmost pen.

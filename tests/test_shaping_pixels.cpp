@@ -17,6 +17,7 @@
 
 #include "support/corpus_session.hpp"
 #include "support/harfbuzz_oracle.hpp"
+#include "support/test_fonts.hpp"
 
 namespace lucid {
 namespace {
@@ -24,7 +25,7 @@ namespace {
 namespace report = lucid::report;
 namespace ref = lucid::reference;
 
-std::string noto(const char* file) { return std::string(LUCID_NOTO_DIR) + "/" + file; }
+using test::noto;
 
 struct PixelCase {
     const char* font;

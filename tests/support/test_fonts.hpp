@@ -14,6 +14,9 @@ namespace lucid::test {
 inline std::string dejavu(const char* file) { return std::string(LUCID_DEJAVU_DIR) + "/" + file; }
 inline std::string liberation(const char* file) { return std::string(LUCID_LIBERATION_DIR) + "/" + file; }
 inline std::string dejavu_sans() { return dejavu("DejaVuSans.ttf"); }
+#ifdef LUCID_NOTO_DIR
+inline std::string noto(const char* file) { return std::string(LUCID_NOTO_DIR) + "/" + file; }  // fonts-noto-core
+#endif
 
 // A font made in memory (tests/broken_fonts), named for its messages.
 inline Font load_font(std::vector<std::uint8_t> bytes, const char* name) {
